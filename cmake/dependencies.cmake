@@ -1,0 +1,10 @@
+# Every dependency is a Debian package installed by scripts/setup.
+find_package(TBB REQUIRED)
+find_package(fmt REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+if(STRATA_TESTS)
+  find_package(GTest REQUIRED)
+endif()

@@ -1,0 +1,50 @@
+// Fields: named arrays attached to a mesh's points or cells.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "core/data_array.hpp"
+
+namespace strata::mesh {
+
+/// Point and cell fields have one tuple per point or cell; global fields (VTK's FieldData)
+/// belong to the whole dataset and have any number of tuples.
+enum class Association : std::uint8_t { Point, Cell, Global };
+
+std::string_view association_name(Association association);
+
+struct Field {
+  std::string name;
+  Association association = Association::Point;
+  DataArray data;  ///< one tuple per point or per cell, any element type and component count
+};
+
+/// Minimum and maximum over all tuples: of the component `component`, or of the magnitude
+/// when component is -1 (the default for vectors, as ParaView shows it). NaNs are skipped;
+/// an empty array gives {+inf, -inf}.
+std::pair<double, double> value_range(const DataArray& data, int component);
+
+/// Fields kept in insertion order (files round-trip in the same order).
+class FieldSet {
+ public:
+  /// Adds a field, replacing one of the same name and association.
+  void add(Field field);
+  const Field* find(std::string_view name, Association association) const;
+  /// Finds by name, point fields first.
+  const Field* find(std::string_view name) const;
+  /// Like find, but throws strata::Error listing the fields present.
+  const Field& get(std::string_view name) const;
+  const std::vector<Field>& all() const { return fields_; }
+  bool empty() const { return fields_.empty(); }
+  std::size_t size() const { return fields_.size(); }
+  /// "a (point), b (cell)" — for error messages.
+  std::string describe() const;
+
+ private:
+  std::vector<Field> fields_;
+};
+
+}  // namespace strata::mesh
