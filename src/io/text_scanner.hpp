@@ -56,11 +56,9 @@ class TextScanner {
       if (*first == '+') ++first;
     }
     auto [end, ec] = std::from_chars(first, last, value);
+    // from_chars accepts "nan" and "inf" as VTK and Gmsh write them; anything else left
+    // over is genuinely not a number.
     if (ec != std::errc() || end != last) {
-      if constexpr (std::is_floating_point_v<T>) {
-        // VTK and Gmsh write "nan", "inf", "-inf"; from_chars accepts those already, so
-        // anything left is genuinely not a number.
-      }
       error_at(start, "expected a number for {}, found '{}'", what, word.substr(0, 40));
     }
     return value;
