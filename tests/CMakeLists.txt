@@ -14,3 +14,4 @@ endforeach()
 # Tests that cross processes or check strata against its peers (VTK, Gmsh).
 add_subdirectory(interop)
 add_subdirectory(cli)
+add_subdirectory(docs)

@@ -1,6 +1,83 @@
+// strata info FILE [--json]: what a mesh file holds.
+#include <nlohmann/json.hpp>
+
 #include "apps/strata/commands.hpp"
+#include "io/mesh_io.hpp"
+
 namespace strata::cli {
-void add_info_command(CLI::App&) {}
-void add_generate_command(CLI::App&) {}
-void add_convert_command(CLI::App&) {}
+namespace {
+
+struct InfoOptions {
+  std::string file;
+  bool json = false;
+};
+
+nlohmann::json describe(const mesh::Mesh& m) {
+  nlohmann::json out;
+  out["kind"] = m.kind_name();
+  out["cells"] = m.cell_count();
+  out["points"] = m.point_count();
+  nlohmann::json shapes = nlohmann::json::object();
+  const auto counts = m.shape_counts();
+  for (mesh::CellShape shape : mesh::all_shapes())
+    if (const auto n = counts[static_cast<int>(shape)]) shapes[std::string(mesh::shape_info(shape).name)] = n;
+  out["shapes"] = shapes;
+  nlohmann::json fields = nlohmann::json::array();
+  for (const auto& f : m.fields().all()) {
+    const auto [lo, hi] = mesh::value_range(f.data, -1);
+    nlohmann::json range = f.data.empty() ? nlohmann::json::array() : nlohmann::json::array({lo, hi});
+    fields.push_back({{"name", f.name},
+                      {"association", mesh::association_name(f.association)},
+                      {"components", f.data.components()},
+                      {"tuples", f.data.size()},
+                      {"type", dtype_name(f.data.dtype())},
+                      {"range", range}});
+  }
+  out["fields"] = fields;
+  const Aabb box = m.bounds();
+  out["bounds"] = box.empty() ? nlohmann::json::array()
+                              : nlohmann::json::array({box.lo.x, box.hi.x, box.lo.y, box.hi.y, box.lo.z, box.hi.z});
+  const auto memory = m.memory();
+  out["memory"] = {{"owned_bytes", memory.owned}, {"viewed_bytes", memory.viewed}};
+  return out;
 }
+
+std::string mib(std::size_t bytes) { return fmt::format("{:.1f} MiB", static_cast<double>(bytes) / (1 << 20)); }
+
+void print_text(const std::string& file, const nlohmann::json& j) {
+  fmt::print("{}: {} mesh\n", file, j["kind"].get<std::string>());
+  fmt::print("  cells:  {}\n", j["cells"].get<std::size_t>());
+  for (const auto& [name, n] : j["shapes"].items()) fmt::print("    {:<11} {}\n", name, n.get<std::size_t>());
+  fmt::print("  points: {}\n", j["points"].get<std::size_t>());
+  if (!j["bounds"].empty()) {
+    const auto& b = j["bounds"];
+    fmt::print("  bounds: x [{:.6g}, {:.6g}]  y [{:.6g}, {:.6g}]  z [{:.6g}, {:.6g}]\n", b[0].get<double>(),
+               b[1].get<double>(), b[2].get<double>(), b[3].get<double>(), b[4].get<double>(), b[5].get<double>());
+  }
+  fmt::print("  fields: {}\n", j["fields"].size());
+  for (const auto& f : j["fields"]) {
+    std::string range = "(empty)";
+    if (!f["range"].empty()) range = fmt::format("[{:.6g}, {:.6g}]", f["range"][0].get<double>(), f["range"][1].get<double>());
+    fmt::print("    {:<20} {:<6} {} x {:<7} {}\n", f["name"].get<std::string>(), f["association"].get<std::string>(),
+               f["components"].get<int>(), f["type"].get<std::string>(), range);
+  }
+  fmt::print("  memory: {} owned, {} viewed\n", mib(j["memory"]["owned_bytes"].get<std::size_t>()),
+             mib(j["memory"]["viewed_bytes"].get<std::size_t>()));
+}
+
+}  // namespace
+
+void add_info_command(CLI::App& app) {
+  auto options = std::make_shared<InfoOptions>();
+  CLI::App* cmd = app.add_subcommand("info", "Print cells by shape, points, fields, bounds and memory of a mesh file");
+  cmd->add_option("file", options->file, "Mesh file (.vtu, .vtk, .msh)")->required();
+  cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
+  cmd->callback([options] {
+    const mesh::Mesh m = io::read_mesh(options->file);
+    const nlohmann::json j = describe(m);
+    if (options->json) fmt::print("{}\n", j.dump());
+    else print_text(options->file, j);
+  });
+}
+
+}  // namespace strata::cli

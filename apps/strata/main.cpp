@@ -1,16 +1,25 @@
 // The strata command-line program: one subcommand per capability.
 #include <cstdio>
+#include <memory>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "apps/strata/commands.hpp"
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"strata: in-situ parallel visualization of large simulation grids"};
   app.set_version_flag("--version", std::string(STRATA_VERSION));
   app.require_subcommand(1);
+  // Worker threads (default: all cores). The limit must outlive the subcommand callbacks,
+  // which run at the end of parse(); option callbacks run before them.
+  std::unique_ptr<strata::ThreadLimit> thread_limit;
+  app.add_option_function<int>(
+         "--threads", [&](int threads) { thread_limit = std::make_unique<strata::ThreadLimit>(threads); },
+         "Worker threads (default: all cores)")
+      ->check(CLI::Range(1, 1024));
   strata::cli::add_info_command(app);
   strata::cli::add_generate_command(app);
   strata::cli::add_convert_command(app);

@@ -1,0 +1,2 @@
+add_test(NAME cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py --strata $<TARGET_FILE:strata_cli>
+                          --workdir ${CMAKE_CURRENT_BINARY_DIR}/work)

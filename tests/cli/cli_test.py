@@ -1,0 +1,135 @@
+#!/usr/bin/python3
+"""End-to-end tests of the strata program: help, JSON output, exit codes, bad input.
+
+usage: cli_test.py --strata PATH --workdir DIR"""
+import argparse, json, os, subprocess, sys, unittest
+
+ARGS = None
+
+
+def run(*args, check=True):
+    r = subprocess.run([ARGS.strata, *args], capture_output=True, text=True, timeout=300)
+    if check and r.returncode != 0:
+        raise AssertionError(f"strata {' '.join(args)} exited {r.returncode}: {r.stderr}")
+    return r
+
+
+def info(path):
+    return json.loads(run("info", path, "--json").stdout)
+
+
+def work(name):
+    os.makedirs(ARGS.workdir, exist_ok=True)
+    return os.path.join(ARGS.workdir, name)
+
+
+class Help(unittest.TestCase):
+    def test_every_command_has_help(self):
+        for cmd in ([], ["info"], ["generate"], ["generate", "shell"], ["generate", "box"], ["generate", "spheres"],
+                    ["convert"]):
+            r = run(*cmd, "--help")
+            self.assertIn("Usage", r.stdout, cmd)
+
+    def test_no_command_is_an_error(self):
+        r = run(check=False)
+        self.assertNotEqual(r.returncode, 0)
+
+
+class Generate(unittest.TestCase):
+    def test_shell_counts_and_temperature(self):
+        path = work("shell.vtu")
+        run("generate", "shell", "--mt", "4", "--nr", "3", "-o", path)
+        j = info(path)
+        self.assertEqual(j["cells"], 20 * 16 * 3)
+        self.assertEqual(j["points"], (10 * 16 + 2) * 4)
+        self.assertEqual(j["shapes"], {"wedge": 20 * 16 * 3})
+        t = [f for f in j["fields"] if f["name"] == "temperature"][0]
+        self.assertEqual(t["association"], "point")
+        self.assertGreaterEqual(t["range"][0], 0.0)
+        self.assertLessEqual(t["range"][1], 1.0)
+        for lo, hi in zip(j["bounds"][0::2], j["bounds"][1::2]):
+            self.assertAlmostEqual(lo, -1.0, places=5)
+            self.assertAlmostEqual(hi, 1.0, places=5)
+
+    def test_box_shapes(self):
+        expected = {"tet": {"tetra": 5 * 27}, "hex": {"hexahedron": 27}, "wedge": {"wedge": 54},
+                    "pyramid": {"pyramid": 6 * 27}}
+        for shape, shapes in expected.items():
+            path = work(f"box_{shape}.vtu")
+            run("generate", "box", "--shape", shape, "--n", "3", "--jitter", "0.1", "-o", path)
+            j = info(path)
+            self.assertEqual(j["shapes"], shapes, shape)
+            names = sorted(f["name"] for f in j["fields"])
+            self.assertEqual(names, ["distance", "gauss"])
+        run("generate", "box", "--shape", "mixed", "--n", "6", "-o", work("mixed.vtu"))
+        self.assertEqual(set(info(work("mixed.vtu"))["shapes"]), {"tetra", "pyramid", "wedge", "hexahedron"})
+
+    def test_spheres_material(self):
+        path = work("spheres.vtu")
+        run("generate", "spheres", "--n", "8", "-o", path)
+        j = info(path)
+        m = [f for f in j["fields"] if f["name"] == "material"][0]
+        self.assertEqual((m["association"], m["range"]), ("cell", [0, 3]))
+
+    def test_bad_option_values(self):
+        r = run("generate", "box", "--shape", "cone", "-o", work("x.vtu"), check=False)
+        self.assertNotEqual(r.returncode, 0)
+        r = run("generate", "shell", "--mt", "0", "-o", work("x.vtu"), check=False)
+        self.assertNotEqual(r.returncode, 0)
+
+
+class Convert(unittest.TestCase):
+    def test_round_trip_through_every_encoding(self):
+        src = work("conv_src.vtu")
+        run("generate", "box", "--shape", "mixed", "--n", "4", "--jitter", "0.2", "-o", src)
+        ref = info(src)
+        for extra in (["--encoding", "ascii"], ["--encoding", "binary"], ["--encoding", "binary", "--compress"],
+                      ["--encoding", "appended", "--compress", "--header32"]):
+            out = work("conv_" + "_".join(e.strip("-") for e in extra) + ".vtu")
+            run("convert", src, out, *extra)
+            j = info(out)
+            for key in ("cells", "points", "shapes", "bounds"):
+                self.assertEqual(j[key], ref[key], (key, extra))
+            for a, b in zip(j["fields"], ref["fields"]):
+                self.assertEqual(a["name"], b["name"])
+                for x, y in zip(a["range"], b["range"]):
+                    self.assertAlmostEqual(x, y, places=6)
+
+
+class BadInput(unittest.TestCase):
+    def assert_clean_error(self, r, *needles):
+        self.assertEqual(r.returncode, 2, r.stderr)
+        lines = r.stderr.strip().splitlines()
+        self.assertEqual(len(lines), 1, r.stderr)
+        self.assertTrue(lines[0].startswith("strata: "), lines[0])
+        for n in needles:
+            self.assertIn(n, lines[0])
+
+    def test_missing_file(self):
+        self.assert_clean_error(run("info", work("does_not_exist.vtu"), check=False), "does_not_exist.vtu")
+
+    def test_unknown_extension(self):
+        path = work("mesh.xyz")
+        open(path, "w").write("hello")
+        self.assert_clean_error(run("info", path, check=False), "mesh.xyz")
+
+    def test_truncated_vtu(self):
+        src = work("trunc_src.vtu")
+        run("generate", "box", "--n", "3", "-o", src)
+        data = open(src, "rb").read()
+        path = work("truncated.vtu")
+        open(path, "wb").write(data[: len(data) * 2 // 3])
+        self.assert_clean_error(run("info", path, check=False), "truncated.vtu")
+
+    def test_wrong_magic(self):
+        path = work("garbage.vtu")
+        open(path, "wb").write(b"\x00\x01garbage" * 100)
+        self.assert_clean_error(run("info", path, check=False), "garbage.vtu")
+
+
+if __name__ == "__main__":
+    p = argparse.ArgumentParser()
+    p.add_argument("--strata", required=True)
+    p.add_argument("--workdir", required=True)
+    ARGS, rest = p.parse_known_args()
+    unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)
