@@ -1,0 +1,31 @@
+// CellArrays: cells as a reader gathers them (a shape code, an offset and 64-bit point ids
+// per cell), packed into an UnstructuredMesh once the whole file has been read.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "mesh/unstructured_mesh.hpp"
+
+namespace strata::io {
+
+struct CellArrays {
+  std::vector<std::uint8_t> shapes;        ///< CellShape codes (VTK's type ids)
+  std::vector<std::int64_t> offsets{0};    ///< size() + 1 entries, from 0
+  std::vector<std::int64_t> connectivity;  ///< point ids, 0-based
+
+  std::size_t size() const { return shapes.size(); }
+  void add(mesh::CellShape shape, std::span<const std::int64_t> ids) {
+    shapes.push_back(static_cast<std::uint8_t>(shape));
+    connectivity.insert(connectivity.end(), ids.begin(), ids.end());
+    offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+  }
+};
+
+/// The mesh of `points` (Float32 or Float64 triples) and `cells`: ids are Int32 when every
+/// id and offset fits, Int64 otherwise; a mesh whose cells share one shape uses the
+/// single-shape layout (no shapes, no offsets). Consumes `cells` to bound peak memory.
+mesh::UnstructuredMesh make_unstructured(DataArray points, CellArrays&& cells);
+
+}  // namespace strata::io
