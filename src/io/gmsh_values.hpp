@@ -60,7 +60,7 @@ class MshValues {
   /// allocation sized by a count read from the file.
   void check_count(std::uint64_t count, std::uint64_t text_bytes, std::uint64_t binary_bytes, std::string_view what) {
     const std::uint64_t each = format_.binary ? binary_bytes : text_bytes;
-    if (each != 0 && count > remaining() / each)
+    if (each != 0 && count > (remaining() + each - 1) / each)  // the last item needs no separator
       error("{} claims {} entries, more than the {} bytes left in the file can hold", what, count, remaining());
   }
 

@@ -74,7 +74,8 @@ class HybridInput {
   /// that comes before any allocation sized by a count read from the file. (It skips no
   /// whitespace: in a binary file the next byte may be data.)
   void check_count(std::uint64_t count, std::uint64_t bytes_each, std::string_view what) const {
-    if (bytes_each != 0 && count > remaining() / bytes_each)
+    // Rounded up: the last item needs no separator after it.
+    if (bytes_each != 0 && count > (remaining() + bytes_each - 1) / bytes_each)
       error("{} claims {} entries, more than the {} bytes left in the file can hold", what, count, remaining());
   }
 
