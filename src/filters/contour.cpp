@@ -1,0 +1,55 @@
+#include "filters/contour.hpp"
+
+#include <algorithm>
+
+#include "core/timer.hpp"
+#include "filters/iso_surface.hpp"
+
+namespace strata::filters {
+
+std::vector<const mesh::Field*> select_point_fields(const mesh::Mesh& input, const std::vector<std::string>& names) {
+  std::vector<const mesh::Field*> out;
+  const bool all = std::find(names.begin(), names.end(), "*") != names.end();
+  for (const auto& f : input.fields().all()) {
+    if (f.association != mesh::Association::Point) continue;
+    if (all || std::find(names.begin(), names.end(), f.name) != names.end()) out.push_back(&f);
+  }
+  for (const auto& name : names)
+    if (name != "*" && !input.fields().find(name, mesh::Association::Point))
+      fail("no point field named '{}' to carry (fields present: {})", name, input.fields().describe());
+  return out;
+}
+
+mesh::Mesh contour(const mesh::Mesh& input, const ContourOptions& options, FilterReport* report,
+                   const SpanIndex* index) {
+  const mesh::Field& field = input.fields().get(options.field);
+  if (field.association != mesh::Association::Point)
+    fail("contour: '{}' is a {} field; contours need a point field", field.name, association_name(field.association));
+  if (options.component < 0 || options.component >= field.data.components())
+    fail("contour: field '{}' has {} components, no component {}", field.name, field.data.components(),
+         options.component);
+  if (options.values.empty()) fail("contour: no isovalues given");
+
+  FilterReport local;
+  FilterReport& r = report ? *report : local;
+  const auto [lo, hi] = mesh::value_range(field.data, options.component);
+  for (double v : options.values)
+    if (!(v >= lo && v <= hi))
+      r.warnings.push_back(fmt::format("isovalue {} is outside the range [{}, {}] of '{}'", v, lo, hi, field.name));
+
+  Stopwatch clock;
+  IsoScalars scalars{&field.data, options.component, {}};
+  IsoOptions iso;
+  iso.values = options.values;
+  iso.normals = options.normals;
+  iso.carry = select_point_fields(input, options.carry);
+  if (std::find(iso.carry.begin(), iso.carry.end(), &field) == iso.carry.end()) iso.carry.insert(iso.carry.begin(), &field);
+  (void)index;  // the span-space index arrives with span_index.hpp
+  IsoStats stats;
+  mesh::Mesh out = extract_iso_surface(input, scalars, iso, &stats);
+  r.seconds = clock.seconds();
+  r.cells_visited = stats.cells_visited;
+  return out;
+}
+
+}  // namespace strata::filters

@@ -1,0 +1,32 @@
+// Contour: isosurfaces of a point field for one or many values, in one pass.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "filters/filter_report.hpp"
+#include "mesh/mesh.hpp"
+
+namespace strata::filters {
+
+class SpanIndex;
+
+struct ContourOptions {
+  std::string field;                 ///< a point field
+  int component = 0;                 ///< which component of a vector field
+  std::vector<double> values;        ///< isovalues
+  std::vector<std::string> carry;    ///< more point fields to interpolate; {"*"} for all
+  bool normals = true;               ///< "Normals" from the field gradient (towards increasing value)
+};
+
+/// Triangles (Float32 points, Int32 ids, shared vertices) carrying the contoured field, the
+/// carried fields and the normals. Values outside the field's range contribute nothing and
+/// add a warning; a missing field is an error listing the fields present. With `index`
+/// (built for the same field), only the cells it reports as active are visited.
+mesh::Mesh contour(const mesh::Mesh& input, const ContourOptions& options, FilterReport* report = nullptr,
+                   const SpanIndex* index = nullptr);
+
+/// The point fields named in `names` ({"*"}: all point fields), each once, in mesh order.
+std::vector<const mesh::Field*> select_point_fields(const mesh::Mesh& input, const std::vector<std::string>& names);
+
+}  // namespace strata::filters

@@ -1,0 +1,172 @@
+#include "filters/contour.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "mesh/analytic_fields.hpp"
+#include "mesh/generate.hpp"
+
+namespace strata::filters {
+namespace {
+
+using mesh::Mesh;
+
+struct SurfaceFacts {
+  std::size_t triangles = 0, vertices = 0;
+  double area = 0;
+  bool watertight = true;  // every edge in exactly two triangles, once in each direction
+  long euler = 0;          // V - E + F
+  double normal_alignment = 1;  // min over triangles of dot(face normal, mean vertex normal)
+};
+
+SurfaceFacts facts(const Mesh& surface) {
+  SurfaceFacts f;
+  const auto& m = std::get<mesh::UnstructuredMesh>(surface.geometry());
+  const auto conn = m.connectivity().view<std::int32_t>();
+  const auto pts = m.points().view<float>();
+  auto p = [&](std::int32_t i) { return Vec3d{pts(i, 0), pts(i, 1), pts(i, 2)}; };
+  f.triangles = m.cell_count();
+  f.vertices = m.point_count();
+  std::map<std::pair<int, int>, int> directed;
+  const auto* normals = surface.fields().find("Normals", mesh::Association::Point);
+  for (std::size_t t = 0; t < f.triangles; ++t) {
+    const int a = conn(3 * t), b = conn(3 * t + 1), c = conn(3 * t + 2);
+    const Vec3d n = cross(p(b) - p(a), p(c) - p(a));
+    f.area += 0.5 * length(n);
+    ++directed[{a, b}];
+    ++directed[{b, c}];
+    ++directed[{c, a}];
+    if (normals && length(n) > 1e-12) {
+      Vec3d vn{};
+      for (int v : {a, b, c}) vn += Vec3d{normals->data.as_double(v, 0), normals->data.as_double(v, 1), normals->data.as_double(v, 2)};
+      f.normal_alignment = std::min(f.normal_alignment, dot(normalize(n), normalize(vn)));
+    }
+  }
+  std::size_t edges = 0;
+  for (const auto& [e, count] : directed) {
+    if (count != 1 || !directed.count({e.second, e.first})) f.watertight = false;
+    if (e.first < e.second || !directed.count({e.second, e.first})) ++edges;
+  }
+  f.euler = static_cast<long>(f.vertices) - static_cast<long>(edges) + static_cast<long>(f.triangles);
+  return f;
+}
+
+Mesh box(mesh::BoxShape shape, int n, double jitter = 0.2) {
+  mesh::BoxOptions o;
+  o.shape = shape;
+  o.n = n;
+  o.jitter = jitter;
+  return mesh::generate_box(o);
+}
+
+struct ShapeCase {
+  mesh::BoxShape shape;
+  const char* name;
+};
+
+class ContourEveryShape : public ::testing::TestWithParam<ShapeCase> {};
+
+TEST_P(ContourEveryShape, SphereIsWatertightWithTheRightArea) {
+  const Mesh input = box(GetParam().shape, 24);
+  ContourOptions o;
+  o.field = "distance";
+  o.values = {0.3};
+  const Mesh surface = contour(input, o);
+  const SurfaceFacts f = facts(surface);
+  EXPECT_TRUE(f.watertight) << GetParam().name;
+  EXPECT_EQ(f.euler, 2) << GetParam().name;
+  EXPECT_NEAR(f.area, 4 * std::numbers::pi * 0.09, 0.01 * 4 * std::numbers::pi * 0.09) << GetParam().name;
+  EXPECT_GT(f.normal_alignment, 0.5) << "normals disagree with the winding";
+  // Normals point to increasing distance: outwards.
+  const auto& m = std::get<mesh::UnstructuredMesh>(surface.geometry());
+  const auto& normals = surface.fields().get("Normals").data;
+  for (std::size_t v = 0; v < m.point_count(); v += 7) {
+    const Vec3d p{m.points().as_double(v, 0) - 0.5, m.points().as_double(v, 1) - 0.5, m.points().as_double(v, 2) - 0.5};
+    ASSERT_GT(p.x * normals.as_double(v, 0) + p.y * normals.as_double(v, 1) + p.z * normals.as_double(v, 2), 0);
+  }
+  // The contoured field is carried, and equals the isovalue on the surface.
+  const auto [lo, hi] = mesh::value_range(surface.fields().get("distance").data, 0);
+  EXPECT_NEAR(lo, 0.3, 1e-5);
+  EXPECT_NEAR(hi, 0.3, 1e-5);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, ContourEveryShape,
+                         ::testing::Values(ShapeCase{mesh::BoxShape::Tet, "tet"}, ShapeCase{mesh::BoxShape::Hex, "hex"},
+                                           ShapeCase{mesh::BoxShape::Wedge, "wedge"},
+                                           ShapeCase{mesh::BoxShape::Pyramid, "pyramid"},
+                                           ShapeCase{mesh::BoxShape::Mixed, "mixed"}),
+                         [](const auto& p) { return std::string(p.param.name); });
+
+TEST(Contour, ShellGridSphereAndTwoValuesInOnePass) {
+  Mesh shell(mesh::ShellGrid(12, 6, 0.5, 1.0));
+  shell.add_field({"radius", mesh::Association::Point, mesh::sample_points(shell, [](const Vec3d& p) { return length(p); })});
+  ContourOptions o;
+  o.field = "radius";
+  o.values = {0.62, 0.88};
+  const SurfaceFacts f = facts(contour(shell, o));
+  EXPECT_TRUE(f.watertight);
+  EXPECT_EQ(f.euler, 4);  // two spheres
+  const double exact = 4 * std::numbers::pi * (0.62 * 0.62 + 0.88 * 0.88);
+  EXPECT_NEAR(f.area, exact, 0.02 * exact);  // polyhedral shell: a little less than the spheres
+}
+
+TEST(Contour, UniformGrid) {
+  Mesh grid(mesh::UniformGrid({0, 0, 0}, {0.05, 0.05, 0.05}, {21, 21, 21}));
+  grid.add_field({"d", mesh::Association::Point, mesh::sample_points(grid, [](const Vec3d& p) {
+                    return mesh::distance_field(p);
+                  })});
+  ContourOptions o;
+  o.field = "d";
+  o.values = {0.35};
+  const SurfaceFacts f = facts(contour(grid, o));
+  EXPECT_TRUE(f.watertight);
+  EXPECT_EQ(f.euler, 2);
+  EXPECT_NEAR(f.area, 4 * std::numbers::pi * 0.35 * 0.35, 0.01 * 4 * std::numbers::pi * 0.35 * 0.35);
+}
+
+TEST(Contour, ValuesOutsideTheRangeWarnAndGiveNothing) {
+  ContourOptions o;
+  o.field = "gauss";
+  o.values = {5.0};
+  FilterReport report;
+  const Mesh out = contour(box(mesh::BoxShape::Tet, 4), o, &report);
+  EXPECT_EQ(out.cell_count(), 0u);
+  ASSERT_EQ(report.warnings.size(), 1u);
+  EXPECT_NE(report.warnings[0].find("outside the range"), std::string::npos);
+}
+
+TEST(Contour, MissingFieldListsTheFieldsPresent) {
+  ContourOptions o;
+  o.field = "pressure";
+  o.values = {1};
+  try {
+    contour(box(mesh::BoxShape::Tet, 2), o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("gauss (point)"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Contour, SameTrianglesWhateverTheThreadCount) {
+  const Mesh input = box(mesh::BoxShape::Mixed, 20);
+  ContourOptions o;
+  o.field = "gauss";
+  o.values = {0.3, 0.6};
+  const Mesh parallel = contour(input, o);
+  Mesh serial;
+  {
+    ThreadLimit one(1);
+    serial = contour(input, o);
+  }
+  const auto& a = std::get<mesh::UnstructuredMesh>(parallel.geometry());
+  const auto& b = std::get<mesh::UnstructuredMesh>(serial.geometry());
+  ASSERT_EQ(a.connectivity().size(), b.connectivity().size());
+  EXPECT_EQ(a.connectivity().to_vector<int>(), b.connectivity().to_vector<int>());
+  EXPECT_EQ(a.points().to_vector<float>(), b.points().to_vector<float>());
+}
+
+}  // namespace
+}  // namespace strata::filters

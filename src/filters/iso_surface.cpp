@@ -1,0 +1,369 @@
+#include "filters/iso_surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/parallel_for.h>
+
+#include "filters/marching_tets.hpp"
+#include "filters/tetrahedralize.hpp"
+
+namespace strata::filters {
+namespace {
+
+using mesh::CellIds;
+using mesh::CellShape;
+
+constexpr std::size_t kChunk = 16384;  // cells per work item; fixed so output order is too
+
+// A triangle before vertex merging: corner i lies on the edge (a[i], b[i]) with a < b, in
+// extended point ids (ids >= point_count stand for the centre of cell id - point_count).
+struct RawTriangle {
+  std::array<std::uint32_t, 3> a, b;
+  std::uint32_t value;
+  Vec3f gradient;
+};
+
+// Gradient of the linear interpolant on a tetrahedron; zero for a flat one.
+Vec3d tet_gradient(const Vec3d* p, const double* s) {
+  const Vec3d e1 = p[1] - p[0], e2 = p[2] - p[0], e3 = p[3] - p[0];
+  const Vec3d c23 = cross(e2, e3), c31 = cross(e3, e1), c12 = cross(e1, e2);
+  const double det = dot(e1, c23);
+  if (std::abs(det) < 1e-300) return {};
+  return (c23 * (s[1] - s[0]) + c31 * (s[2] - s[0]) + c12 * (s[3] - s[0])) / det;
+}
+
+// Scalars per point as a contiguous array of float or double.
+template <class S>
+struct ScalarArray {
+  const S* values;
+  S operator[](std::int64_t id) const { return values[id]; }
+};
+
+template <class Source, class S>
+class TriangleGenerator {
+ public:
+  TriangleGenerator(const Source& source, ScalarArray<S> scalars, std::span<const double> values)
+      : source_(source), scalars_(scalars), values_(values), npoints_(static_cast<std::uint32_t>(source.point_count())) {}
+
+  void cell(std::size_t c, std::vector<RawTriangle>& out) const {
+    CellIds ids;
+    source_.get(c, ids);
+    if (ids.shape == CellShape::Tetra) {
+      double s[4];
+      for (int k = 0; k < 4; ++k) s[k] = scalars_[ids.ids[k]];
+      const double lo = std::min({s[0], s[1], s[2], s[3]}), hi = std::max({s[0], s[1], s[2], s[3]});
+      if (!any_value_in(lo, hi)) return;
+      std::uint32_t e[4];
+      Vec3d p[4];
+      for (int k = 0; k < 4; ++k) {
+        e[k] = static_cast<std::uint32_t>(ids.ids[k]);
+        p[k] = source_.point(ids.ids[k]);
+      }
+      tet(e, p, s, out);
+      return;
+    }
+    if (mesh::shape_info(ids.shape).dimension != 3) return;
+    general_cell(c, ids, out);
+  }
+
+ private:
+  bool any_value_in(double lo, double hi) const {
+    for (double v : values_)
+      if (lo <= v && v < hi) return true;
+    return false;
+  }
+
+  void general_cell(std::size_t c, const CellIds& ids, std::vector<RawTriangle>& out) const {
+    double s[9];
+    double lo = INFINITY, hi = -INFINITY;
+    for (int k = 0; k < ids.count; ++k) {
+      s[k] = scalars_[ids.ids[k]];
+      lo = std::min(lo, s[k]);
+      hi = std::max(hi, s[k]);
+    }
+    if (!any_value_in(lo, hi)) return;
+    Vec3d p[9];
+    std::uint32_t e[9];
+    Vec3d center{};
+    double center_scalar = 0;
+    for (int k = 0; k < ids.count; ++k) {
+      p[k] = source_.point(ids.ids[k]);
+      e[k] = static_cast<std::uint32_t>(ids.ids[k]);
+      center += p[k];
+      center_scalar += s[k];
+    }
+    p[kCellCenter] = center / static_cast<double>(ids.count);
+    s[kCellCenter] = center_scalar / ids.count;
+    e[kCellCenter] = npoints_ + static_cast<std::uint32_t>(c);
+    Tetrahedra tets;
+    tetrahedralize(ids, tets);
+    for (int t = 0; t < tets.count; ++t) {
+      std::uint32_t te[4];
+      Vec3d tp[4];
+      double ts[4];
+      for (int k = 0; k < 4; ++k) {
+        const int local = tets.tets[t][k];
+        te[k] = e[local];
+        tp[k] = p[local];
+        ts[k] = s[local];
+      }
+      tet(te, tp, ts, out);
+    }
+  }
+
+  void tet(const std::uint32_t* e, const Vec3d* p, const double* s, std::vector<RawTriangle>& out) const {
+    Vec3d gradient{};
+    bool have_gradient = false;
+    for (std::size_t v = 0; v < values_.size(); ++v) {
+      const double value = values_[v];
+      const int index = (s[0] > value) | (s[1] > value) << 1 | (s[2] > value) << 2 | (s[3] > value) << 3;
+      const TetCase& tc = kTetCases[index];
+      if (tc.count == 0) continue;
+      if (!have_gradient) {
+        gradient = tet_gradient(p, s);
+        have_gradient = true;
+      }
+      std::array<std::uint32_t, 4> a, b;
+      std::array<Vec3d, 4> q;
+      for (int j = 0; j < tc.count; ++j) {
+        int i0 = kTetEdges[tc.edges[j]][0], i1 = kTetEdges[tc.edges[j]][1];
+        if (e[i0] > e[i1]) std::swap(i0, i1);
+        a[j] = e[i0];
+        b[j] = e[i1];
+        const double t = (value - s[i0]) / (s[i1] - s[i0]);
+        q[j] = p[i0] + (p[i1] - p[i0]) * t;
+      }
+      emit(a, b, q, 0, 1, 2, v, gradient, out);
+      if (tc.count == 4) emit(a, b, q, 0, 2, 3, v, gradient, out);
+    }
+  }
+
+  // Appends triangle (i, j, k) of the crossed edges, wound so its normal follows the gradient.
+  static void emit(const std::array<std::uint32_t, 4>& a, const std::array<std::uint32_t, 4>& b,
+                   const std::array<Vec3d, 4>& q, int i, int j, int k, std::size_t value, const Vec3d& gradient,
+                   std::vector<RawTriangle>& out) {
+    if (dot(cross(q[j] - q[i], q[k] - q[i]), gradient) < 0) std::swap(j, k);
+    out.push_back({{a[i], a[j], a[k]}, {b[i], b[j], b[k]}, static_cast<std::uint32_t>(value), Vec3f(gradient)});
+  }
+
+  const Source& source_;
+  ScalarArray<S> scalars_;
+  std::span<const double> values_;
+  std::uint32_t npoints_;
+};
+
+// Triangles of all selected cells, concatenated in chunk order.
+template <class Source, class S>
+std::vector<RawTriangle> generate_triangles(const Source& source, ScalarArray<S> scalars, const IsoOptions& options,
+                                            std::size_t& visited) {
+  const TriangleGenerator<Source, S> generator(source, scalars, options.values);
+  const std::size_t n = options.use_cell_list ? options.cells.size() : source.cell_count();
+  visited = n;
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<std::vector<RawTriangle>> parts(chunks);
+  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t chunk) {
+    const std::size_t begin = chunk * kChunk, end = std::min(n, begin + kChunk);
+    auto& out = parts[chunk];
+    for (std::size_t i = begin; i < end; ++i) generator.cell(options.use_cell_list ? options.cells[i] : i, out);
+  });
+  std::size_t total = 0;
+  for (const auto& p : parts) total += p.size();
+  std::vector<RawTriangle> all;
+  all.reserve(total);
+  for (const auto& p : parts) all.insert(all.end(), p.begin(), p.end());
+  return all;
+}
+
+// A merged output vertex: on edge (a, b) for values[value].
+struct VertexKey {
+  std::uint32_t a, b, value;
+};
+
+// Merges corners on the same edge and value. Corners are bucketed by their smaller id (a
+// counting sort over the point ids), then each short bucket is sorted by (b, value).
+void merge_vertices(const std::vector<RawTriangle>& tris, std::size_t id_space, std::vector<VertexKey>& vertices,
+                    std::vector<std::int32_t>& corner_vertex) {
+  const std::size_t corners = tris.size() * 3;
+  std::vector<std::uint32_t> start(id_space + 1, 0);
+  for (const auto& t : tris)
+    for (int j = 0; j < 3; ++j) ++start[t.a[j]];
+  exclusive_scan(start);
+  struct Slot {
+    std::uint32_t b, value, corner;
+  };
+  std::vector<Slot> slots(corners);
+  {
+    std::vector<std::uint32_t> cursor(start);
+    for (std::size_t i = 0; i < tris.size(); ++i)
+      for (int j = 0; j < 3; ++j)
+        slots[cursor[tris[i].a[j]]++] = {tris[i].b[j], tris[i].value, static_cast<std::uint32_t>(3 * i + j)};
+  }
+  corner_vertex.resize(corners);
+  vertices.clear();
+  vertices.reserve(corners / 5);
+  for (std::size_t a = 0; a < id_space; ++a) {
+    const std::uint32_t begin = start[a], end = start[a + 1];
+    if (begin == end) continue;
+    std::sort(slots.begin() + begin, slots.begin() + end, [](const Slot& x, const Slot& y) {
+      return x.b != y.b ? x.b < y.b : x.value < y.value;
+    });
+    for (std::uint32_t i = begin; i < end; ++i) {
+      if (i == begin || slots[i].b != slots[i - 1].b || slots[i].value != slots[i - 1].value)
+        vertices.push_back({static_cast<std::uint32_t>(a), slots[i].b, slots[i].value});
+      corner_vertex[slots[i].corner] = static_cast<std::int32_t>(vertices.size() - 1);
+    }
+  }
+}
+
+// Interpolation data for one merged vertex: endpoints a, b (extended ids) and the weight t.
+struct Interpolant {
+  std::uint32_t a, b;
+  double t;
+};
+
+template <class Source>
+class PointResolver {
+ public:
+  explicit PointResolver(const Source& source) : source_(source), npoints_(source.point_count()) {}
+
+  // Calls f(id, weight) for the real points an extended id averages (itself, or a cell's vertices).
+  template <class F>
+  void expand(std::uint32_t ext, double weight, F&& f) const {
+    if (ext < npoints_) {
+      f(static_cast<std::int64_t>(ext), weight);
+      return;
+    }
+    CellIds ids;
+    source_.get(ext - npoints_, ids);
+    for (int k = 0; k < ids.count; ++k) f(ids.ids[k], weight / ids.count);
+  }
+
+  template <class F>
+  void blend(const Interpolant& in, F&& f) const {
+    expand(in.a, 1 - in.t, f);
+    expand(in.b, in.t, f);
+  }
+
+  const Source& source() const { return source_; }
+
+ private:
+  const Source& source_;
+  std::size_t npoints_;
+};
+
+template <class Source, class S>
+mesh::Mesh assemble(const Source& source, ScalarArray<S> scalars, const IsoOptions& options,
+                    const std::vector<RawTriangle>& tris, bool centers) {
+  const std::size_t id_space = source.point_count() + (centers ? source.cell_count() : 0);
+  std::vector<VertexKey> keys;
+  std::vector<std::int32_t> connectivity;
+  merge_vertices(tris, id_space, keys, connectivity);
+  const std::size_t nv = keys.size();
+  const PointResolver<Source> resolver(source);
+
+  // Interpolation weights and positions.
+  std::vector<Interpolant> interp(nv);
+  std::vector<float> xyz(3 * nv);
+  for_each(IndexRange{0, nv}, [&](std::size_t v) {
+    const VertexKey& k = keys[v];
+    double sa = 0, sb = 0;
+    resolver.expand(k.a, 1.0, [&](std::int64_t id, double w) { sa += w * scalars[id]; });
+    resolver.expand(k.b, 1.0, [&](std::int64_t id, double w) { sb += w * scalars[id]; });
+    const double t = (options.values[k.value] - sa) / (sb - sa);
+    interp[v] = {k.a, k.b, t};
+    Vec3d p{};
+    resolver.blend(interp[v], [&](std::int64_t id, double w) { p += source.point(id) * w; });
+    xyz[3 * v] = static_cast<float>(p.x);
+    xyz[3 * v + 1] = static_cast<float>(p.y);
+    xyz[3 * v + 2] = static_cast<float>(p.z);
+  });
+
+  mesh::Mesh out(mesh::UnstructuredMesh(DataArray::owned(std::move(xyz), 3), CellShape::Triangle,
+                                        DataArray::owned(std::move(connectivity))));
+  for (const mesh::Field* field : options.carry) {
+    const int nc = field->data.components();
+    std::vector<float> values(nv * static_cast<std::size_t>(nc));
+    field->data.visit([&](auto view) {
+      for_each(IndexRange{0, nv}, [&](std::size_t v) {
+        for (int c = 0; c < nc; ++c) {
+          double sum = 0;
+          resolver.blend(interp[v], [&](std::int64_t id, double w) { sum += w * static_cast<double>(view(id, c)); });
+          values[v * nc + c] = static_cast<float>(sum);
+        }
+      });
+    });
+    out.add_field({field->name, mesh::Association::Point, DataArray::owned(std::move(values), nc)});
+  }
+  if (options.normals) {
+    // Area-independent average of the generating cells' gradients, then normalised.
+    std::vector<Vec3d> sum(nv);
+    const auto& conn = std::get<mesh::UnstructuredMesh>(out.geometry()).connectivity().view<std::int32_t>();
+    for (std::size_t i = 0; i < tris.size(); ++i)
+      for (int j = 0; j < 3; ++j) sum[conn(3 * i + j)] += Vec3d(tris[i].gradient);
+    std::vector<float> normals(3 * nv);
+    for_each(IndexRange{0, nv}, [&](std::size_t v) {
+      const Vec3d n = normalize(sum[v]);
+      normals[3 * v] = static_cast<float>(n.x);
+      normals[3 * v + 1] = static_cast<float>(n.y);
+      normals[3 * v + 2] = static_cast<float>(n.z);
+    });
+    out.add_field({"Normals", mesh::Association::Point, DataArray::owned(std::move(normals), 3)});
+  }
+  return out;
+}
+
+bool needs_centers(const mesh::Mesh& input) {
+  const auto counts = input.shape_counts();
+  return counts[static_cast<int>(CellShape::Hexahedron)] > 0;
+}
+
+}  // namespace
+
+mesh::Mesh extract_iso_surface(const mesh::Mesh& input, const IsoScalars& scalars, const IsoOptions& options,
+                               IsoStats* stats) {
+  const bool centers = needs_centers(input);
+  if (input.point_count() + (centers ? input.cell_count() : 0) >= 0xffffffffull)
+    fail("iso-surface: {} points and {} cells exceed 32-bit ids", input.point_count(), input.cell_count());
+  // Scalars as one contiguous float or double array: the field itself when it already is
+  // one (zero copy), else converted or evaluated once per point.
+  std::vector<double> converted;
+  const float* as_float = nullptr;
+  const double* as_double = nullptr;
+  if (scalars.field) {
+    const DataArray& f = *scalars.field;
+    if (f.components() == 1 && f.dtype() == DType::Float32 && f.view<float>().contiguous())
+      as_float = f.view<float>().data();
+    else if (f.components() == 1 && f.dtype() == DType::Float64 && f.view<double>().contiguous())
+      as_double = f.view<double>().data();
+    else {
+      converted.resize(f.size());
+      f.visit([&](auto view) {
+        for_each(IndexRange{0, f.size()},
+                 [&](std::size_t i) { converted[i] = static_cast<double>(view(i, scalars.component)); });
+      });
+    }
+  } else {
+    converted.resize(input.point_count());
+    mesh::visit_cells(input, [&](const auto& source) {
+      for_each(IndexRange{0, converted.size()},
+               [&](std::size_t i) { converted[i] = scalars.function(source.point(static_cast<std::int64_t>(i))); });
+    });
+  }
+  if (!as_float && !as_double) as_double = converted.data();
+
+  return mesh::visit_cells(input, [&](const auto& source) {
+    std::size_t visited = 0;
+    auto run = [&](auto array) {
+      const auto tris = generate_triangles(source, array, options, visited);
+      if (stats) {
+        stats->cells_visited = visited;
+        stats->triangles = tris.size();
+      }
+      return assemble(source, array, options, tris, centers);
+    };
+    return as_float ? run(ScalarArray<float>{as_float}) : run(ScalarArray<double>{as_double});
+  });
+}
+
+}  // namespace strata::filters

@@ -1,0 +1,49 @@
+// The engine behind contour and slice: marching tetrahedra over any cells, for several
+// values in one pass, producing an indexed triangle mesh with shared (merged) vertices.
+//
+// The surface is described by the scalar at every point — a field for contours, a signed
+// distance for slices. Cells that are not tetrahedra are split consistently (see
+// tetrahedralize.hpp), so the surface is watertight wherever it is closed in the data.
+// Work runs in two passes: triangles are generated per fixed chunk of cells in parallel
+// (deterministic order whatever the thread count), then vertices on the same mesh edge are
+// merged and their positions, fields and normals interpolated once, each in parallel.
+#pragma once
+
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/data_array.hpp"
+#include "mesh/mesh.hpp"
+
+namespace strata::filters {
+
+/// The scalar whose level sets are extracted: either a point field or a function of
+/// position (evaluated once per point).
+struct IsoScalars {
+  const DataArray* field = nullptr;  ///< a point field, or null to use `function`
+  int component = 0;
+  std::function<double(const Vec3d&)> function;
+};
+
+struct IsoOptions {
+  std::vector<double> values;
+  /// Point fields to interpolate onto the surface (copied to Float32, same components).
+  std::vector<const mesh::Field*> carry;
+  bool normals = true;                  ///< per-vertex normals, pointing to increasing scalar
+  std::span<const std::uint32_t> cells; ///< only these cells (an index's answer); empty = all
+  bool use_cell_list = false;
+};
+
+struct IsoStats {
+  std::size_t cells_visited = 0;
+  std::size_t triangles = 0;
+};
+
+/// Extracts the level sets. The output is an UnstructuredMesh of triangles (Float32
+/// points, Int32 ids) with the carried point fields and, if asked, "Normals".
+mesh::Mesh extract_iso_surface(const mesh::Mesh& input, const IsoScalars& scalars, const IsoOptions& options,
+                               IsoStats* stats = nullptr);
+
+}  // namespace strata::filters
