@@ -163,9 +163,11 @@ void read_element_block(MshValues& values, const Nodes& nodes, const PhysicalTag
 
 void read_entities(MshValues& values, PhysicalTags& physical) {
   std::array<std::uint64_t, 4> counts{};
-  for (auto& count : counts) count = values.size("an entity count");
+  for (auto& count : counts) {
+    count = values.size("an entity count");
+    values.check_count(count, 8, 36, "$Entities");
+  }
   for (int dimension = 0; dimension < 4; ++dimension) {
-    values.check_count(counts[dimension], 8, 36, "$Entities");
     for (std::uint64_t k = 0; k < counts[dimension]; ++k) read_entity(values, dimension, physical);
   }
 }
@@ -175,8 +177,8 @@ void read_nodes(MshValues& values, Nodes& nodes) {
   const std::uint64_t total = values.size("the node count of $Nodes");
   nodes.min_tag = values.size("the smallest node tag");
   const std::uint64_t max_tag = values.size("the largest node tag");
-  values.check_count(blocks, 8, 12 + values.size_bytes(), "$Nodes blocks");
   values.check_count(total, 8, values.size_bytes() + 24, "$Nodes");
+  values.check_count(blocks, 8, 12 + values.size_bytes(), "$Nodes blocks");
   if (total > 0 && max_tag < nodes.min_tag)
     values.error("$Nodes: the largest node tag {} is below the smallest {}", max_tag, nodes.min_tag);
   // Tags are usually 1..n; a dense table serves those, a hash map the truly sparse rest.
@@ -208,8 +210,8 @@ void read_elements(MshValues& values, const Nodes& nodes, const PhysicalTags& ph
   const std::uint64_t total = values.size("the element count of $Elements");
   values.size("the smallest element tag");
   values.size("the largest element tag");
-  values.check_count(blocks, 8, 12 + values.size_bytes(), "$Elements blocks");
   values.check_count(total, 4, 2 * values.size_bytes(), "$Elements");
+  values.check_count(blocks, 8, 12 + values.size_bytes(), "$Elements blocks");
   elements.cells.shapes.reserve(total);
   elements.cells.offsets.reserve(total + 1);
   elements.physical.reserve(total);

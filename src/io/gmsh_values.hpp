@@ -60,8 +60,11 @@ class MshValues {
   /// allocation sized by a count read from the file.
   void check_count(std::uint64_t count, std::uint64_t text_bytes, std::uint64_t binary_bytes, std::string_view what) {
     const std::uint64_t each = format_.binary ? binary_bytes : text_bytes;
-    if (each != 0 && count > (remaining() + each - 1) / each)  // the last item needs no separator
-      error("{} claims {} entries, more than the {} bytes left in the file can hold", what, count, remaining());
+    // Rounded up, as the last item needs no separator. Located where the count ended (not at
+    // the next token, which may be lines further on).
+    if (each != 0 && count > (remaining() + each - 1) / each)
+      in_.error_at(cursor_ ? cursor_->offset() : in_.position(),
+                   "{} claims {} entries, more than the {} bytes left in the file can hold", what, count, remaining());
   }
 
   /// Bytes a size_t value takes in a binary file.
