@@ -75,6 +75,22 @@ void file_face(std::size_t cell, int local, std::array<std::uint32_t, 4> v, int 
   sink(v[0], e);
 }
 
+// Files the faces of a cell of the given dimension (the edges of a 2D cell); cells of
+// other dimensions have none here.
+template <class Sink>
+void file_cell_faces(int dimension, std::size_t cell, const CellIds& ids, Sink& sink) {
+  const ShapeInfo& info = shape_info(ids.shape);
+  if (info.dimension != dimension) return;
+  const int n = dimension == 2 ? info.edge_count : info.face_count;
+  for (int f = 0; f < n; ++f) {
+    const int count = dimension == 2 ? 2 : info.faces[f].count;
+    std::array<std::uint32_t, 4> v{};
+    for (int k = 0; k < count; ++k)
+      v[k] = static_cast<std::uint32_t>(ids.ids[dimension == 2 ? info.edges[f][k] : info.faces[f].vertices[k]]);
+    file_face(cell, f, v, count, sink);
+  }
+}
+
 }  // namespace
 
 std::vector<std::array<std::uint32_t, 2>> unique_edges(const Mesh& mesh) {
@@ -113,22 +129,7 @@ FaceTopology unique_faces(const Mesh& mesh) {
   check_size(mesh);
   const int dimension = mesh.dimension();
   auto emit = [dimension](std::size_t cell, const CellIds& ids, auto&& sink) {
-    const ShapeInfo& info = shape_info(ids.shape);
-    if (info.dimension != dimension) return;
-    if (dimension == 2) {
-      for (int e = 0; e < info.edge_count; ++e)
-        file_face(cell, e,
-                  {static_cast<std::uint32_t>(ids.ids[info.edges[e][0]]),
-                   static_cast<std::uint32_t>(ids.ids[info.edges[e][1]]), 0, 0},
-                  2, sink);
-      return;
-    }
-    for (int f = 0; f < info.face_count; ++f) {
-      const FaceTable& face = info.faces[f];
-      std::array<std::uint32_t, 4> v{};
-      for (int k = 0; k < face.count; ++k) v[k] = static_cast<std::uint32_t>(ids.ids[face.vertices[k]]);
-      file_face(cell, f, v, face.count, sink);
-    }
+    file_cell_faces(dimension, cell, ids, sink);
   };
   std::vector<std::uint32_t> offsets;
   std::vector<Entry> entries;
@@ -183,6 +184,40 @@ FaceTopology unique_faces(const Mesh& mesh) {
       }
     }, 1024);
   });
+  return out;
+}
+
+std::vector<CellFace> exposed_faces(const Mesh& mesh, std::span<const std::uint8_t> keep) {
+  check_size(mesh);
+  if (!keep.empty() && keep.size() != mesh.cell_count())
+    fail("exposed faces: mask of {} entries for {} cells", keep.size(), mesh.cell_count());
+  const int dimension = mesh.dimension();
+  if (dimension < 2) return {};
+  auto emit = [dimension, keep](std::size_t cell, const CellIds& ids, auto&& sink) {
+    if (keep.empty() || keep[cell]) file_cell_faces(dimension, cell, ids, sink);
+  };
+  std::vector<std::uint32_t> offsets;
+  std::vector<Entry> entries;
+  bucket_entries(mesh, emit, offsets, entries);
+  const std::size_t npoints = mesh.point_count();
+  // Unmatched entries, counted per point and then written in point order.
+  auto single = [&](std::uint32_t i, std::size_t p) {
+    return (i == offsets[p] || !entries[i].same_key(entries[i - 1])) &&
+           (i + 1 == offsets[p + 1] || !entries[i].same_key(entries[i + 1]));
+  };
+  std::vector<std::uint32_t> count(npoints + 1, 0);
+  for_each(IndexRange{0, npoints}, [&](std::size_t p) {
+    std::uint32_t n = 0;
+    for (std::uint32_t i = offsets[p]; i < offsets[p + 1]; ++i) n += single(i, p);
+    count[p] = n;
+  }, 1024);
+  const std::uint32_t total = exclusive_scan(count);
+  std::vector<CellFace> out(total);
+  for_each(IndexRange{0, npoints}, [&](std::size_t p) {
+    std::uint32_t o = count[p];
+    for (std::uint32_t i = offsets[p]; i < offsets[p + 1]; ++i)
+      if (single(i, p)) out[o++] = {entries[i].cell, entries[i].local};
+  }, 1024);
   return out;
 }
 

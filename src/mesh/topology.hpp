@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "mesh/mesh.hpp"
@@ -35,6 +36,18 @@ struct FaceTopology {
 
 /// Throws strata::Error if a face is shared by more than two cells (a non-manifold mesh).
 FaceTopology unique_faces(const Mesh& mesh);
+
+/// A face of a cell: the cell and the face's index in the cell's shape table.
+struct CellFace {
+  std::uint32_t cell;
+  std::uint8_t local;
+};
+
+/// Faces of the highest-dimensional cells that belong to exactly one kept cell, in a
+/// deterministic order: the boundary of the whole mesh, or of the cells with keep[c] != 0
+/// (the surface of a threshold or of an element clip). Cheaper than unique_faces when only
+/// the boundary is wanted.
+std::vector<CellFace> exposed_faces(const Mesh& mesh, std::span<const std::uint8_t> keep = {});
 
 /// Indices of the faces that belong to exactly one cell.
 std::vector<std::uint32_t> boundary_faces(const FaceTopology& faces);

@@ -76,6 +76,24 @@ TEST_P(BoxTopology, IsConformingWatertightAndFillsTheCube) {
   EXPECT_EQ(graph.neighbors.size(), 2 * (faces.size() - boundary.size()));
 }
 
+TEST_P(BoxTopology, ExposedFacesMatchTheFaceTopology) {
+  const Mesh mesh = jittered_box(GetParam(), 5);
+  const FaceTopology faces = unique_faces(mesh);
+  EXPECT_EQ(exposed_faces(mesh).size(), boundary_faces(faces).size());
+  // Keep every third cell: exposed faces are those with exactly one kept neighbour.
+  std::vector<std::uint8_t> keep(mesh.cell_count());
+  for (std::size_t c = 0; c < keep.size(); ++c) keep[c] = c % 3 == 0;
+  std::size_t expected = 0;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const bool a = keep[faces.cells[f][0]];
+    const bool b = !faces.is_boundary(f) && keep[faces.cells[f][1]];
+    expected += a != b;
+  }
+  const auto exposed = exposed_faces(mesh, keep);
+  EXPECT_EQ(exposed.size(), expected);
+  for (const auto& face : exposed) ASSERT_TRUE(keep[face.cell]);
+}
+
 TEST_P(BoxTopology, EulerCharacteristicOfTheSolidIsOne) {
   const Mesh mesh = jittered_box(GetParam(), 4);
   const auto edges = unique_edges(mesh);

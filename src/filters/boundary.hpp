@@ -1,0 +1,24 @@
+// Boundary: the faces that belong to exactly one cell, as an outward-facing triangle mesh.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "filters/filter_report.hpp"
+#include "mesh/mesh.hpp"
+
+namespace strata::filters {
+
+struct BoundaryOptions {
+  bool normals = true;  ///< per-vertex "Normals" (area-weighted, outward)
+};
+
+/// The boundary of the whole mesh, or of the cells with keep[c] != 0. Quadrilateral faces
+/// are split into two triangles along the diagonal through their smallest point id. Only
+/// the points the surface uses are kept (renumbered, in first-use order); point fields are
+/// copied for them and cell fields copied to the triangles of each cell's faces. A surface
+/// mesh (2D cells) gives its boundary edges as lines.
+mesh::Mesh boundary(const mesh::Mesh& input, const BoundaryOptions& options = {}, FilterReport* report = nullptr,
+                    std::span<const std::uint8_t> keep = {});
+
+}  // namespace strata::filters
