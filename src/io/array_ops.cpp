@@ -1,0 +1,155 @@
+#include "io/array_ops.hpp"
+
+#include <cstring>
+#include <limits>
+#include <type_traits>
+
+#include "core/parallel.hpp"
+
+namespace strata::io {
+namespace {
+
+constexpr std::size_t kCopyGrain = std::size_t{1} << 20;  // bytes per parallel memcpy chunk
+constexpr std::size_t kTupleGrain = 1u << 14;
+
+// static_cast, except that a floating value that an integer type cannot hold (NaN, out of
+// range) becomes 0 or the nearest limit instead of undefined behaviour.
+template <class To, class From>
+To safe_cast(From value) {
+  if constexpr (std::is_floating_point_v<From> && std::is_integral_v<To>) {
+    if (!(value == value)) return To{0};
+    if (value <= static_cast<From>(std::numeric_limits<To>::lowest())) return std::numeric_limits<To>::lowest();
+    if (value >= static_cast<From>(std::numeric_limits<To>::max())) return std::numeric_limits<To>::max();
+  }
+  return static_cast<To>(value);
+}
+
+// True when the tuples lie back to back in memory (alignment not required).
+bool is_packed(const RawLayout& layout, std::size_t element_size) {
+  const auto nc = static_cast<std::size_t>(layout.components);
+  if (layout.stride != static_cast<std::ptrdiff_t>(element_size * nc)) return false;
+  for (std::size_t c = 1; c < nc; ++c)
+    if (layout.base[c] != layout.base[0] + c * element_size) return false;
+  return true;
+}
+
+template <class T>
+std::span<T> as_typed(std::vector<std::byte>& bytes) {
+  return {reinterpret_cast<T*>(bytes.data()), bytes.size() / sizeof(T)};
+}
+
+}  // namespace
+
+void parallel_copy(std::span<std::byte> dst, std::span<const std::byte> src) {
+  if (src.empty()) return;
+  for_each_chunk(
+      IndexRange{0, src.size()},
+      [&](std::size_t begin, std::size_t end) { std::memcpy(dst.data() + begin, src.data() + begin, end - begin); },
+      kCopyGrain);
+}
+
+DataArray convert_array(const DataArray& data, DType type) {
+  return dispatch_dtype(type, [&](auto tag) {
+    using To = decltype(tag);
+    const int nc = data.components();
+    std::vector<To> out(data.size() * static_cast<std::size_t>(nc));
+    data.visit([&](auto view) {
+      for_each_chunk(
+          IndexRange{0, view.size()},
+          [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i)
+              for (int c = 0; c < nc; ++c) out[i * nc + c] = safe_cast<To>(view(i, c));
+          },
+          kTupleGrain);
+    });
+    return DataArray::owned(std::move(out), nc);
+  });
+}
+
+DataArray as_dtype(const DataArray& data, DType type) {
+  return data.dtype() == type ? data : convert_array(data, type);
+}
+
+DataArray concat_arrays(std::span<const DataArray> parts, DType type, int components) {
+  std::size_t total = 0;
+  for (const auto& part : parts) total += part.size();
+  return dispatch_dtype(type, [&](auto tag) {
+    using To = decltype(tag);
+    const auto nc = static_cast<std::size_t>(components);
+    std::vector<To> out(total * nc);
+    std::size_t first = 0;
+    for (const auto& part : parts) {
+      if (part.components() != components)
+        fail("cannot join arrays of {} and {} components", components, part.components());
+      part.visit([&](auto view) {
+        for_each_chunk(
+            IndexRange{0, view.size()},
+            [&](std::size_t begin, std::size_t end) {
+              for (std::size_t i = begin; i < end; ++i)
+                for (std::size_t c = 0; c < nc; ++c)
+                  out[(first + i) * nc + c] = safe_cast<To>(view(i, static_cast<int>(c)));
+            },
+            kTupleGrain);
+      });
+      first += part.size();
+    }
+    return DataArray::owned(std::move(out), components);
+  });
+}
+
+DataArray gather_tuples(const DataArray& data, std::span<const std::size_t> index) {
+  return data.visit([&](auto view) {
+    using T = typename decltype(view)::value_type;
+    const int nc = view.components();
+    std::vector<T> out(index.size() * static_cast<std::size_t>(nc));
+    for_each_chunk(
+        IndexRange{0, index.size()},
+        [&](std::size_t begin, std::size_t end) {
+          for (std::size_t i = begin; i < end; ++i)
+            for (int c = 0; c < nc; ++c) out[i * nc + c] = view(index[i], c);
+        },
+        kTupleGrain);
+    return DataArray::owned(std::move(out), nc);
+  });
+}
+
+std::vector<std::byte> pack_array(const DataArray& data) {
+  const std::size_t element_size = dtype_size(data.dtype());
+  const auto nc = static_cast<std::size_t>(data.components());
+  std::vector<std::byte> out(data.size() * nc * element_size);
+  if (out.empty()) return out;
+  if (is_packed(data.layout(), element_size)) {
+    parallel_copy(out, std::span<const std::byte>(data.layout().base[0], out.size()));
+    return out;
+  }
+  // Strided or struct-of-arrays: element by element, with the element type known so that
+  // each copy is a single load and store.
+  data.visit([&](auto view) {
+    using T = typename decltype(view)::value_type;
+    auto typed = as_typed<T>(out);
+    for_each_chunk(
+        IndexRange{0, view.size()},
+        [&](std::size_t begin, std::size_t end) {
+          for (std::size_t i = begin; i < end; ++i)
+            for (std::size_t c = 0; c < nc; ++c) typed[i * nc + c] = view(i, static_cast<int>(c));
+        },
+        kTupleGrain);
+  });
+  return out;
+}
+
+void byteswap_elements(std::span<std::byte> bytes, std::size_t element_size) {
+  if (element_size < 2) return;
+  const std::size_t count = bytes.size() / element_size;
+  for_each_chunk(
+      IndexRange{0, count},
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+          std::byte* e = bytes.data() + i * element_size;
+          for (std::size_t k = 0; k < element_size / 2; ++k) std::swap(e[k], e[element_size - 1 - k]);
+        }
+      },
+      kTupleGrain);
+}
+
+}  // namespace strata::io
