@@ -1,0 +1,264 @@
+#include "io/vtu_reader.hpp"
+
+#include <atomic>
+#include <cstring>
+#include <limits>
+
+#include "core/parallel.hpp"
+#include "io/array_ops.hpp"
+#include "io/piece_merge.hpp"
+#include "io/vtk_xml_document.hpp"
+
+namespace strata::io {
+namespace {
+
+using mesh::Association;
+using mesh::CellShape;
+
+// The smallest index any thread reported, so that errors do not depend on scheduling.
+struct FirstIndex {
+  std::atomic<std::size_t> index{SIZE_MAX};
+  void record(std::size_t i) {
+    std::size_t current = index.load();
+    while (i < current && !index.compare_exchange_weak(current, i)) {
+    }
+  }
+  bool any() const { return index.load() != SIZE_MAX; }
+};
+
+pugi::xml_node named_array(pugi::xml_node parent, const char* name) {
+  for (pugi::xml_node node : parent.children("DataArray"))
+    if (std::strcmp(node.attribute("Name").value(), name) == 0) return node;
+  return {};
+}
+
+class VtuParser {
+ public:
+  explicit VtuParser(const VtkXmlDocument& document) : doc_(document) {}
+
+  MeshPiece piece(pugi::xml_node element) const;
+  std::vector<mesh::Field> fields(pugi::xml_node section, Association association,
+                                  std::optional<std::uint64_t> tuples) const;
+
+ private:
+  /// The array's values, or nullopt for a String array (which strata has no use for).
+  std::optional<DataArray> array(pugi::xml_node node, std::optional<std::uint64_t> tuples) const;
+  DataArray integer_array(pugi::xml_node node, std::uint64_t tuples) const;
+  DataArray points(pugi::xml_node piece, std::uint64_t count) const;
+  mesh::UnstructuredMesh cells(pugi::xml_node piece, DataArray points, std::uint64_t count) const;
+  template <class Id>
+  std::vector<Id> strata_offsets(pugi::xml_node node, const DataArray& vtk, std::uint64_t connectivity_size) const;
+  template <class Id>
+  mesh::UnstructuredMesh assemble(pugi::xml_node offsets_node, DataArray points, DataArray types,
+                                  const DataArray& vtk_offsets, DataArray connectivity,
+                                  std::optional<CellShape> single) const;
+  std::optional<CellShape> check_types(pugi::xml_node node, const DataArray& types) const;
+
+  const VtkXmlDocument& doc_;
+};
+
+std::optional<DataArray> VtuParser::array(pugi::xml_node node, std::optional<std::uint64_t> tuples) const {
+  const std::string_view type = node.attribute("type").value();
+  if (type == "String") return std::nullopt;
+  const auto dtype = dtype_from_name(type);
+  if (!dtype) doc_.error(node, "unknown type '{}'", type);
+  const std::uint64_t components = doc_.count_attribute(node, "NumberOfComponents", 1);
+  if (components < 1 || components > static_cast<std::uint64_t>(kMaxComponents))
+    doc_.error(node, "{} components (strata reads 1 to {})", components, kMaxComponents);
+  const ArrayRequest request{*dtype, static_cast<int>(components), tuples, VtkXmlDocument::describe(node)};
+  return decode_array(doc_.array_source(node), request, doc_.format(), doc_.buffer());
+}
+
+DataArray VtuParser::integer_array(pugi::xml_node node, std::uint64_t tuples) const {
+  auto values = array(node, tuples);
+  if (!values || !dtype_is_integer(values->dtype()) || values->components() != 1)
+    doc_.error(node, "must be one integer per entry, not {}", node.attribute("type").value());
+  return *values;
+}
+
+DataArray VtuParser::points(pugi::xml_node piece, std::uint64_t count) const {
+  const pugi::xml_node node = piece.child("Points").child("DataArray");
+  if (!node) {
+    if (count == 0) return DataArray::owned(std::vector<float>{}, 3);
+    doc_.error(piece, "has {} points but no <Points> array", count);
+  }
+  auto values = array(node, count);
+  if (!values || values->components() != 3) doc_.error(node, "points must have 3 components");
+  if (values->dtype() == DType::Float32 || values->dtype() == DType::Float64) return *values;
+  return convert_array(*values, DType::Float64);
+}
+
+template <class Id>
+std::vector<Id> VtuParser::strata_offsets(pugi::xml_node node, const DataArray& vtk,
+                                          std::uint64_t connectivity_size) const {
+  // VTK stores where each cell ends; strata wants where each starts plus the end of the last.
+  const std::size_t n = vtk.size();
+  std::vector<Id> out(n + 1);
+  out[0] = 0;
+  FirstIndex bad;
+  const auto limit = static_cast<std::int64_t>(connectivity_size);
+  vtk.visit([&](auto view) {
+    for_each_chunk(IndexRange{0, n}, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const auto value = static_cast<std::int64_t>(view(i));
+        const auto previous = i == 0 ? std::int64_t{0} : static_cast<std::int64_t>(view(i - 1));
+        if (value < previous || value > limit) {
+          bad.record(i);
+          return;
+        }
+        out[i + 1] = static_cast<Id>(value);
+      }
+    });
+  });
+  if (bad.any()) {
+    const std::size_t i = bad.index.load();
+    doc_.error(node, "cell {} ends at offset {}: offsets must not decrease and must stay within the {} ids", i,
+               vtk.as_int64(i), connectivity_size);
+  }
+  return out;
+}
+
+template <class Id>
+mesh::UnstructuredMesh VtuParser::assemble(pugi::xml_node offsets_node, DataArray points, DataArray types,
+                                           const DataArray& vtk_offsets, DataArray connectivity,
+                                           std::optional<CellShape> single) const {
+  std::vector<Id> offsets = strata_offsets<Id>(offsets_node, vtk_offsets, connectivity.size());
+  if (single) {
+    // One shape: keep only the connectivity if every cell has that shape's vertex count.
+    const auto n = static_cast<Id>(mesh::vertex_count(*single));
+    FirstIndex irregular;
+    for_each_chunk(IndexRange{1, offsets.size()}, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+        if (offsets[i] != static_cast<Id>(i) * n) {
+          irregular.record(i);
+          return;
+        }
+    });
+    if (!irregular.any()) return mesh::UnstructuredMesh(std::move(points), *single, std::move(connectivity));
+  }
+  return mesh::UnstructuredMesh(std::move(points), std::move(types), DataArray::owned(std::move(offsets)),
+                                std::move(connectivity));
+}
+
+// Checks every type code; returns the shape when all cells have the same one.
+std::optional<CellShape> VtuParser::check_types(pugi::xml_node node, const DataArray& types) const {
+  const auto codes = types.view<std::uint8_t>();
+  if (codes.empty()) return std::nullopt;
+  FirstIndex bad;
+  std::atomic<bool> mixed{false};
+  const std::uint8_t first = codes(0);
+  for_each_chunk(IndexRange{0, codes.size()}, [&](std::size_t begin, std::size_t end) {
+    bool local_mixed = false;
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::uint8_t code = codes(i);
+      if (!mesh::is_valid_shape(code)) {
+        bad.record(i);
+        return;
+      }
+      local_mixed |= code != first;
+    }
+    if (local_mixed) mixed = true;
+  });
+  if (bad.any())
+    doc_.error(node, "cell {} has unknown or unsupported cell type {}", bad.index.load(),
+               types.as_int64(bad.index.load()));
+  if (mixed) return std::nullopt;
+  return static_cast<CellShape>(first);
+}
+
+mesh::UnstructuredMesh VtuParser::cells(pugi::xml_node piece, DataArray points, std::uint64_t count) const {
+  const pugi::xml_node cells = piece.child("Cells");
+  const pugi::xml_node connectivity_node = named_array(cells, "connectivity");
+  const pugi::xml_node offsets_node = named_array(cells, "offsets");
+  const pugi::xml_node types_node = named_array(cells, "types");
+  if (!connectivity_node || !offsets_node || !types_node) {
+    if (count == 0)
+      return mesh::UnstructuredMesh(std::move(points), DataArray::owned(std::vector<std::uint8_t>{}),
+                                    DataArray::owned(std::vector<std::int64_t>{0}),
+                                    DataArray::owned(std::vector<std::int64_t>{}));
+    doc_.error(piece, "<Cells> needs connectivity, offsets and types arrays");
+  }
+  const DataArray vtk_offsets = integer_array(offsets_node, count);
+  DataArray types = integer_array(types_node, count);
+  const std::int64_t last = count == 0 ? 0 : vtk_offsets.as_int64(static_cast<std::size_t>(count - 1));
+  if (last < 0) doc_.error(offsets_node, "the last offset is {}", last);
+  DataArray connectivity = integer_array(connectivity_node, static_cast<std::uint64_t>(last));
+  // Ids other than Int32 and Int64 become Int64, and so do Int32 ids whose offsets would not fit.
+  if (connectivity.dtype() != DType::Int64 &&
+      (connectivity.dtype() != DType::Int32 || connectivity.size() > std::numeric_limits<std::int32_t>::max()))
+    connectivity = convert_array(connectivity, DType::Int64);
+  if (types.dtype() != DType::UInt8) {
+    // Codes that do not fit a byte are no cell type strata knows; make them 0 (invalid).
+    types = types.visit([&](auto view) {
+      std::vector<std::uint8_t> codes(view.size());
+      for (std::size_t i = 0; i < view.size(); ++i) {
+        const auto code = static_cast<std::int64_t>(view(i));
+        codes[i] = code >= 0 && code < 256 ? static_cast<std::uint8_t>(code) : 0;
+      }
+      return DataArray::owned(std::move(codes));
+    });
+  }
+  const std::optional<CellShape> single = check_types(types_node, types);
+  if (connectivity.dtype() == DType::Int32)
+    return assemble<std::int32_t>(offsets_node, std::move(points), std::move(types), vtk_offsets,
+                                  std::move(connectivity), single);
+  return assemble<std::int64_t>(offsets_node, std::move(points), std::move(types), vtk_offsets, std::move(connectivity),
+                                single);
+}
+
+std::vector<mesh::Field> VtuParser::fields(pugi::xml_node section, Association association,
+                                           std::optional<std::uint64_t> tuples) const {
+  std::vector<mesh::Field> out;
+  int unnamed = 0;
+  for (pugi::xml_node node : section.children("DataArray")) {
+    std::optional<std::uint64_t> count = tuples;
+    if (association == Association::Global && node.attribute("NumberOfTuples"))
+      count = doc_.count_attribute(node, "NumberOfTuples");
+    auto values = array(node, count);
+    if (!values) continue;
+    std::string name = node.attribute("Name").value();
+    if (name.empty()) name = fmt::format("array{}", unnamed++);
+    out.push_back(mesh::Field{std::move(name), association, std::move(*values)});
+  }
+  return out;
+}
+
+MeshPiece VtuParser::piece(pugi::xml_node element) const {
+  const std::uint64_t point_count = doc_.count_attribute(element, "NumberOfPoints");
+  const std::uint64_t cell_count = doc_.count_attribute(element, "NumberOfCells");
+  MeshPiece piece;
+  piece.where = doc_.location(element);
+  try {
+    piece.cells = cells(element, points(element, point_count), cell_count);
+  } catch (const Error& e) {
+    if (e.where()) throw;
+    doc_.error(element, "{}", e.message());
+  }
+  try {
+    piece.cells.verify(VtkXmlDocument::describe(element));
+  } catch (const Error& e) {
+    fail_at(piece.where, "{}", e.message());
+  }
+  piece.fields = fields(element.child("PointData"), Association::Point, point_count);
+  auto cell_fields = fields(element.child("CellData"), Association::Cell, cell_count);
+  for (auto& field : cell_fields) piece.fields.push_back(std::move(field));
+  return piece;
+}
+
+}  // namespace
+
+mesh::Mesh read_vtu(const std::string& path) { return read_vtu_buffer(FileBuffer::read(path)); }
+
+mesh::Mesh read_vtu_buffer(std::shared_ptr<const FileBuffer> buffer) {
+  const VtkXmlDocument document(std::move(buffer), "UnstructuredGrid");
+  const VtuParser parser(document);
+  std::vector<MeshPiece> pieces;
+  for (pugi::xml_node element : document.dataset().children("Piece")) pieces.push_back(parser.piece(element));
+  if (pieces.empty()) document.error(document.dataset(), "no <Piece> element");
+  mesh::Mesh mesh = merge_pieces(std::move(pieces));
+  for (auto& field : parser.fields(document.dataset().child("FieldData"), Association::Global, std::nullopt))
+    mesh.add_field(std::move(field));
+  return mesh;
+}
+
+}  // namespace strata::io
