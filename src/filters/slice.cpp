@@ -1,0 +1,64 @@
+#include "filters/slice.hpp"
+
+#include "core/timer.hpp"
+#include "filters/contour.hpp"
+#include "filters/iso_surface.hpp"
+
+namespace strata::filters {
+
+mesh::Mesh append_surfaces(const std::vector<mesh::Mesh>& parts) {
+  if (parts.size() == 1) return parts[0];
+  std::vector<float> xyz;
+  std::vector<std::int32_t> connectivity;
+  std::optional<mesh::CellShape> shape;
+  for (const auto& part : parts) {
+    const auto& m = std::get<mesh::UnstructuredMesh>(part.geometry());
+    if (m.cell_count() == 0) continue;
+    if (shape && shape != m.single_shape()) fail("append: parts of different cell shapes");
+    shape = m.single_shape();
+    const auto base = static_cast<std::int32_t>(xyz.size() / 3);
+    const auto p = m.points().to_vector<float>();
+    xyz.insert(xyz.end(), p.begin(), p.end());
+    for (std::int32_t id : m.connectivity().to_vector<std::int32_t>()) connectivity.push_back(base + id);
+  }
+  mesh::Mesh out(mesh::UnstructuredMesh(DataArray::owned(std::move(xyz), 3), shape.value_or(mesh::CellShape::Triangle),
+                                        DataArray::owned(std::move(connectivity))));
+  if (parts.empty()) return out;
+  for (const auto& field : parts[0].fields().all()) {
+    if (field.association != mesh::Association::Point) continue;
+    std::vector<float> values;
+    for (const auto& part : parts) {
+      const auto v = part.fields().get(field.name).data.to_vector<float>();
+      values.insert(values.end(), v.begin(), v.end());
+    }
+    out.add_field({field.name, mesh::Association::Point, DataArray::owned(std::move(values), field.data.components())});
+  }
+  return out;
+}
+
+mesh::Mesh slice(const mesh::Mesh& input, const SliceOptions& options, FilterReport* report) {
+  if (options.planes.empty()) fail("slice: no planes given");
+  Stopwatch clock;
+  IsoOptions iso;
+  iso.values = {0.0};
+  iso.normals = options.normals;
+  iso.carry = select_point_fields(input, options.carry);
+  std::vector<mesh::Mesh> parts;
+  std::size_t visited = 0;
+  for (const Plane& given : options.planes) {
+    const Plane plane = given.unit();
+    IsoScalars scalars;
+    scalars.function = [plane](const Vec3d& p) { return plane.distance(p); };
+    IsoStats stats;
+    parts.push_back(extract_iso_surface(input, scalars, iso, &stats));
+    visited += stats.cells_visited;
+  }
+  mesh::Mesh out = append_surfaces(parts);
+  if (report) {
+    report->seconds = clock.seconds();
+    report->cells_visited = visited;
+  }
+  return out;
+}
+
+}  // namespace strata::filters

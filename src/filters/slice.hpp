@@ -1,0 +1,27 @@
+// Slice: the geometric cut of a mesh by one or several planes — a contour of the signed
+// distance, with the point fields interpolated onto it. (The texture-mapped slice, which
+// builds no geometry, belongs to the renderer.)
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "filters/filter_report.hpp"
+#include "filters/plane.hpp"
+#include "mesh/mesh.hpp"
+
+namespace strata::filters {
+
+struct SliceOptions {
+  std::vector<Plane> planes;
+  std::vector<std::string> carry = {"*"};  ///< point fields to interpolate ({"*"}: all)
+  bool normals = true;                     ///< "Normals": the plane's normal at each vertex
+};
+
+/// Triangles of every plane's cut, one after the other, with shared vertices within each.
+mesh::Mesh slice(const mesh::Mesh& input, const SliceOptions& options, FilterReport* report = nullptr);
+
+/// Concatenates triangle (or line) meshes that carry the same point fields.
+mesh::Mesh append_surfaces(const std::vector<mesh::Mesh>& parts);
+
+}  // namespace strata::filters
