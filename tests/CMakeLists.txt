@@ -8,6 +8,7 @@ foreach(layer IN LISTS STRATA_LAYERS)
   add_executable(strata_${layer}_test ${STRATA_TEST_SOURCES_${layer}})
   target_link_libraries(strata_${layer}_test PRIVATE strata strata_warnings GTest::gtest_main)
   target_compile_definitions(strata_${layer}_test PRIVATE STRATA_CLI="$<TARGET_FILE:strata_cli>")
+  target_compile_definitions(strata_${layer}_test PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(strata_${layer}_test DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${layer})
 endforeach()
 
