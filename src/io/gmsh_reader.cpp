@@ -67,6 +67,10 @@ class GmshParser {
       values.begin();
       gmsh::read_entities(values, physical_);
       values.end();
+    } else if (name == "PartitionedEntities") {
+      values.begin();
+      gmsh::read_partitioned_entities(values, physical_);
+      values.end();
     } else if (name == "Nodes") {
       if (nodes_.read) in_.error_at(pos, "a second $Nodes section");
       values.begin();

@@ -2,9 +2,10 @@
 //
 // Reads $Nodes (entity blocks, sparse tags renumbered 0..n-1 in file order, parametric
 // coordinates skipped), $Elements (points, lines, triangles, quadrangles, tetrahedra,
-// hexahedra, prisms and pyramids, in VTK's vertex order) and $Entities, and skips every
-// other section. All elements are kept, so a volume mesh carries its boundary triangles
-// too when the file has them. Two Int32 cell fields say where each element came from:
+// hexahedra, prisms and pyramids, in VTK's vertex order), $Entities and
+// $PartitionedEntities, and skips every other section. All elements are kept, so a volume
+// mesh carries its boundary triangles too when the file has them. Two Int32 cell fields say
+// where each element came from:
 //   gmsh:physical     the first physical tag of the element's entity (0 when it has none)
 //   gmsh:geometrical  the entity's tag
 // Bad input throws one strata::Error naming the file and the line (ASCII) or byte offset

@@ -355,6 +355,22 @@ TEST(GmshReader, UnknownSectionsAreSkipped) {
   expect_mixed_mesh(parse(binary(f)));
 }
 
+TEST(GmshReader, PartitionedEntitiesGiveTheirOwnOrTheirParentsPhysicalTags) {
+  // Volume 1 (physical 7) split into partitioned volumes 2 (no tags of its own) and 3
+  // (physical 5); a tetrahedron in each.
+  const std::string text =
+      "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
+      "$Entities\n0 0 0 1\n1 0 0 0 1 1 1 1 7 0\n$EndEntities\n"
+      "$PartitionedEntities\n2\n1\n3 2\n0 0 0 2\n"
+      "2 3 1 1 1 0 0 0 1 1 1 0 0\n"
+      "3 3 1 1 2 0 0 0 1 1 1 1 5 0\n$EndPartitionedEntities\n"
+      "$Nodes\n1 4 1 4\n3 2 0 4\n1\n2\n3\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n$EndNodes\n"
+      "$Elements\n2 2 1 2\n3 2 4 1\n1 1 2 3 4\n3 3 4 1\n2 1 2 3 4\n$EndElements\n";
+  const mesh::Mesh m = parse(text);
+  EXPECT_EQ(m.fields().get("gmsh:physical").data.to_vector<int>(), (std::vector<int>{7, 5}));
+  EXPECT_EQ(m.fields().get("gmsh:geometrical").data.to_vector<int>(), (std::vector<int>{2, 3}));
+}
+
 TEST(GmshReader, ReadsFromAPath) {
   const auto path = std::filesystem::temp_directory_path() / "strata_gmsh_reader_test.msh";
   {

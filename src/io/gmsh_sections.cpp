@@ -90,6 +90,26 @@ void read_entity(MshValues& values, int dimension, PhysicalTags& physical) {
   if (dimension > 0) skip_ints(values, values.size("an entity's boundary count"), "an entity's boundary tags");
 }
 
+// One entity of $PartitionedEntities: like read_entity, after its parent and partitions.
+// Without physical tags of its own it takes its parent's.
+void read_partitioned_entity(MshValues& values, int dimension, PhysicalTags& physical) {
+  const std::int32_t tag = values.integer("an entity tag");
+  const std::int32_t parent_dimension = values.integer("a parent entity's dimension");
+  const std::int32_t parent_tag = values.integer("a parent entity's tag");
+  skip_ints(values, values.size("an entity's partition count"), "an entity's partitions");
+  for (int k = 0; k < (dimension == 0 ? 3 : 6); ++k) values.real("an entity's coordinates");
+  const std::uint64_t groups = values.size("an entity's physical tag count");
+  values.check_count(groups, 2, 4, "an entity's physical tags");
+  for (std::uint64_t k = 0; k < groups; ++k) {
+    const std::int32_t group = values.integer("a physical tag");
+    if (k == 0) physical[entity_key(dimension, tag)] = group;
+  }
+  const auto parent = physical.find(entity_key(parent_dimension, parent_tag));
+  if (groups == 0 && parent != physical.end() && parent_dimension >= 0 && parent_dimension <= 3)
+    physical[entity_key(dimension, tag)] = parent->second;
+  if (dimension > 0) skip_ints(values, values.size("an entity's boundary count"), "an entity's boundary tags");
+}
+
 void read_node_tags(MshValues& values, std::uint64_t count, std::uint64_t max_tag, Nodes& nodes) {
   for (std::uint64_t i = 0; i < count; ++i) {
     const std::size_t pos = values.position();
@@ -170,6 +190,20 @@ void read_entities(MshValues& values, PhysicalTags& physical) {
   for (int dimension = 0; dimension < 4; ++dimension) {
     for (std::uint64_t k = 0; k < counts[dimension]; ++k) read_entity(values, dimension, physical);
   }
+}
+
+void read_partitioned_entities(MshValues& values, PhysicalTags& physical) {
+  values.size("the partition count");
+  const std::uint64_t ghosts = values.size("the ghost entity count");
+  values.check_count(ghosts, 4, 8, "ghost entities");
+  skip_ints(values, 2 * ghosts, "ghost entities");  // (tag, partition) pairs
+  std::array<std::uint64_t, 4> counts{};
+  for (auto& count : counts) {
+    count = values.size("an entity count");
+    values.check_count(count, 10, 44, "$PartitionedEntities");
+  }
+  for (int dimension = 0; dimension < 4; ++dimension)
+    for (std::uint64_t k = 0; k < counts[dimension]; ++k) read_partitioned_entity(values, dimension, physical);
 }
 
 void read_nodes(MshValues& values, Nodes& nodes) {

@@ -1,5 +1,6 @@
-// The sections of a Gmsh MSH 4.1 file that make a mesh: $Entities (which physical groups
-// each entity belongs to), $Nodes and $Elements, in ASCII or binary (see gmsh_values.hpp).
+// The sections of a Gmsh MSH 4.1 file that make a mesh: $Entities and $PartitionedEntities
+// (which physical groups each entity belongs to), $Nodes and $Elements, in ASCII or binary
+// (see gmsh_values.hpp).
 #pragma once
 
 #include <cstdint>
@@ -49,6 +50,8 @@ struct Elements {
 
 /// Each reads its section's body, from the line after the section's name to before $End.
 void read_entities(MshValues& values, PhysicalTags& physical);
+/// The entities of a partitioned mesh, which its elements refer to (ghost entities skipped).
+void read_partitioned_entities(MshValues& values, PhysicalTags& physical);
 void read_nodes(MshValues& values, Nodes& nodes);
 void read_elements(MshValues& values, const Nodes& nodes, const PhysicalTags& physical, Elements& elements);
 
