@@ -69,69 +69,82 @@ T check_total(T total, const char* what) {
   return total;
 }
 
+// Where each input cell's output starts: offsets of its points, cells and ids.
+struct Layout {
+  std::vector<std::int64_t> points, cells, ids;
+  bool triangles_only = true;  // no lines or vertices: one shape, no offsets needed
+};
+
+Layout count(const mesh::Mesh& input) {
+  const std::size_t n = input.cell_count();
+  Layout l{std::vector<std::int64_t>(n + 1), std::vector<std::int64_t>(n + 1), std::vector<std::int64_t>(n + 1)};
+  mesh::visit_cells(input, [&](const auto& source) {
+    for_each(IndexRange{0, n}, [&](std::size_t c) {
+      const Output o = output_of(source.shape(c));
+      l.points[c] = o.points, l.cells[c] = o.cells, l.ids[c] = o.ids;
+    });
+  });
+  l.points[n] = check_total(exclusive_scan(l.points), "points");
+  l.cells[n] = check_total(exclusive_scan(l.cells), "cells");
+  l.ids[n] = check_total(exclusive_scan(l.ids), "ids");
+  const auto shapes = input.shape_counts();
+  l.triangles_only = shapes[static_cast<int>(CellShape::Vertex)] + shapes[static_cast<int>(CellShape::Line)] == 0;
+  return l;
+}
+
+bool has_fields(const mesh::Mesh& input, mesh::Association association) {
+  const auto& all = input.fields().all();
+  return std::any_of(all.begin(), all.end(), [&](const mesh::Field& f) { return f.association == association; });
+}
+
 }  // namespace
 
 mesh::Mesh shrink(const mesh::Mesh& input, const ShrinkOptions& options, FilterReport* report) {
   if (!(options.factor > 0 && options.factor <= 1)) fail("shrink: factor {} (must be in (0, 1])", options.factor);
   Stopwatch clock;
-  const std::size_t n = input.cell_count();
-  // Count: points, cells and ids per input cell, then offsets.
-  std::vector<std::int64_t> points(n + 1), cells(n + 1), ids(n + 1);
-  mesh::visit_cells(input, [&](const auto& source) {
-    for_each(IndexRange{0, n}, [&](std::size_t c) {
-      const Output o = output_of(source.shape(c));
-      points[c] = o.points, cells[c] = o.cells, ids[c] = o.ids;
-    });
-  });
-  points[n] = check_total(exclusive_scan(points), "points");
-  cells[n] = check_total(exclusive_scan(cells), "cells");
-  ids[n] = check_total(exclusive_scan(ids), "ids");
-  const auto counts = input.shape_counts();
-  const bool triangles_only =
-      counts[static_cast<int>(CellShape::Vertex)] + counts[static_cast<int>(CellShape::Line)] == 0;
-
-  // Fill.
-  std::vector<float> xyz(3 * static_cast<std::size_t>(points[n]));
-  std::vector<std::int64_t> source_point(static_cast<std::size_t>(points[n]));
-  std::vector<std::uint32_t> owner(static_cast<std::size_t>(cells[n]));
-  std::vector<std::int32_t> connectivity(static_cast<std::size_t>(ids[n]));
-  std::vector<std::uint8_t> shapes(triangles_only ? 0 : owner.size());
-  std::vector<std::int32_t> offsets(triangles_only ? 0 : owner.size() + 1);
+  const Layout l = count(input);
+  const auto npoints = static_cast<std::size_t>(l.points.back()), ncells = static_cast<std::size_t>(l.cells.back());
+  std::vector<float> xyz(3 * npoints);
+  std::vector<std::int32_t> connectivity(static_cast<std::size_t>(l.ids.back()));
+  // Where copies come from: only kept when there are fields to copy.
+  std::vector<std::int64_t> source_point(has_fields(input, mesh::Association::Point) ? npoints : 0);
+  std::vector<std::uint32_t> owner(has_fields(input, mesh::Association::Cell) ? ncells : 0);
+  std::vector<std::uint8_t> shapes(l.triangles_only ? 0 : ncells);
+  std::vector<std::int32_t> offsets(l.triangles_only ? 0 : ncells + 1);
   const double f = options.factor;
   mesh::for_each_cell(input, [&](std::size_t c, const mesh::Cell& cell) {
     const Vec3d centre = mesh::cell_centroid(cell.shape, cell.coordinates());
-    const auto base = static_cast<std::size_t>(points[c]);
+    const auto base = static_cast<std::size_t>(l.points[c]);
     for (int k = 0; k < cell.count; ++k) {
       const Vec3d p = centre + (cell.points[k] - centre) * f;
       xyz[3 * (base + k)] = static_cast<float>(p.x);
       xyz[3 * (base + k) + 1] = static_cast<float>(p.y);
       xyz[3 * (base + k) + 2] = static_cast<float>(p.z);
-      source_point[base + k] = cell.ids[k];
+      if (!source_point.empty()) source_point[base + k] = cell.ids[k];
     }
-    write_cells(cell, static_cast<std::int32_t>(base), connectivity.data() + ids[c]);
-    const int dimension = mesh::shape_info(cell.shape).dimension;
-    const CellShape shape = dimension >= 2 ? CellShape::Triangle : cell.shape;
-    const int per_cell = mesh::vertex_count(shape);
-    for (auto o = static_cast<std::size_t>(cells[c]); o < static_cast<std::size_t>(cells[c + 1]); ++o) {
-      owner[o] = static_cast<std::uint32_t>(c);
-      if (triangles_only) continue;
+    write_cells(cell, static_cast<std::int32_t>(base), connectivity.data() + l.ids[c]);
+    const CellShape shape = mesh::shape_info(cell.shape).dimension >= 2 ? CellShape::Triangle : cell.shape;
+    for (auto o = static_cast<std::size_t>(l.cells[c]); o < static_cast<std::size_t>(l.cells[c + 1]); ++o) {
+      if (!owner.empty()) owner[o] = static_cast<std::uint32_t>(c);
+      if (l.triangles_only) continue;
       shapes[o] = static_cast<std::uint8_t>(shape);
-      offsets[o] = static_cast<std::int32_t>(ids[c] + static_cast<std::int64_t>(o - cells[c]) * per_cell);
+      offsets[o] =
+          static_cast<std::int32_t>(l.ids[c] + static_cast<std::int64_t>(o - l.cells[c]) * mesh::vertex_count(shape));
     }
   });
-  if (!triangles_only) offsets.back() = static_cast<std::int32_t>(ids[n]);
+  if (!l.triangles_only) offsets.back() = static_cast<std::int32_t>(l.ids.back());
 
   DataArray xyz_array = DataArray::owned(std::move(xyz), 3);
   DataArray conn = DataArray::owned(std::move(connectivity));
-  mesh::Mesh out = triangles_only ? mesh::Mesh(mesh::UnstructuredMesh(xyz_array, CellShape::Triangle, conn))
-                                  : mesh::Mesh(mesh::UnstructuredMesh(xyz_array, DataArray::owned(std::move(shapes)),
-                                                                      DataArray::owned(std::move(offsets)), conn));
-  gather_point_fields(input, source_point, out);
-  gather_cell_fields(input, owner, out);
+  mesh::Mesh out = l.triangles_only ? mesh::Mesh(mesh::UnstructuredMesh(xyz_array, CellShape::Triangle, conn))
+                                    : mesh::Mesh(mesh::UnstructuredMesh(xyz_array, DataArray::owned(std::move(shapes)),
+                                                                        DataArray::owned(std::move(offsets)), conn));
+  if (!source_point.empty()) gather_point_fields(input, source_point, out);
+  if (!owner.empty()) gather_cell_fields(input, owner, out);
   if (options.normals) add_vertex_normals(out);
   if (report) {
     report->seconds = clock.seconds();
-    report->cells_visited = n;
+    report->cells_visited = input.cell_count();
   }
   return out;
 }
