@@ -17,7 +17,8 @@ include(cmake/warnings.cmake)
 
 # The library: one folder per layer (see DESIGN.md); sources are found by name so that
 # a new file needs no CMake edit. Unit tests (*_test.cpp) sit beside their sources.
-set(STRATA_LAYERS core mesh io ${STRATA_EXTRA_LAYERS})
+set(STRATA_LAYERS core mesh io filters ${STRATA_EXTRA_LAYERS})
+list(REMOVE_DUPLICATES STRATA_LAYERS)
 set(STRATA_SOURCES)
 set(STRATA_TEST_SOURCES)
 foreach(layer IN LISTS STRATA_LAYERS)

@@ -4,10 +4,23 @@
 
 #include <CLI/CLI.hpp>
 
+#include "filters/plane.hpp"
+
 namespace strata::cli {
 
 void add_info_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
 void add_convert_command(CLI::App& app);
+void add_contour_command(CLI::App& app);
+void add_slice_command(CLI::App& app);
+void add_boundary_command(CLI::App& app);
+void add_clip_command(CLI::App& app);
+void add_threshold_command(CLI::App& app);
+void add_shrink_command(CLI::App& app);
+void add_edges_command(CLI::App& app);
+void add_quality_command(CLI::App& app);
+
+/// Parses "ox,oy,oz,nx,ny,nz" into a plane with a unit normal.
+filters::Plane parse_plane(const std::string& text);
 
 }  // namespace strata::cli

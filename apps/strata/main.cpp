@@ -23,6 +23,14 @@ int main(int argc, char** argv) {
   strata::cli::add_info_command(app);
   strata::cli::add_generate_command(app);
   strata::cli::add_convert_command(app);
+  strata::cli::add_contour_command(app);
+  strata::cli::add_slice_command(app);
+  strata::cli::add_boundary_command(app);
+  strata::cli::add_clip_command(app);
+  strata::cli::add_threshold_command(app);
+  strata::cli::add_shrink_command(app);
+  strata::cli::add_edges_command(app);
+  strata::cli::add_quality_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

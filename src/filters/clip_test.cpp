@@ -175,6 +175,48 @@ TEST(Clip, SurfaceMeshIsClippedAsItIs) {
   EXPECT_NEAR(facts(clipped).area, 4.52 - 1.0, 1e-5);  // the open box: no cap on a surface
 }
 
+TEST(Clip, Octahedron) {
+  const auto& ref = mesh::shape_info(mesh::CellShape::Octahedron).parametric;  // |x| + |y| + |z| <= 1
+  std::vector<float> xyz;
+  for (const Vec3d& p : ref) xyz.insert(xyz.end(), {float(p.x), float(p.y), float(p.z)});
+  const std::vector<std::int32_t> conn = {0, 1, 2, 3, 4, 5};
+  const Mesh octahedron(mesh::UnstructuredMesh(DataArray::external(xyz.data(), 6, 3), mesh::CellShape::Octahedron,
+                                               DataArray::external(conn.data(), conn.size())));
+  const Mesh top = clip(octahedron, planes({{{0, 0, 0.3}, {0, 0, 1}}}));
+  const SurfaceFacts f = facts(top);
+  EXPECT_TRUE(f.watertight);
+  EXPECT_EQ(f.euler, 2);
+  const double s = 0.7;  // the part above z = 0.3 is the top pyramid scaled by 0.7
+  EXPECT_NEAR(enclosed_volume(top), 2.0 / 3 * s * s * s, 1e-6);
+  EXPECT_NEAR(f.area, 2 * s * s + 2 * std::sqrt(3.0) * s * s, 1e-6);  // the square cap and four triangles
+}
+
+TEST(Clip, SurfaceLineAndVertexCells) {
+  // A unit square, a unit line along x and two vertices, clipped at x >= 0.5.
+  const std::vector<float> xyz = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0.2f, 0, 0, 0.8f, 0, 0};
+  const std::vector<std::uint8_t> shapes = {9, 3, 1, 1};
+  const std::vector<std::int32_t> offsets = {0, 4, 6, 7, 8};
+  const std::vector<std::int32_t> conn = {0, 1, 2, 3, 0, 1, 4, 5};
+  const Mesh mixed(mesh::UnstructuredMesh(
+      DataArray::external(xyz.data(), 6, 3), DataArray::external(shapes.data(), shapes.size()),
+      DataArray::external(offsets.data(), offsets.size()), DataArray::external(conn.data(), conn.size())));
+  const Mesh kept = clip_cells(mixed, planes({{{0.5, 0, 0}, {1, 0, 0}}}));
+  double area = 0, length = 0;
+  std::size_t vertices = 0;
+  mesh::for_each_cell(
+      kept,
+      [&](std::size_t, const mesh::Cell& cell) {
+        const double m = mesh::cell_measure(cell.shape, cell.coordinates());
+        const int dimension = mesh::shape_info(cell.shape).dimension;
+        (dimension == 2 ? area : length) += dimension > 0 ? m : 0;
+        vertices += dimension == 0;
+      },
+      std::numeric_limits<std::size_t>::max());
+  EXPECT_NEAR(area, 0.5, 1e-7);
+  EXPECT_NEAR(length, 0.5, 1e-7);
+  EXPECT_EQ(vertices, 1u);
+}
+
 TEST(Clip, SameResultWhateverTheThreadCount) {
   const Mesh input = box(mesh::BoxShape::Mixed, 10);
   const Mesh parallel = clip(input, planes({kX, kY}));

@@ -4,6 +4,7 @@
 
 #include "core/timer.hpp"
 #include "filters/iso_surface.hpp"
+#include "filters/span_index.hpp"
 
 namespace strata::filters {
 
@@ -43,8 +44,19 @@ mesh::Mesh contour(const mesh::Mesh& input, const ContourOptions& options, Filte
   iso.values = options.values;
   iso.normals = options.normals;
   iso.carry = select_point_fields(input, options.carry);
-  if (std::find(iso.carry.begin(), iso.carry.end(), &field) == iso.carry.end()) iso.carry.insert(iso.carry.begin(), &field);
-  (void)index;  // the span-space index arrives with span_index.hpp
+  if (std::find(iso.carry.begin(), iso.carry.end(), &field) == iso.carry.end())
+    iso.carry.insert(iso.carry.begin(), &field);
+  // With an index, only the cells it reports active, in ascending order: the same cells
+  // as the full scan finds active, met in the same order, so the same triangles.
+  std::vector<std::uint32_t> active;
+  if (index) {
+    index->check_matches(input, options.field, options.component);
+    QueryStats query;
+    index->query(options.values, active, &query);
+    iso.cells = active;
+    iso.use_cell_list = true;
+    r.cells_tested = query.cells_tested;
+  }
   IsoStats stats;
   mesh::Mesh out = extract_iso_surface(input, scalars, iso, &stats);
   r.seconds = clock.seconds();

@@ -9,8 +9,9 @@
 namespace strata::filters {
 
 struct FilterReport {
-  double seconds = 0;              ///< the filter's own time, without I/O
-  std::size_t cells_visited = 0;   ///< cells examined (all of them without an index)
+  double seconds = 0;             ///< the filter's own time, without I/O
+  std::size_t cells_visited = 0;  ///< cells examined (all of them without an index)
+  std::size_t cells_tested = 0;   ///< cells whose range a span index tested (0 without one)
   std::vector<std::string> warnings;
 };
 

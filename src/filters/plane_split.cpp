@@ -208,6 +208,8 @@ mesh::Mesh Splitter<Source>::make_cells(const std::vector<std::uint32_t>& whole)
 template <class Source>
 DataArray Splitter<Source>::make_points() {
   const std::size_t first_cut = npoints_ + centres_.cell.size(), n = first_cut + cut_keys_.size();
+  if (n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    fail("clip: {} output points exceed 32-bit ids", n);
   std::vector<double> xyz(3 * n);
   auto put = [&](std::size_t i, const Vec3d& p) {
     xyz[3 * i] = p.x;

@@ -1,7 +1,11 @@
 #include "io/array_ops.hpp"
 
+#include <sys/mman.h>
+
+#include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <new>
 #include <type_traits>
 
 #include "core/parallel.hpp"
@@ -11,6 +15,19 @@ namespace {
 
 constexpr std::size_t kCopyGrain = std::size_t{1} << 20;  // bytes per parallel memcpy chunk
 constexpr std::size_t kTupleGrain = 1u << 14;
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+
+// Uninitialized memory, 64-byte aligned; from 8 MiB on 2 MiB aligned and advised onto
+// huge pages.
+std::shared_ptr<std::byte> allocate_uninitialized(std::size_t bytes) {
+  const bool huge = bytes >= 4 * kHugePage;
+  const std::size_t alignment = huge ? kHugePage : 64;
+  const std::size_t rounded = std::max<std::size_t>((bytes + alignment - 1) / alignment * alignment, alignment);
+  void* memory = std::aligned_alloc(alignment, rounded);
+  if (!memory) throw std::bad_alloc();
+  if (huge) ::madvise(memory, rounded, MADV_HUGEPAGE);  // advice only: failure is harmless
+  return std::shared_ptr<std::byte>(static_cast<std::byte*>(memory), [](std::byte* p) { std::free(p); });
+}
 
 // static_cast, except that a floating value that an integer type cannot hold (NaN, out of
 // range) becomes 0 or the nearest limit instead of undefined behaviour.
@@ -40,6 +57,17 @@ std::span<T> as_typed(std::vector<std::byte>& bytes) {
 
 }  // namespace
 
+DataArray uninitialized_array(DType type, std::size_t count, int components, std::span<std::byte>& bytes) {
+  const std::size_t size = count * static_cast<std::size_t>(components) * dtype_size(type);
+  std::shared_ptr<std::byte> memory = allocate_uninitialized(size);
+  bytes = std::span<std::byte>(memory.get(), size);
+  return dispatch_dtype(type, [&](auto tag) {
+    using T = decltype(tag);
+    return DataArray(ArrayView<T>(reinterpret_cast<const T*>(memory.get()), count, components),
+                     std::shared_ptr<const void>(memory, memory.get()));
+  });
+}
+
 void parallel_copy(std::span<std::byte> dst, std::span<const std::byte> src) {
   if (src.empty()) return;
   for_each_chunk(
@@ -49,21 +77,23 @@ void parallel_copy(std::span<std::byte> dst, std::span<const std::byte> src) {
 }
 
 DataArray convert_array(const DataArray& data, DType type) {
-  return dispatch_dtype(type, [&](auto tag) {
+  std::span<std::byte> bytes;
+  DataArray out = uninitialized_array(type, data.size(), data.components(), bytes);
+  dispatch_dtype(type, [&](auto tag) {
     using To = decltype(tag);
+    auto* values = reinterpret_cast<To*>(bytes.data());
     const int nc = data.components();
-    std::vector<To> out(data.size() * static_cast<std::size_t>(nc));
     data.visit([&](auto view) {
       for_each_chunk(
           IndexRange{0, view.size()},
           [&](std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i)
-              for (int c = 0; c < nc; ++c) out[i * nc + c] = safe_cast<To>(view(i, c));
+              for (int c = 0; c < nc; ++c) values[i * nc + c] = safe_cast<To>(view(i, c));
           },
           kTupleGrain);
     });
-    return DataArray::owned(std::move(out), nc);
   });
+  return out;
 }
 
 DataArray as_dtype(const DataArray& data, DType type) {

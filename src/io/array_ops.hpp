@@ -12,6 +12,11 @@
 
 namespace strata::io {
 
+/// An owned array of `count` tuples whose bytes are not initialized: `bytes` receives them
+/// for the caller to fill. Large arrays are placed on transparent huge pages, which makes
+/// first touching them (page faults) far cheaper than for a zero-filled std::vector.
+DataArray uninitialized_array(DType type, std::size_t count, int components, std::span<std::byte>& bytes);
+
 /// Copies `src` into `dst` (same size), in parallel chunks when it is large.
 void parallel_copy(std::span<std::byte> dst, std::span<const std::byte> src);
 

@@ -3,17 +3,19 @@
 #include <algorithm>
 #include <limits>
 
+#include "io/owned_array.hpp"
+
 namespace strata::io {
 namespace {
 
 template <class Id>
 DataArray narrow(std::vector<std::int64_t>&& wide) {
   if constexpr (std::is_same_v<Id, std::int64_t>) {
-    return DataArray::owned(std::move(wide));
+    return owned_array(std::move(wide));
   } else {
     std::vector<Id> ids(wide.begin(), wide.end());
     std::vector<std::int64_t>().swap(wide);
-    return DataArray::owned(std::move(ids));
+    return owned_array(std::move(ids));
   }
 }
 
@@ -27,7 +29,7 @@ mesh::UnstructuredMesh assemble(DataArray points, CellArrays&& cells) {
   }
   DataArray offsets = narrow<Id>(std::move(cells.offsets));
   DataArray connectivity = narrow<Id>(std::move(cells.connectivity));
-  return mesh::UnstructuredMesh(std::move(points), DataArray::owned(std::move(cells.shapes)), std::move(offsets),
+  return mesh::UnstructuredMesh(std::move(points), owned_array(std::move(cells.shapes)), std::move(offsets),
                                 std::move(connectivity));
 }
 

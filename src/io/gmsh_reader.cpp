@@ -4,6 +4,7 @@
 
 #include "io/gmsh_sections.hpp"
 #include "io/hybrid_input.hpp"
+#include "io/owned_array.hpp"
 
 namespace strata::io {
 namespace {
@@ -129,13 +130,12 @@ class GmshParser {
   mesh::Mesh build() {
     if (!nodes_.read) in_.error("the file has no $Nodes section");
     mesh::UnstructuredMesh geometry =
-        make_unstructured(DataArray::owned(std::move(nodes_.coordinates), 3), std::move(elements_.cells));
+        make_unstructured(owned_array(std::move(nodes_.coordinates), 3), std::move(elements_.cells));
     geometry.verify(in_.name());
     mesh::Mesh mesh(std::move(geometry));
+    mesh.add_field(mesh::Field{"gmsh:physical", mesh::Association::Cell, owned_array(std::move(elements_.physical))});
     mesh.add_field(
-        mesh::Field{"gmsh:physical", mesh::Association::Cell, DataArray::owned(std::move(elements_.physical))});
-    mesh.add_field(
-        mesh::Field{"gmsh:geometrical", mesh::Association::Cell, DataArray::owned(std::move(elements_.geometrical))});
+        mesh::Field{"gmsh:geometrical", mesh::Association::Cell, owned_array(std::move(elements_.geometrical))});
     return mesh;
   }
 

@@ -9,6 +9,7 @@
 #include "io/legacy_vtk_attributes.hpp"
 #include "io/legacy_vtk_cells.hpp"
 #include "io/legacy_vtk_values.hpp"
+#include "io/owned_array.hpp"
 
 namespace strata::io {
 namespace {
@@ -54,7 +55,7 @@ DataArray read_points(HybridInput& in) {
       if (i == 0) coordinates.resize(3 * n);  // only once the count has been checked
       coordinates[i] = static_cast<Real>(v);
     });
-    return DataArray::owned(std::move(coordinates), 3);
+    return owned_array(std::move(coordinates), 3);
   };
   DataArray points = type.file == DType::Float32 ? read(float{}) : read(double{});
   legacy::skip_metadata(in, 3);
@@ -111,7 +112,7 @@ class LegacyVtkParser {
   mesh::Mesh build() {
     if (cells_.shapes.size() + 1 != cells_.offsets.size())
       in_.error("the file ends without the CELL_TYPES of its {} cells", cells_.offsets.size() - 1);
-    DataArray points = points_ ? *points_ : DataArray::owned(std::vector<float>{}, 3);
+    DataArray points = points_ ? *points_ : owned_array(std::vector<float>{}, 3);
     mesh::UnstructuredMesh geometry = make_unstructured(std::move(points), std::move(cells_));
     geometry.verify(in_.name());
     mesh::Mesh mesh(std::move(geometry));

@@ -3,6 +3,8 @@
 #include <array>
 #include <vector>
 
+#include "io/owned_array.hpp"
+
 namespace strata::io::legacy {
 namespace {
 
@@ -114,7 +116,7 @@ DataArray read_array(HybridInput& in, const ValueType& type, std::uint64_t tuple
       if (i == 0) values.resize(count);  // only once the count has been checked
       values[i] = static_cast<Stored>(value);
     });
-    return DataArray::owned(std::move(values), components);
+    return owned_array(std::move(values), components);
   });
 }
 

@@ -195,12 +195,10 @@ VtkBlockHeader read_block_header(PayloadReader& in, const VtkBinaryFormat& forma
 // An owned array of `count` tuples whose bytes `fill` writes.
 template <class Fill>
 DataArray owned_array(DType dtype, std::uint64_t count, int components, Fill&& fill) {
-  return dispatch_dtype(dtype, [&](auto tag) {
-    using T = decltype(tag);
-    std::vector<T> values(static_cast<std::size_t>(count) * static_cast<std::size_t>(components));
-    fill(std::as_writable_bytes(std::span<T>(values)));
-    return DataArray::owned(std::move(values), components);
-  });
+  std::span<std::byte> bytes;
+  DataArray out = uninitialized_array(dtype, static_cast<std::size_t>(count), components, bytes);
+  fill(bytes);
+  return out;
 }
 
 DataArray view_array(DType dtype, const std::byte* data, std::uint64_t count, int components,
@@ -241,6 +239,12 @@ DataArray decode_binary(PayloadReader& in, const ArrayRequest& request, const Vt
                   tuple_bytes);
   const std::uint64_t count = bytes / tuple_bytes;
   const bool swap = swaps_bytes(format);
+  if (request.budget) {
+    if (bytes > *request.budget)
+      fail_in_bytes(file, header_at, "{}: {} bytes of data is more than the file can hold ({} bytes left)",
+                    request.what, bytes, *request.budget);
+    *request.budget -= bytes;
+  }
 
   if (!format.compressed) {
     if (bytes > in.max_remaining())
@@ -282,6 +286,8 @@ DataArray decode_binary(PayloadReader& in, const ArrayRequest& request, const Vt
 }
 
 }  // namespace
+
+std::uint64_t read_budget(std::uint64_t file_size) { return file_size * kMaxDeflateRatio + (std::uint64_t{1} << 20); }
 
 DataArray decode_array(const ArraySource& source, const ArrayRequest& request, const VtkBinaryFormat& format,
                        const std::shared_ptr<const FileBuffer>& buffer) {

@@ -45,7 +45,14 @@ struct ArrayRequest {
   int components = 1;
   std::optional<std::uint64_t> tuples;  ///< nullopt: as many as the data holds
   std::string what;                     ///< names the array in messages ("<DataArray Name="T">")
+  /// Binary bytes the file may still decode into, shared by its arrays (see read_budget).
+  std::uint64_t* budget = nullptr;
 };
+
+/// What a file of `file_size` bytes can genuinely decode into: its own bytes, or deflate's
+/// best ratio of them. Arrays that claim more between them overlap or lie, and decoding
+/// them could exhaust memory (the same compressed block named by a thousand arrays).
+std::uint64_t read_budget(std::uint64_t file_size);
 
 /// Decodes one array. Uncompressed raw data of the native byte order whose address suits
 /// the element type is returned as a view into `buffer` (zero copy), anything else is

@@ -34,7 +34,8 @@ pugi::xml_node named_array(pugi::xml_node parent, const char* name) {
 
 class VtuParser {
  public:
-  explicit VtuParser(const VtkXmlDocument& document) : doc_(document) {}
+  explicit VtuParser(const VtkXmlDocument& document)
+      : doc_(document), budget_(read_budget(document.buffer()->size())) {}
 
   MeshPiece piece(pugi::xml_node element) const;
   std::vector<mesh::Field> fields(pugi::xml_node section, Association association,
@@ -47,14 +48,11 @@ class VtuParser {
   DataArray points(pugi::xml_node piece, std::uint64_t count) const;
   mesh::UnstructuredMesh cells(pugi::xml_node piece, DataArray points, std::uint64_t count) const;
   template <class Id>
-  std::vector<Id> strata_offsets(pugi::xml_node node, const DataArray& vtk, std::uint64_t connectivity_size) const;
-  template <class Id>
-  mesh::UnstructuredMesh assemble(pugi::xml_node offsets_node, DataArray points, DataArray types,
-                                  const DataArray& vtk_offsets, DataArray connectivity,
-                                  std::optional<CellShape> single) const;
+  DataArray strata_offsets(pugi::xml_node node, const DataArray& vtk, std::uint64_t connectivity_size) const;
   std::optional<CellShape> check_types(pugi::xml_node node, const DataArray& types) const;
 
   const VtkXmlDocument& doc_;
+  mutable std::uint64_t budget_;  // shared by every array of the file
 };
 
 std::optional<DataArray> VtuParser::array(pugi::xml_node node, std::optional<std::uint64_t> tuples) const {
@@ -65,7 +63,7 @@ std::optional<DataArray> VtuParser::array(pugi::xml_node node, std::optional<std
   const std::uint64_t components = doc_.count_attribute(node, "NumberOfComponents", 1);
   if (components < 1 || components > static_cast<std::uint64_t>(kMaxComponents))
     doc_.error(node, "{} components (strata reads 1 to {})", components, kMaxComponents);
-  const ArrayRequest request{*dtype, static_cast<int>(components), tuples, VtkXmlDocument::describe(node)};
+  const ArrayRequest request{*dtype, static_cast<int>(components), tuples, VtkXmlDocument::describe(node), &budget_};
   return decode_array(doc_.array_source(node), request, doc_.format(), doc_.buffer());
 }
 
@@ -89,11 +87,12 @@ DataArray VtuParser::points(pugi::xml_node piece, std::uint64_t count) const {
 }
 
 template <class Id>
-std::vector<Id> VtuParser::strata_offsets(pugi::xml_node node, const DataArray& vtk,
-                                          std::uint64_t connectivity_size) const {
+DataArray VtuParser::strata_offsets(pugi::xml_node node, const DataArray& vtk, std::uint64_t connectivity_size) const {
   // VTK stores where each cell ends; strata wants where each starts plus the end of the last.
   const std::size_t n = vtk.size();
-  std::vector<Id> out(n + 1);
+  std::span<std::byte> bytes;
+  DataArray result = uninitialized_array(dtype_v<Id>, n + 1, 1, bytes);
+  Id* out = reinterpret_cast<Id*>(bytes.data());
   out[0] = 0;
   FirstIndex bad;
   const auto limit = static_cast<std::int64_t>(connectivity_size);
@@ -115,29 +114,22 @@ std::vector<Id> VtuParser::strata_offsets(pugi::xml_node node, const DataArray& 
     doc_.error(node, "cell {} ends at offset {}: offsets must not decrease and must stay within the {} ids", i,
                vtk.as_int64(i), connectivity_size);
   }
-  return out;
+  return result;
 }
 
-template <class Id>
-mesh::UnstructuredMesh VtuParser::assemble(pugi::xml_node offsets_node, DataArray points, DataArray types,
-                                           const DataArray& vtk_offsets, DataArray connectivity,
-                                           std::optional<CellShape> single) const {
-  std::vector<Id> offsets = strata_offsets<Id>(offsets_node, vtk_offsets, connectivity.size());
-  if (single) {
-    // One shape: keep only the connectivity if every cell has that shape's vertex count.
-    const auto n = static_cast<Id>(mesh::vertex_count(*single));
-    FirstIndex irregular;
-    for_each_chunk(IndexRange{1, offsets.size()}, [&](std::size_t begin, std::size_t end) {
+// True when cell i ends at (i + 1) * per_cell for every i: one shape's cells back to back.
+bool regular_offsets(const DataArray& vtk, std::int64_t per_cell) {
+  FirstIndex irregular;
+  vtk.visit([&](auto view) {
+    for_each_chunk(IndexRange{0, view.size()}, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
-        if (offsets[i] != static_cast<Id>(i) * n) {
+        if (static_cast<std::int64_t>(view(i)) != static_cast<std::int64_t>(i + 1) * per_cell) {
           irregular.record(i);
           return;
         }
     });
-    if (!irregular.any()) return mesh::UnstructuredMesh(std::move(points), *single, std::move(connectivity));
-  }
-  return mesh::UnstructuredMesh(std::move(points), std::move(types), DataArray::owned(std::move(offsets)),
-                                std::move(connectivity));
+  });
+  return !irregular.any();
 }
 
 // Checks every type code; returns the shape when all cells have the same one.
@@ -199,11 +191,14 @@ mesh::UnstructuredMesh VtuParser::cells(pugi::xml_node piece, DataArray points, 
     });
   }
   const std::optional<CellShape> single = check_types(types_node, types);
-  if (connectivity.dtype() == DType::Int32)
-    return assemble<std::int32_t>(offsets_node, std::move(points), std::move(types), vtk_offsets,
-                                  std::move(connectivity), single);
-  return assemble<std::int64_t>(offsets_node, std::move(points), std::move(types), vtk_offsets, std::move(connectivity),
-                                single);
+  // One shape whose cells lie back to back needs only the connectivity.
+  if (single && regular_offsets(vtk_offsets, mesh::vertex_count(*single)))
+    return mesh::UnstructuredMesh(std::move(points), *single, std::move(connectivity));
+  const auto size = static_cast<std::uint64_t>(last);
+  DataArray offsets = connectivity.dtype() == DType::Int32
+                          ? strata_offsets<std::int32_t>(offsets_node, vtk_offsets, size)
+                          : strata_offsets<std::int64_t>(offsets_node, vtk_offsets, size);
+  return mesh::UnstructuredMesh(std::move(points), std::move(types), std::move(offsets), std::move(connectivity));
 }
 
 std::vector<mesh::Field> VtuParser::fields(pugi::xml_node section, Association association,

@@ -182,6 +182,32 @@ TEST(VtuReaderErrors, CompressedLengthDisagrees) {
   expect_read_error(compressed_points({2, 40, 8, size, size}, two), "compressed block 0 of 2");
 }
 
+TEST(VtuReaderErrors, ArraysSharingOneCompressedBlockBomb) {
+  // 10 MiB of zeros deflate to about 10 KiB; three arrays naming the same bytes claim more
+  // than a file of this size can genuinely hold.
+  const std::vector<std::byte> zeros(10 << 20);
+  const auto bomb = compress_vtk_blocks(zeros, false);
+  std::vector<std::byte> payload = bomb.header;
+  payload.insert(payload.end(), bomb.blocks.begin(), bomb.blocks.end());
+  std::vector<RawArray> arrays = tet_arrays();
+  for (auto& a : arrays) {  // the tetrahedron's own arrays compressed too
+    const std::vector<std::byte> data(a.payload.begin() + 4, a.payload.end());
+    const auto c = compress_vtk_blocks(data, false);
+    a.payload = c.header;
+    a.payload.insert(a.payload.end(), c.blocks.begin(), c.blocks.end());
+  }
+  // FieldData comes first in the appended data: the bomb at offset 0, then two empty arrays.
+  arrays.push_back({"FieldData", "bomb", "UInt8", payload});
+  arrays.push_back({"FieldData", "again", "UInt8", {}});
+  arrays.push_back({"FieldData", "and_again", "UInt8", {}});
+  std::string file = appended_vtu(arrays, kTetCounts,
+                                  "byte_order=\"LittleEndian\" header_type=\"UInt32\" "
+                                  "compressor=\"vtkZLibDataCompressor\"");
+  const std::string after_bomb = "offset=\"" + std::to_string(payload.size()) + "\"";
+  for (int k = 0; k < 2; ++k) file = replaced(file, after_bomb, "offset=\"0\"");
+  expect_read_error(file, "more than the file can hold");
+}
+
 TEST(VtuReaderErrors, CompressedLastBlockLargerThanBlocks) {
   expect_read_error(compressed_points({1, 16, 48, 20}, {}), "larger than its block size");
 }

@@ -26,7 +26,8 @@ def work(name):
 class Help(unittest.TestCase):
     def test_every_command_has_help(self):
         for cmd in ([], ["info"], ["generate"], ["generate", "shell"], ["generate", "box"], ["generate", "spheres"],
-                    ["convert"]):
+                    ["convert"], ["contour"], ["slice"], ["clip"], ["boundary"], ["threshold"], ["shrink"], ["edges"],
+                    ["quality"]):
             r = run(*cmd, "--help")
             self.assertIn("Usage", r.stdout, cmd)
 
@@ -94,6 +95,79 @@ class Convert(unittest.TestCase):
                 self.assertEqual(a["name"], b["name"])
                 for x, y in zip(a["range"], b["range"]):
                     self.assertAlmostEqual(x, y, places=6)
+
+
+class Filters(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.box = work("filters_box.vtu")
+        run("generate", "box", "--shape", "mixed", "--n", "10", "--jitter", "0.2", "-o", cls.box)
+
+    def json_of(self, *args):
+        return json.loads(run(*args, "--json").stdout)
+
+    def test_every_filter_prints_its_json(self):
+        surfaces = [
+            ("contour", self.box, "--field", "distance", "--values", "0.3"),
+            ("contour", self.box, "--field", "distance", "--values", "0.3", "--index", "kd"),
+            ("contour", self.box, "--field", "distance", "--values", "0.3", "--index", "interval"),
+            ("slice", self.box, "--plane", "0.5,0.5,0.5,0,0,1"),
+            ("clip", self.box, "--plane", "0.5,0.5,0.5,1,0,0"),
+            ("clip", self.box, "--plane", "0.5,0.5,0.5,1,0,0", "--mode", "element"),
+            ("boundary", self.box),
+            ("threshold", self.box, "--field", "gauss", "--range", "0.5,2"),
+            ("shrink", self.box, "--factor", "0.5"),
+        ]
+        for args in surfaces:
+            j = self.json_of(*args, "-o", work(args[0] + ".vtp"))
+            for key in ("triangles", "points", "area", "seconds"):
+                self.assertIn(key, j, args)
+            self.assertGreater(j["triangles"], 0, args)
+        j = self.json_of("edges", self.box, "--mode", "feature")
+        self.assertEqual(set(j) >= {"lines", "points", "length", "seconds"}, True)
+        self.assertAlmostEqual(j["length"], 12.0, places=4)  # the cube's 12 edges
+
+    def test_analytic_areas(self):
+        import math
+        self.assertAlmostEqual(self.json_of("slice", self.box, "--plane", "0.5,0.5,0.31,0,0,1")["area"], 1.0, places=5)
+        self.assertAlmostEqual(self.json_of("boundary", self.box)["area"], 6.0, places=5)
+        clip = self.json_of("clip", self.box, "--plane", "0.25,0,0,1,0,0")
+        self.assertAlmostEqual(clip["area"], 2 + 4 * 0.75, places=5)
+        sphere = self.json_of("contour", self.box, "--field", "distance", "--values", "0.3")
+        # 10 cells per axis: inscribed facets lose a few per cent of a sphere of radius 0.3
+        self.assertAlmostEqual(sphere["area"] / (4 * math.pi * 0.09), 1.0, delta=0.04)
+        same = self.json_of("contour", self.box, "--field", "distance", "--values", "0.3", "--index", "kd")
+        self.assertEqual((same["triangles"], same["points"]), (sphere["triangles"], sphere["points"]))
+        self.assertLess(same["cells_visited"], sphere["cells_visited"])
+
+    def test_quality_histogram(self):
+        j = self.json_of("quality", self.box, "--histogram", "--bins", "8")
+        names = [m["name"] for m in j["metrics"]]
+        self.assertIn("scaled_jacobian", names)
+        for m in j["metrics"]:
+            self.assertEqual(len(m["histogram"]["counts"]), 8)
+            self.assertEqual(sum(m["histogram"]["counts"]), m["cells"])
+        text = run("quality", self.box, "--histogram").stdout
+        self.assertIn("#", text)
+
+    def test_out_of_range_value_warns(self):
+        r = run("contour", self.box, "--field", "gauss", "--values", "42", "--json")
+        self.assertEqual(json.loads(r.stdout)["triangles"], 0)
+        self.assertIn("warning", r.stderr)
+
+    def test_missing_field_lists_fields(self):
+        r = run("contour", self.box, "--field", "pressure", "--values", "1", check=False)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("gauss (point)", r.stderr)
+
+    def test_bad_numbers_and_planes(self):
+        for args in (("contour", self.box, "--field", "gauss", "--values", "0.1,x"),
+                     ("slice", self.box, "--plane", "0,0,0,0,0,0"),
+                     ("slice", self.box, "--plane", "1,2,3"),
+                     ("threshold", self.box, "--field", "gauss", "--range", "1")):
+            r = run(*args, check=False)
+            self.assertEqual(r.returncode, 2, args)
+            self.assertTrue(r.stderr.startswith("strata: "), r.stderr)
 
 
 class BadInput(unittest.TestCase):

@@ -1,3 +1,7 @@
+# Tests of strata against its peers (VTK's readers and writers through python3-vtk9).
+add_test(NAME interop_vtu COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtu_interop.py
+                                  --strata $<TARGET_FILE:strata_cli> --workdir ${CMAKE_CURRENT_BINARY_DIR}/vtu)
+set_tests_properties(interop_vtu PROPERTIES LABELS interop TIMEOUT 600)
 
 # Legacy .vtk files written by VTK's vtkUnstructuredGridWriter, and Gmsh's own .msh files.
 add_test(NAME interop_legacy_vtk COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/legacy_vtk_interop.py
@@ -5,3 +9,8 @@ add_test(NAME interop_legacy_vtk COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE
 add_test(NAME interop_gmsh COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/gmsh_interop.py
                                    --strata $<TARGET_FILE:strata_cli>)
 set_tests_properties(interop_legacy_vtk interop_gmsh PROPERTIES LABELS interop TIMEOUT 600)
+
+# Filters against VTK's contour and cutter on the same grids (areas within 0.1 %).
+add_test(NAME interop_filters_vtk COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/filters_vtk.py
+                                          --strata $<TARGET_FILE:strata_cli> --workdir ${CMAKE_CURRENT_BINARY_DIR}/filters)
+set_tests_properties(interop_filters_vtk PROPERTIES LABELS interop TIMEOUT 900)

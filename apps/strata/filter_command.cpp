@@ -1,0 +1,61 @@
+#include "apps/strata/filter_command.hpp"
+
+#include <charconv>
+
+#include <nlohmann/json.hpp>
+
+#include "filters/measure.hpp"
+#include "io/mesh_io.hpp"
+
+namespace strata::cli {
+
+void add_filter_io(CLI::App* cmd, FilterIo& io) {
+  cmd->add_option("input", io.input, "Input mesh (.vtu, .vtk, .msh)")->required();
+  cmd->add_option("-o,--output", io.output, "Output file (.vtp, or .vtu)");
+  cmd->add_flag("--json", io.json, "Print one JSON object with the output's size and the filter's time");
+  add_write_options(cmd, io.write);
+}
+
+std::vector<double> parse_numbers(const std::string& text, const std::string& what) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    double value = 0;
+    const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), value);
+    if (item.empty() || ec != std::errc() || end != item.data() + item.size())
+      fail("{}: '{}' is not a number (expected a comma-separated list such as 0.2,0.5)", what, item);
+    out.push_back(value);
+    start = comma + 1;
+  }
+  return out;
+}
+
+void finish_filter(const FilterIo& io, const mesh::Mesh& output, const filters::FilterReport& report) {
+  for (const auto& w : report.warnings) fmt::print(stderr, "strata: warning: {}\n", w);
+  if (!io.output.empty()) io::write_mesh(output, io.output, io.write.resolve());
+  const int dimension = output.dimension();
+  nlohmann::json j;
+  if (dimension == 1) {
+    j["lines"] = output.cell_count();
+    j["length"] = filters::total_length(output);
+  } else {
+    j["triangles"] = output.cell_count();
+    j["area"] = filters::surface_area(output);
+  }
+  j["points"] = output.point_count();
+  j["seconds"] = report.seconds;
+  j["cells_visited"] = report.cells_visited;
+  if (io.json) {
+    fmt::print("{}\n", j.dump());
+    return;
+  }
+  if (dimension == 1)
+    fmt::print("{} lines, {} points, length {:.6g}", output.cell_count(), output.point_count(), j["length"].get<double>());
+  else
+    fmt::print("{} triangles, {} points, area {:.6g}", output.cell_count(), output.point_count(), j["area"].get<double>());
+  fmt::print(" in {:.4f} s{}\n", report.seconds, io.output.empty() ? "" : " -> " + io.output);
+}
+
+}  // namespace strata::cli

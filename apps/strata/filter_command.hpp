@@ -1,0 +1,32 @@
+// What the filter commands share: an input mesh, an output file, and a report printed as
+// text or as one JSON object ({"triangles", "points", "area", "seconds"} for surfaces,
+// {"lines", "points", "length", "seconds"} for lines). Warnings go to stderr.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/strata/write_options.hpp"
+#include "filters/filter_report.hpp"
+#include "mesh/mesh.hpp"
+
+namespace strata::cli {
+
+struct FilterIo {
+  std::string input, output;
+  bool json = false;
+  WriteOptions write;
+};
+
+/// Adds IN, -o OUT, --json and the write options to `cmd`.
+void add_filter_io(CLI::App* cmd, FilterIo& io);
+
+/// Parses "a,b,c" into numbers; `what` names the option in the error.
+std::vector<double> parse_numbers(const std::string& text, const std::string& what);
+
+/// Writes the output (if -o was given), prints warnings and the report.
+void finish_filter(const FilterIo& io, const mesh::Mesh& output, const filters::FilterReport& report);
+
+}  // namespace strata::cli
