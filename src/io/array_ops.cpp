@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "core/parallel.hpp"
+#include "io/owned_array.hpp"
 
 namespace strata::io {
 namespace {
@@ -123,7 +124,7 @@ DataArray concat_arrays(std::span<const DataArray> parts, DType type, int compon
       });
       first += part.size();
     }
-    return DataArray::owned(std::move(out), components);
+    return owned_array(std::move(out), components);
   });
 }
 
@@ -139,7 +140,7 @@ DataArray gather_tuples(const DataArray& data, std::span<const std::size_t> inde
             for (int c = 0; c < nc; ++c) out[i * nc + c] = view(index[i], c);
         },
         kTupleGrain);
-    return DataArray::owned(std::move(out), nc);
+    return owned_array(std::move(out), nc);
   });
 }
 

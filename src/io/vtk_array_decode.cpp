@@ -9,6 +9,7 @@
 #include "io/array_ops.hpp"
 #include "io/base64.hpp"
 #include "io/byte_cursor.hpp"
+#include "io/owned_array.hpp"
 #include "io/vtk_compression.hpp"
 #include "io/vtk_xml_arrays.hpp"
 
@@ -100,7 +101,7 @@ DataArray decode_ascii_as(const ArraySource& source, const ArrayRequest& request
   if (values.size() % nc != 0)
     fail_in_text(buffer, offset_of(last), "{}: {} values is not a whole number of {}-component tuples", request.what,
                  values.size(), nc);
-  return DataArray::owned(std::move(values), request.components);
+  return owned_array(std::move(values), request.components);
 }
 
 DataArray decode_ascii(const ArraySource& source, const ArrayRequest& request, const FileBuffer& buffer) {
@@ -194,7 +195,7 @@ VtkBlockHeader read_block_header(PayloadReader& in, const VtkBinaryFormat& forma
 
 // An owned array of `count` tuples whose bytes `fill` writes.
 template <class Fill>
-DataArray owned_array(DType dtype, std::uint64_t count, int components, Fill&& fill) {
+DataArray filled_array(DType dtype, std::uint64_t count, int components, Fill&& fill) {
   std::span<std::byte> bytes;
   DataArray out = uninitialized_array(dtype, static_cast<std::size_t>(count), components, bytes);
   fill(bytes);
@@ -253,12 +254,12 @@ DataArray decode_binary(PayloadReader& in, const ArrayRequest& request, const Vt
     if (auto span = in.view(bytes, request.what)) {
       const bool aligned = reinterpret_cast<std::uintptr_t>(span->data()) % element == 0;
       if (!swap && aligned) return view_array(request.dtype, span->data(), count, request.components, buffer);
-      return owned_array(request.dtype, count, request.components, [&](std::span<std::byte> out) {
+      return filled_array(request.dtype, count, request.components, [&](std::span<std::byte> out) {
         parallel_copy(out, *span);
         if (swap) byteswap_elements(out, element);
       });
     }
-    return owned_array(request.dtype, count, request.components, [&](std::span<std::byte> out) {
+    return filled_array(request.dtype, count, request.components, [&](std::span<std::byte> out) {
       in.read(out, request.what);
       if (swap) byteswap_elements(out, element);
     });
@@ -275,7 +276,7 @@ DataArray decode_binary(PayloadReader& in, const ArrayRequest& request, const Vt
     in.read(scratch, request.what);
     compressed = scratch;
   }
-  return owned_array(request.dtype, count, request.components, [&](std::span<std::byte> out) {
+  return filled_array(request.dtype, count, request.components, [&](std::span<std::byte> out) {
     if (auto failure = decompress_vtk_blocks(blocks, compressed, out)) {
       // For base64 the offset within the decoded bytes maps to about 4/3 as many characters.
       const std::uint64_t at = blocks_at + (span ? failure->offset : failure->offset / 3 * 4);

@@ -4,6 +4,7 @@
 
 #include "core/parallel.hpp"
 #include "io/array_ops.hpp"
+#include "io/owned_array.hpp"
 
 namespace strata::io {
 namespace {
@@ -45,7 +46,7 @@ DataArray materialize_points(const Source& source) {
       xyz[3 * i + 2] = p.z;
     }
   });
-  return DataArray::owned(std::move(xyz), 3);
+  return owned_array(std::move(xyz), 3);
 }
 
 // Every cell through the source's get(), octahedra split into tetrahedra. Two passes: sizes,

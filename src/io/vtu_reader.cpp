@@ -6,6 +6,7 @@
 
 #include "core/parallel.hpp"
 #include "io/array_ops.hpp"
+#include "io/owned_array.hpp"
 #include "io/piece_merge.hpp"
 #include "io/vtk_xml_document.hpp"
 
@@ -77,7 +78,7 @@ DataArray VtuParser::integer_array(pugi::xml_node node, std::uint64_t tuples) co
 DataArray VtuParser::points(pugi::xml_node piece, std::uint64_t count) const {
   const pugi::xml_node node = piece.child("Points").child("DataArray");
   if (!node) {
-    if (count == 0) return DataArray::owned(std::vector<float>{}, 3);
+    if (count == 0) return owned_array(std::vector<float>{}, 3);
     doc_.error(piece, "has {} points but no <Points> array", count);
   }
   auto values = array(node, count);

@@ -4,6 +4,7 @@
 
 #include <pugixml.hpp>
 
+#include "io/owned_array.hpp"
 #include "io/vtp_writer.hpp"
 #include "io/vtu_reader.hpp"
 #include "io/vtu_test_support.hpp"
@@ -218,7 +219,7 @@ TEST(VtuWriter, OctahedraBecomeFourTetrahedra) {
 }
 
 TEST(VtuWriter, EmptyMesh) {
-  Mesh m(UnstructuredMesh(DataArray::owned(std::vector<float>{}, 3), DataArray::owned(std::vector<std::uint8_t>{}),
+  Mesh m(UnstructuredMesh(owned_array(std::vector<float>{}, 3), DataArray::owned(std::vector<std::uint8_t>{}),
                           DataArray::owned(std::vector<std::int64_t>{0}),
                           DataArray::owned(std::vector<std::int64_t>{})));
   for (const auto& options : all_options()) {
