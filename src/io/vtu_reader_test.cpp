@@ -179,7 +179,7 @@ TEST(VtuReader, ReadsVtkBigEndianUInt64Compressed) {
 
 TEST(VtuReader, AppendedRawIsZeroCopyWhenAligned) {
   const std::string file = vtu_to_string(read_text(ascii_tet()));
-  const mesh::Mesh m = read_text(file);
+  const mesh::Mesh m = read_vtu_buffer(buffer_of(file));
   const auto* begin = reinterpret_cast<const std::byte*>(file.data());
   auto inside = [&](const DataArray& a) {
     return a.layout().base[0] >= begin && a.layout().base[0] < begin + file.size();

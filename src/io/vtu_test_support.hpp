@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstring>
+#include <deque>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,7 +22,13 @@ inline std::shared_ptr<const FileBuffer> buffer_of(const std::string& text, std:
   return FileBuffer::external(std::as_bytes(std::span<const char>(text.data(), text.size())), std::move(name));
 }
 
-inline mesh::Mesh read_text(const std::string& text) { return read_vtu_buffer(buffer_of(text)); }
+/// Reads `text` as a .vtu. Arrays may view the text (zero copy), so a copy of it is kept
+/// for the rest of the test program.
+inline mesh::Mesh read_text(const std::string& text) {
+  static std::deque<std::string> kept;
+  kept.push_back(text);
+  return read_vtu_buffer(buffer_of(kept.back()));
+}
 
 /// Expects reading `text` to throw strata::Error whose what() names the file and a
 /// position (a line or a byte offset) and contains `needle`.
