@@ -96,7 +96,7 @@ void UnstructuredMesh::verify(std::string_view context) const {
         if (!single_shape_) {
           const auto code = static_cast<std::uint8_t>(cells.shape(i));
           const auto first = offsets_.as_int64(i), last = offsets_.as_int64(i + 1);
-          bad = !is_valid_shape(code) || last < first || last > static_cast<std::int64_t>(connectivity_.size()) ||
+          bad = !is_valid_shape(code) || first < 0 || last < first || last > static_cast<std::int64_t>(connectivity_.size()) ||
                 last - first != vertex_count(static_cast<CellShape>(code));
         }
         if (!bad) {
@@ -117,7 +117,7 @@ void UnstructuredMesh::verify(std::string_view context) const {
     const auto code = static_cast<int>(shapes_.as_int64(i));
     if (!is_valid_shape(static_cast<std::uint8_t>(code))) fail("{}: cell {} has unknown cell type {}", context, i, code);
     const auto first = offsets_.as_int64(i), last = offsets_.as_int64(i + 1);
-    if (last < first || last > static_cast<std::int64_t>(connectivity_.size()))
+    if (first < 0 || last < first || last > static_cast<std::int64_t>(connectivity_.size()))
       fail("{}: cell {} has inconsistent offsets {}..{}", context, i, first, last);
     const int expected = vertex_count(static_cast<CellShape>(code));
     if (last - first != expected)
