@@ -14,3 +14,8 @@ set_tests_properties(interop_legacy_vtk interop_gmsh PROPERTIES LABELS interop T
 add_test(NAME interop_filters_vtk COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/filters_vtk.py
                                           --strata $<TARGET_FILE:strata_cli> --workdir ${CMAKE_CURRENT_BINARY_DIR}/filters)
 set_tests_properties(interop_filters_vtk PROPERTIES LABELS interop TIMEOUT 900)
+
+# strata render against VTK on Mesa llvmpipe under xvfb-run: coverage masks agree in 99 % of pixels.
+add_test(NAME interop_render_vtk COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/render_vtk.py
+                                         --strata $<TARGET_FILE:strata_cli> --workdir ${CMAKE_CURRENT_BINARY_DIR}/render)
+set_tests_properties(interop_render_vtk PROPERTIES LABELS interop TIMEOUT 600)
