@@ -17,7 +17,7 @@ include(cmake/warnings.cmake)
 
 # The library: one folder per layer (see DESIGN.md); sources are found by name so that
 # a new file needs no CMake edit. Unit tests (*_test.cpp) sit beside their sources.
-set(STRATA_LAYERS core mesh io filters ${STRATA_EXTRA_LAYERS})
+set(STRATA_LAYERS core mesh io filters render ${STRATA_EXTRA_LAYERS})
 list(REMOVE_DUPLICATES STRATA_LAYERS)
 set(STRATA_SOURCES)
 set(STRATA_TEST_SOURCES)
@@ -36,7 +36,7 @@ add_library(strata_cli_includes INTERFACE)
 add_library(strata STATIC ${STRATA_SOURCES})
 target_include_directories(strata PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(strata_cli_includes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strata PUBLIC TBB::tbb fmt::fmt PRIVATE strata_warnings ZLIB::ZLIB pugixml::pugixml
+target_link_libraries(strata PUBLIC TBB::tbb fmt::fmt PRIVATE strata_warnings ZLIB::ZLIB PNG::PNG pugixml::pugixml
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(strata PUBLIC STRATA_VERSION="${PROJECT_VERSION}")
 
