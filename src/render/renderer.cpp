@@ -1,0 +1,88 @@
+#include "render/renderer.hpp"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include "core/error.hpp"
+#include "core/timer.hpp"
+#include "render/geometry_stage.hpp"
+#include "render/shading.hpp"
+
+namespace strata::render {
+
+Camera fit_camera(const Scene& scene, int width, int height, Camera camera) {
+  if (width < 1 || height < 1) fail("image size {}x{} is empty", width, height);
+  camera.fit(scene.bounds(), static_cast<double>(width) / height);
+  return camera;
+}
+
+Framebuffer Renderer::render(const Scene& scene, const Camera& camera, const RenderOptions& options,
+                             RenderStats* stats) {
+  Stopwatch frame_clock;
+  const int scale = options.ssaa ? 2 : 1;
+  if (options.width < 1 || options.height < 1 || options.width * scale > 16384 || options.height * scale > 16384)
+    fail("image size {}x{} is not within 1x1 .. {}x{}", options.width, options.height, 16384 / scale, 16384 / scale);
+  const int width = options.width * scale, height = options.height * scale;
+  Framebuffer target(width, height);
+  FrameTransform frame(camera, width, height);
+  RenderStats s;
+
+  // Geometry: every vertex once.
+  Stopwatch clock;
+  const auto& drawables = scene.drawables();
+  if (screen_.size() < drawables.size()) screen_.resize(drawables.size());
+  std::vector<FrameDrawable> draws(drawables.size());
+  std::uint32_t first = 0;
+  bool any_lines = false;
+  for (std::size_t k = 0; k < drawables.size(); ++k) {
+    const PreparedDrawable& d = drawables[k];
+    FrameDrawable& fd = draws[k];
+    fd.prepared = &d;
+    fd.screen = &screen_[k];
+    fd.first_triangle = first;
+    fd.draw_surface = d.draws_surface();
+    fd.draw_lines = d.draws_lines() && d.line_count > 0;
+    any_lines |= fd.draw_lines;
+    first += static_cast<std::uint32_t>(d.triangle_count);
+    if (fd.draw_surface) transform_vertices(d, frame, screen_[k]);
+  }
+  frame.polygon_offset = any_lines;
+  s.transform_s = clock.seconds();
+
+  // Binning.
+  clock.restart();
+  const TileGrid grid(width, height);
+  binner_.build(draws, frame, grid);
+  s.bin_s = clock.seconds();
+
+  // Rasterize and resolve, tile by tile; each thread keeps one tile buffer.
+  clock.restart();
+  RasterSettings settings;
+  settings.polygon_offset = any_lines;
+  settings.hook = options.fragment_hook ? &options.fragment_hook : nullptr;
+  tbb::enumerable_thread_specific<TileBuffer> buffers;
+  tbb::parallel_for(tbb::blocked_range<int>(0, grid.count(), 1), [&](const tbb::blocked_range<int>& range) {
+    TileBuffer& buffer = buffers.local();
+    for (int t = range.begin(); t < range.end(); ++t) {
+      rasterize_tile(t, grid, binner_, draws, settings, buffer);
+      shade_tile(buffer, draws, binner_, frame, options.background, target);
+    }
+  });
+  s.raster_s = clock.seconds();
+
+  if (options.ssaa) {
+    clock.restart();
+    target = target.downsampled_2x2();
+    s.resolve_s = clock.seconds();
+  }
+  const BinStats& b = binner_.stats();
+  s.triangles = b.triangles;
+  s.binned = b.binned;
+  s.clipped = b.clipped;
+  s.lines = b.lines;
+  s.seconds = frame_clock.seconds();
+  if (stats) *stats = s;
+  return target;
+}
+
+}  // namespace strata::render

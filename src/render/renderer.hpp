@@ -1,0 +1,57 @@
+// Renderer: one frame of a Scene through a Camera into a Framebuffer.
+//
+//   transform (per vertex, parallel) -> bin (per triangle chunk, parallel)
+//   -> rasterize + shade (per tile, parallel: threads own tiles) [-> 2x2 resolve]
+//
+// A Renderer keeps its per-frame buffers (screen-space vertices, bins) between frames, so
+// rendering the same scene again allocates nothing; a Renderer is used by one thread at a
+// time (it is parallel inside). The renderer needs no memory beyond those buffers, the
+// framebuffer, and one tile buffer per thread.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "render/binning.hpp"
+#include "render/camera.hpp"
+#include "render/framebuffer.hpp"
+#include "render/rasterizer.hpp"
+#include "render/scene.hpp"
+
+namespace strata::render {
+
+struct RenderOptions {
+  int width = 1280, height = 1024;
+  Rgba8 background{82, 87, 110, 255};  ///< ParaView's default (0.32, 0.34, 0.43)
+  /// 2x2 supersampling: rasterize at twice the size and average. Off by default: then no
+  /// pixel is blended with the background, and the background colour is exact.
+  bool ssaa = false;
+  /// Sees every covered sample (testing; the future fragment-list path). Slows rendering.
+  FragmentHook fragment_hook{};
+};
+
+struct RenderStats {
+  std::size_t triangles = 0;  ///< submitted (drawn surfaces)
+  std::size_t binned = 0;     ///< that reached a tile (the rest were culled, outside, or too small)
+  std::size_t clipped = 0;    ///< that went through the clipper
+  std::size_t lines = 0;
+  double transform_s = 0, bin_s = 0, raster_s = 0, resolve_s = 0;
+  double seconds = 0;  ///< the whole frame
+};
+
+/// A camera looking at the scene VTK-style: the default camera (looking down -z, y up,
+/// 30 degrees) fitted to the scene's bounds, as vtkRenderer::ResetCamera does.
+Camera fit_camera(const Scene& scene, int width, int height, Camera camera = {});
+
+class Renderer {
+ public:
+  /// Renders the scene. The camera's clipping range is used as given (see Camera::fit).
+  Framebuffer render(const Scene& scene, const Camera& camera, const RenderOptions& options,
+                     RenderStats* stats = nullptr);
+
+ private:
+  std::vector<ScreenVertices> screen_;
+  Binner binner_;
+};
+
+}  // namespace strata::render
