@@ -142,6 +142,7 @@ std::string VtkXmlWriter::to_string() {
   out.reserve(out.size() + appended_size_ + kAppendedEnd.size());
   for (std::size_t i = 0; i < appended_.size(); ++i) {
     out.append(padding_[i], '\0');
+    // std::string::append(nullptr, 0) is fine; the buffers here may be empty.
     out.append(reinterpret_cast<const char*>(appended_[i].header.data()), appended_[i].header.size());
     out.append(reinterpret_cast<const char*>(appended_[i].body.data()), appended_[i].body.size());
   }
@@ -149,20 +150,29 @@ std::string VtkXmlWriter::to_string() {
   return out;
 }
 
+namespace {
+
+// fwrite with an empty span may get a null pointer, which fwrite's contract
+// forbids even for zero bytes (UBSan: nonnull-attribute).
+bool write_bytes(std::FILE* file, const void* data, std::size_t size) {
+  return size == 0 || std::fwrite(data, 1, size, file) == size;
+}
+
+}  // namespace
+
 void VtkXmlWriter::write_file(const std::string& path) {
   finish();
   std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "wb"));
   if (!file) fail("{}: cannot write: {}", path, std::strerror(errno));
-  bool ok = std::fwrite(xml_.data(), 1, xml_.size(), file.get()) == xml_.size();
+  bool ok = write_bytes(file.get(), xml_.data(), xml_.size());
   const char zeros[kDataAlignment] = {};
   for (std::size_t i = 0; ok && i < appended_.size(); ++i) {
     const auto& payload = appended_[i];
-    ok = std::fwrite(zeros, 1, padding_[i], file.get()) == padding_[i] &&
-         std::fwrite(payload.header.data(), 1, payload.header.size(), file.get()) == payload.header.size() &&
-         std::fwrite(payload.body.data(), 1, payload.body.size(), file.get()) == payload.body.size();
+    ok = write_bytes(file.get(), zeros, padding_[i]) &&
+         write_bytes(file.get(), payload.header.data(), payload.header.size()) &&
+         write_bytes(file.get(), payload.body.data(), payload.body.size());
   }
-  if (ok && !appended_.empty())
-    ok = std::fwrite(kAppendedEnd.data(), 1, kAppendedEnd.size(), file.get()) == kAppendedEnd.size();
+  if (ok && !appended_.empty()) ok = write_bytes(file.get(), kAppendedEnd.data(), kAppendedEnd.size());
   if (!ok || std::fclose(file.release()) != 0) fail("{}: write failed: {}", path, std::strerror(errno));
 }
 
