@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   strata::cli::add_shrink_command(app);
   strata::cli::add_edges_command(app);
   strata::cli::add_quality_command(app);
+  strata::cli::add_render_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
