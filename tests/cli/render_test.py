@@ -1,0 +1,147 @@
+#!/usr/bin/python3
+"""End-to-end tests of `strata render`: image size, JSON report, depth dump, exit codes.
+
+usage: render_test.py --strata PATH --workdir DIR"""
+import argparse, json, os, struct, subprocess, sys, unittest, zlib
+
+ARGS = None
+
+
+def run(*args, check=True):
+    r = subprocess.run([ARGS.strata, *args], capture_output=True, text=True, timeout=300)
+    if check and r.returncode != 0:
+        raise AssertionError(f"strata {' '.join(args)} exited {r.returncode}: {r.stderr}")
+    return r
+
+
+def work(name):
+    os.makedirs(ARGS.workdir, exist_ok=True)
+    return os.path.join(ARGS.workdir, name)
+
+
+def png_pixels(path):
+    """(width, height, rows of RGBA bytes) of an 8-bit RGBA PNG, decoded with zlib only."""
+    with open(path, "rb") as fh:
+        data = fh.read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", path
+    pos, idat, width, height = 8, b"", 0, 0
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b"IHDR":
+            width, height, depth, color = struct.unpack(">IIBB", body[:10])
+            assert (depth, color) == (8, 6), "expected 8-bit RGBA"
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + length
+    raw = zlib.decompress(idat)
+    stride = width * 4
+    rows, prev = [], bytearray(stride)
+    for y in range(height):
+        f = raw[y * (stride + 1)]
+        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - 4] if i >= 4 else 0
+            b = prev[i]
+            c = prev[i - 4] if i >= 4 else 0
+            if f == 1:
+                line[i] = (line[i] + a) & 255
+            elif f == 2:
+                line[i] = (line[i] + b) & 255
+            elif f == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(bytes(line))
+        prev = line
+    return width, height, rows
+
+
+def covered(rows, background):
+    bg = bytes(background) + b"\xff"
+    return sum(1 for row in rows for i in range(0, len(row), 4) if row[i:i + 4] != bg)
+
+
+class Render(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.box = work("render_box.vtu")
+        cls.shell = work("render_shell.vtu")
+        run("generate", "box", "--shape", "hex", "--n", "6", "-o", cls.box)
+        run("generate", "shell", "--mt", "4", "--nr", "2", "-o", cls.shell)
+
+    def test_help(self):
+        self.assertIn("--camera-position", run("render", "--help").stdout)
+
+    def test_image_size_and_json(self):
+        out = work("box.png")
+        r = run("render", self.box, "--size", "96x64", "--color-by", "gauss", "-o", out, "--json")
+        j = json.loads(r.stdout)
+        for key in ("triangles", "render_s", "total_s"):
+            self.assertIn(key, j)
+        self.assertEqual(j["triangles"], 6 * 6 * 6 * 2)  # the boundary's quads, split
+        w, h, rows = png_pixels(out)
+        self.assertEqual((w, h), (96, 64))
+        self.assertGreater(covered(rows, (82, 87, 110)), 0.1 * w * h)
+
+    def test_background_is_exact_and_corners_empty(self):
+        out = work("shell.png")
+        run("render", self.shell, "--size", "80x60", "--background", "#102030", "-o", out)
+        w, h, rows = png_pixels(out)
+        self.assertEqual(rows[0][:4], bytes((16, 32, 48, 255)))
+        n = covered(rows, (16, 32, 48))
+        self.assertGreater(n, 0.1 * w * h)
+        self.assertLess(n, 0.8 * w * h)
+
+    def test_filters_camera_and_depth(self):
+        out, depth = work("mix.png"), work("mix.raw")
+        r = run("render", self.box, "--contour", "gauss=0.3,0.6", "--slice", "0.5,0.5,0.5,0,0,1", "--color-by",
+                "distance", "--colormap", "cool-warm", "--edges", "--azimuth", "30", "--elevation", "20", "--zoom",
+                "1.5", "--size", "64x48", "--depth", depth, "-o", out, "--json")
+        j = json.loads(r.stdout)
+        self.assertGreater(j["triangles"], 0)
+        self.assertAlmostEqual(j["camera"]["view_angle"], 20.0)
+        self.assertEqual(os.path.getsize(depth), 64 * 48 * 4)
+        with open(depth, "rb") as fh:
+            values = struct.unpack(f"<{64 * 48}f", fh.read())
+        self.assertEqual(values[0], 1.0)
+        self.assertLess(min(values), 1.0)
+        explicit = run("render", self.box, "--camera-position", "2,-1.5,1.8", "--focal-point", "0.5,0.5,0.5",
+                       "--view-up", "0,0,1", "--view-angle", "35", "--size", "64x48", "-o", out, "--json")
+        cam = json.loads(explicit.stdout)["camera"]
+        self.assertEqual(cam["position"], [2.0, -1.5, 1.8])
+        self.assertEqual(cam["view_angle"], 35.0)
+
+    def test_bad_options_exit_2_naming_the_option(self):
+        cases = [
+            (["--size", "0x5"], "--size"),
+            (["--size", "big"], "--size"),
+            (["--background", "#12"], "--background"),
+            (["--contour", "gauss"], "--contour"),
+            (["--slice", "1,2,3"], "--slice"),
+            (["--colormap", "nosuch"], "nosuch"),
+            (["--colormap", work("missing.json")], "missing.json"),
+            (["--color-by", "nosuch"], "--color-by"),
+            (["--camera-position", "1,2,3"], "--focal-point"),
+            (["--camera-position", "1,2", "--focal-point", "0,0,0"], "--camera-position"),
+            (["--camera-position", "0,0,5", "--focal-point", "0,0,0", "--view-up", "0,0,1"], "--view-up"),
+            (["--zoom", "0"], "--zoom"),
+            (["--view-angle", "190"], "--view-angle"),
+        ]
+        for extra, needle in cases:
+            size = [] if "--size" in extra else ["--size", "16x16"]
+            r = run("render", self.box, "-o", work("bad.png"), *size, *extra, check=False)
+            self.assertEqual(r.returncode, 2, (extra, r.stderr))
+            self.assertIn(needle, r.stderr, extra)
+        r = run("render", work("nonexistent.vtu"), "-o", work("bad.png"), check=False)
+        self.assertEqual(r.returncode, 2)
+
+
+if __name__ == "__main__":
+    p = argparse.ArgumentParser()
+    p.add_argument("--strata", required=True)
+    p.add_argument("--workdir", required=True)
+    ARGS, rest = p.parse_known_args()
+    unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)
