@@ -19,10 +19,10 @@ AGREEMENT = 0.99
 MIN_COVERAGE = 0.03  # of the image; an empty or nearly empty picture fails
 
 CAMERA_BOX = {"position": [2.3, -1.5, 1.8], "focal_point": [0.5, 0.45, 0.5], "view_up": [0.0, 0.0, 1.0],
-              "view_angle": 30.0}
+              "view_angle": 20.0}
 CAMERA_SHELL = {"position": [2.2, 1.4, 1.6], "focal_point": [0.0, 0.0, 0.0], "view_up": [0.0, 0.0, 1.0],
                 "view_angle": 45.0}
-CAMERA_SLICE = {"position": [-0.8, -1.9, 2.4], "focal_point": [0.5, 0.5, 0.5], "view_up": [0.0, 1.0, 0.0],
+CAMERA_SLICE = {"position": [1.4, 0.1, 3.1], "focal_point": [0.5, 0.5, 0.5], "view_up": [0.0, 1.0, 0.0],
                 "view_angle": 35.0}
 
 
