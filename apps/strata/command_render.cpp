@@ -226,17 +226,17 @@ void run(const RenderCommand& o) {
   render::Renderer renderer;
   render::RenderStats stats;
   std::vector<double> times;
-  render::Framebuffer image;
+  const render::Framebuffer* image = nullptr;
   for (int f = 0; f < o.frames; ++f) {
-    image = renderer.render(scene, camera, options, &stats);
+    image = &renderer.render(scene, camera, options, &stats);
     times.push_back(stats.seconds);
   }
   // Steady state: the median of the frames after the first (which also allocates).
   if (times.size() > 1) times.erase(times.begin());
   std::sort(times.begin(), times.end());
   const double render_s = times[times.size() / 2];
-  if (!o.output.empty()) image.write_png(o.output);
-  if (!o.depth_output.empty()) image.write_depth(o.depth_output);
+  if (!o.output.empty()) image->write_png(o.output);
+  if (!o.depth_output.empty()) image->write_depth(o.depth_output);
 
   const double total_s = total.seconds();
   if (o.json) {

@@ -47,9 +47,13 @@ Rgba8 parse_color(const std::string& text, const std::string& what) {
   return {q(v[0]), q(v[1]), q(v[2]), q(v[3])};
 }
 
-Framebuffer::Framebuffer(int width, int height) : width_(width), height_(height) {
+Framebuffer::Framebuffer(int width, int height) { resize(width, height); }
+
+void Framebuffer::resize(int width, int height) {
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
     fail("image size {}x{} is not within 1x1 .. 16384x16384", width, height);
+  width_ = width;
+  height_ = height;
   color_.resize(pixel_count() * 4);
   depth_.resize(pixel_count());
 }
@@ -82,7 +86,13 @@ std::size_t Framebuffer::count_not(Rgba8 background) const {
 }
 
 Framebuffer Framebuffer::downsampled_2x2() const {
-  Framebuffer out(std::max(1, width_ / 2), std::max(1, height_ / 2));
+  Framebuffer out;
+  downsample_2x2_into(out);
+  return out;
+}
+
+void Framebuffer::downsample_2x2_into(Framebuffer& out) const {
+  out.resize(std::max(1, width_ / 2), std::max(1, height_ / 2));
   for_each(
       IndexRange{0, static_cast<std::size_t>(out.height_)},
       [&](std::size_t y) {
@@ -100,7 +110,6 @@ Framebuffer Framebuffer::downsampled_2x2() const {
         }
       },
       8);
-  return out;
 }
 
 void Framebuffer::write_png(const std::string& path) const { io::write_png(path, color_.data(), width_, height_); }

@@ -27,6 +27,9 @@ class Framebuffer {
   /// Throws strata::Error for sizes outside 1..16384.
   Framebuffer(int width, int height);
 
+  /// Changes the size, keeping the memory when it does not change (contents undefined).
+  void resize(int width, int height);
+
   int width() const { return width_; }
   int height() const { return height_; }
   std::size_t pixel_count() const { return static_cast<std::size_t>(width_) * height_; }
@@ -48,6 +51,8 @@ class Framebuffer {
   /// The 2x2 box-filtered image, half the size in each direction (supersampling's resolve);
   /// depth keeps the nearest of the four samples.
   Framebuffer downsampled_2x2() const;
+  /// The same into `out` (resized), without allocating when its size is already right.
+  void downsample_2x2_into(Framebuffer& out) const;
 
   /// Writes the colour as PNG (fast settings) and the depth as raw little-endian float32,
   /// rows top to bottom.

@@ -271,7 +271,7 @@ void line_quad(const PreparedDrawable& d, std::size_t segment, std::uint32_t dra
     dx = 1;
     dy = 0;
   }
-  const double h = d.source.line_width * 0.5;
+  const double h = d.source.line_width * f.line_scale * 0.5;
   const double px = -dy * h, py = dx * h;
   const double corner_x[4] = {sx[0] - dx * h - px, sx[0] - dx * h + px, sx[1] + dx * h + px, sx[1] + dx * h - px};
   const double corner_y[4] = {sy[0] - dy * h - py, sy[0] - dy * h + py, sy[1] + dy * h + py, sy[1] + dy * h - py};

@@ -30,6 +30,7 @@ struct FrameTransform {
   float rotation[9];                ///< the view's rotation (normals to view space)
   double guard_x = 1, guard_y = 1;  ///< guard band half-widths in NDC units of w
   bool polygon_offset = false;      ///< push surfaces behind coincident lines
+  double line_scale = 1;            ///< raster pixels per image pixel (2 with supersampling)
 
   FrameTransform(const Camera& camera, int raster_width, int raster_height);
 };

@@ -16,15 +16,17 @@ Camera fit_camera(const Scene& scene, int width, int height, Camera camera) {
   return camera;
 }
 
-Framebuffer Renderer::render(const Scene& scene, const Camera& camera, const RenderOptions& options,
-                             RenderStats* stats) {
+const Framebuffer& Renderer::render(const Scene& scene, const Camera& camera, const RenderOptions& options,
+                                    RenderStats* stats) {
   Stopwatch frame_clock;
   const int scale = options.ssaa ? 2 : 1;
   if (options.width < 1 || options.height < 1 || options.width * scale > 16384 || options.height * scale > 16384)
     fail("image size {}x{} is not within 1x1 .. {}x{}", options.width, options.height, 16384 / scale, 16384 / scale);
   const int width = options.width * scale, height = options.height * scale;
-  Framebuffer target(width, height);
+  Framebuffer& target = raster_;
+  target.resize(width, height);
   FrameTransform frame(camera, width, height);
+  frame.line_scale = scale;
   RenderStats s;
 
   // Geometry: every vertex once.
@@ -72,7 +74,7 @@ Framebuffer Renderer::render(const Scene& scene, const Camera& camera, const Ren
 
   if (options.ssaa) {
     clock.restart();
-    target = target.downsampled_2x2();
+    target.downsample_2x2_into(resolved_);
     s.resolve_s = clock.seconds();
   }
   const BinStats& b = binner_.stats();
@@ -82,7 +84,7 @@ Framebuffer Renderer::render(const Scene& scene, const Camera& camera, const Ren
   s.lines = b.lines;
   s.seconds = frame_clock.seconds();
   if (stats) *stats = s;
-  return target;
+  return options.ssaa ? resolved_ : target;
 }
 
 }  // namespace strata::render

@@ -46,10 +46,13 @@ Camera fit_camera(const Scene& scene, int width, int height, Camera camera = {})
 class Renderer {
  public:
   /// Renders the scene. The camera's clipping range is used as given (see Camera::fit).
-  Framebuffer render(const Scene& scene, const Camera& camera, const RenderOptions& options,
-                     RenderStats* stats = nullptr);
+  /// The image lives in the renderer until the next render (copy it to keep it): reusing
+  /// its memory saves the page faults of a fresh 10 MB buffer every frame.
+  const Framebuffer& render(const Scene& scene, const Camera& camera, const RenderOptions& options,
+                            RenderStats* stats = nullptr);
 
  private:
+  Framebuffer raster_, resolved_;
   std::vector<ScreenVertices> screen_;
   Binner binner_;
 };
