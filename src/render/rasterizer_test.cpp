@@ -9,6 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+#include "mesh/generate.hpp"
 #include "render/render_test_support.hpp"
 #include "render/renderer.hpp"
 
@@ -311,6 +314,58 @@ TEST(Rasterizer, EdgesAreDrawnOverTheirSurfaceAndHiddenBehindIt) {
   // Edges may only widen the silhouette by their half width.
   EXPECT_GE(b.count_not(bg), a.count_not(bg));
   EXPECT_LT(b.count_not(bg), a.count_not(bg) + 4 * w);
+}
+
+TEST(Rasterizer, ScalarsAreLookedUpPerPixelSoBandsStaySharp) {
+  const int w = 128, h = 128;
+  // A step map: black below the middle, white above.
+  const ColorMap step("step", {{0, 0, 0, 0}, {0.49, 0, 0, 0}, {0.51, 1, 1, 1}, {1, 1, 1, 1}});
+  Scene scene;
+  scene.add({.mesh = triangles({0, 0, 0, 128, 0, 0, 0, 128, 0}, {0, 1, 2}, {0, 1, 0}),
+             .color_by = "s",
+             .color_map = step,
+             .material = {1, 0, 0, 1}});
+  const Framebuffer fb = Renderer().render(scene, pixel_camera(w, h), {.width = w, .height = h});
+  std::size_t black = 0, white = 0, between = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const Rgba8 p = fb.pixel(x, y);
+      if (p == Rgba8{82, 87, 110, 255}) continue;
+      black += p.r == 0;
+      white += p.r == 255;
+      between += p.r > 0 && p.r < 255;
+    }
+  EXPECT_GT(black, 2000u);
+  EXPECT_GT(white, 1800u);                 // s > 0.51: (1 - 0.51)^2 of the 8192-pixel triangle
+  EXPECT_LT(between, std::size_t(2 * h));  // only along the band's edge (the 2% ramp)
+}
+
+TEST(Rasterizer, SameImageWithOneThreadOrAll) {
+  const int w = 300, h = 200;
+  Scene scene;
+  scene.add({.mesh = uv_sphere(1.0, 60, 120), .color_by = "s", .mode = DrawMode::SurfaceWithEdges});
+  scene.add({.mesh = uv_sphere(0.5, 20, 40, {0.8, 0.3, 0.5}), .shading = Shading::Gouraud});
+  const Camera c = fit_camera(scene, w, h);
+  const RenderOptions options{.width = w, .height = h};
+  const Framebuffer all = Renderer().render(scene, c, options);
+  Framebuffer one;
+  {
+    ThreadLimit limit(1);
+    one = Renderer().render(scene, c, options);
+  }
+  EXPECT_EQ(std::vector<std::uint8_t>(all.color(), all.color() + all.pixel_count() * 4),
+            std::vector<std::uint8_t>(one.color(), one.color() + one.pixel_count() * 4));
+}
+
+TEST(Rasterizer, BadDrawablesAreErrors) {
+  Scene scene;
+  EXPECT_THROW(scene.add({.mesh = triangles({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 5})}), Error);
+  EXPECT_THROW(scene.add({.mesh = triangles({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2}), .color_by = "nope"}), Error);
+  EXPECT_THROW(scene.add({.mesh = triangles({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2}), .line_width = 7}), Error);
+  mesh::BoxOptions box;
+  box.n = 2;
+  EXPECT_THROW(scene.add({.mesh = mesh::generate_box(box)}), Error);
+  EXPECT_THROW(Renderer().render(scene, Camera{}, {.width = 0, .height = 10}), Error);
 }
 
 }  // namespace
