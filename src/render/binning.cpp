@@ -60,8 +60,7 @@ void Binner::bin_chunk(Chunk& c, const std::vector<FrameDrawable>& draws, const 
 
   const ScreenVertices& sv = *fd.screen;
   const std::uint32_t* tri = d.triangles;
-  const std::int32_t* X = sv.x.data();
-  const std::int32_t* Y = sv.y.data();
+  const ScreenVertex* V = sv.v.data();
   const std::uint8_t* code = sv.code.data();
   const bool cull = d.source.cull_back_faces;
   const int width = grid.width, height = grid.height;
@@ -86,8 +85,8 @@ void Binner::bin_chunk(Chunk& c, const std::vector<FrameDrawable>& draws, const 
       }
       continue;
     }
-    const std::int64_t x0 = X[i0], x1 = X[i1], x2 = X[i2];
-    const std::int64_t y0 = Y[i0], y1 = Y[i1], y2 = Y[i2];
+    const std::int64_t x0 = V[i0].x, x1 = V[i1].x, x2 = V[i2].x;
+    const std::int64_t y0 = V[i0].y, y1 = V[i1].y, y2 = V[i2].y;
     // Positive area is clockwise on screen (y down), i.e. back-facing in OpenGL terms.
     const std::int64_t area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
     if (area == 0 || (cull && area > 0)) continue;

@@ -120,11 +120,8 @@ FrameTransform::FrameTransform(const Camera& camera, int raster_width, int raste
 
 void ScreenVertices::resize(std::size_t n, bool gouraud) {
   // Grow only: the buffers are reused frame after frame and fully overwritten.
-  if (x.size() < n) {
-    x.resize(n);
-    y.resize(n);
-    z.resize(n);
-    inv_w.resize(n);
+  if (v.size() < n) {
+    v.resize(n);
     code.resize(n);
   }
   if (gouraud && light_diffuse.size() < n) {
@@ -152,10 +149,8 @@ void transform_vertices(const PreparedDrawable& d, const FrameTransform& f, Scre
           // Vertices outside the near, far or guard planes are only used by the clipper,
           // which recomputes them; their screen values are never read.
           const bool ok = !(code & kOutClip);
-          out.x[i] = ok ? round_to_int(c[0] * inv_w * hx + hx) : 0;
-          out.y[i] = ok ? round_to_int(hy - c[1] * inv_w * hy) : 0;
-          out.z[i] = c[2] * inv_w * 0.5f + 0.5f;
-          out.inv_w[i] = inv_w;
+          out.v[i] = {ok ? round_to_int(c[0] * inv_w * hx + hx) : 0, ok ? round_to_int(hy - c[1] * inv_w * hy) : 0,
+                      c[2] * inv_w * 0.5f + 0.5f, inv_w};
         }
         if (!gouraud) return;
         const float* r = f.rotation;
@@ -203,7 +198,7 @@ int clip_triangle(const PreparedDrawable& d, std::uint32_t local, std::uint32_t 
   for (int k = 0; k < n; ++k) {
     if (in[k].original >= 0) {
       const std::uint32_t id = ids[in[k].original];
-      s[k] = {sv.x[id], sv.y[id], sv.z[id], sv.inv_w[id]};
+      s[k] = {sv.v[id].x, sv.v[id].y, sv.v[id].z, sv.v[id].inv_w};
     } else {
       s[k] = to_screen(in[k].c[0], in[k].c[1], in[k].c[2], in[k].c[3], f);
     }

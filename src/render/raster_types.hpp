@@ -32,11 +32,18 @@ inline constexpr std::uint8_t kOutClip = kOutNear | kOutFar | kOutGuard;       /
 inline constexpr std::uint32_t kExplicitBit = 0x80000000u;
 inline constexpr std::uint32_t kNoPrimitive = 0xffffffffu;
 
-/// Per-frame screen-space vertices of one drawable, structure of arrays.
+/// A vertex on screen: fixed-point position (meaningless where its outcode has kOutClip
+/// bits), window depth and 1 / w_clip. Packed in 16 bytes, so that the rasterizer's
+/// random accesses to a triangle's vertices touch one cache line per vertex.
+struct ScreenVertex {
+  std::int32_t x, y;
+  float z, inv_w;
+};
+
+/// Per-frame screen-space vertices of one drawable.
 struct ScreenVertices {
-  std::vector<std::int32_t> x, y;                    ///< fixed point (meaningless where code & kOutClip)
-  std::vector<float> z, inv_w;                       ///< window depth and 1 / w_clip
-  std::vector<std::uint8_t> code;                    ///< outcode
+  std::vector<ScreenVertex> v;
+  std::vector<std::uint8_t> code;                    ///< outcode (read by the binner only)
   std::vector<float> light_diffuse, light_specular;  ///< Gouraud only: per-vertex lighting
   void resize(std::size_t n, bool gouraud);
 };

@@ -92,10 +92,10 @@ void rasterize_bin(const std::uint32_t* begin, const std::uint32_t* end, const B
     }
     while (id >= drawable_end(k)) fd = &draws[++k];
     const std::uint32_t* tri = fd->prepared->triangles + 3 * static_cast<std::size_t>(id - fd->first_triangle);
-    const ScreenVertices& sv = *fd->screen;
-    const std::uint32_t i0 = tri[0], i1 = tri[1], i2 = tri[2];
-    draw_triangle<kHook>(sv.x[i0], sv.y[i0], sv.x[i1], sv.y[i1], sv.x[i2], sv.y[i2], sv.z[i0], sv.z[i1], sv.z[i2], id,
-                         settings.polygon_offset, settings, tile);
+    const ScreenVertex& a = fd->screen->v[tri[0]];
+    const ScreenVertex& b = fd->screen->v[tri[1]];
+    const ScreenVertex& c = fd->screen->v[tri[2]];
+    draw_triangle<kHook>(a.x, a.y, b.x, b.y, c.x, c.y, a.z, b.z, c.z, id, settings.polygon_offset, settings, tile);
   }
 }
 

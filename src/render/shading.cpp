@@ -132,10 +132,11 @@ void shade_tile(const TileBuffer& tile, const std::vector<FrameDrawable>& draws,
           const FrameDrawable& fd = drawable_of(draws, id);
           const std::uint32_t local = id - fd.first_triangle;
           const std::uint32_t* tri = fd.prepared->triangles + 3 * static_cast<std::size_t>(local);
-          const ScreenVertices& sv = *fd.screen;
-          const std::int32_t xs[3] = {sv.x[tri[0]], sv.x[tri[1]], sv.x[tri[2]]};
-          const std::int32_t ys[3] = {sv.y[tri[0]], sv.y[tri[1]], sv.y[tri[2]]};
-          const float ws[3] = {sv.inv_w[tri[0]], sv.inv_w[tri[1]], sv.inv_w[tri[2]]};
+          const ScreenVertex* sv = fd.screen->v.data();
+          const ScreenVertex &v0 = sv[tri[0]], &v1 = sv[tri[1]], &v2 = sv[tri[2]];
+          const std::int32_t xs[3] = {v0.x, v1.x, v2.x};
+          const std::int32_t ys[3] = {v0.y, v1.y, v2.y};
+          const float ws[3] = {v0.inv_w, v1.inv_w, v2.inv_w};
           barycentrics(xs, ys, ws, px, py, b);
           rgba = shade_triangle(fd, local, b, frame);
         }
