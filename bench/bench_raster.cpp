@@ -1,8 +1,8 @@
 // bench_raster: strata's software renderer at 1280x1024, smooth-shaded, Z-buffered, opaque.
 //
 //   bench_raster [--cases iso1M,iso5M] [--frames N]
-//       makes the isosurfaces itself (three values of `gauss` on a generated tetrahedral box,
-//       coloured by `distance`), fits the camera VTK-style, and times all threads and one;
+//       makes the isosurfaces itself (4 or 8 nested values of `gauss` on a uniform grid,
+//       about 1.0M and 5.1M triangles, coloured by `distance`), fits the camera VTK-style, and times all threads and one;
 //   bench_raster MESH [--size WxH] [--frames N] [--threads T] [--color-by F]
 //                [--camera-position x,y,z --focal-point x,y,z --view-up x,y,z --view-angle D]
 //       times a given surface (bench/raster passes the peers' camera this way).
@@ -179,8 +179,8 @@ int main(int argc, char** argv) try {
     int n;
     std::vector<double> values;
   };
-  const std::map<std::string, Case> sizes = {{"iso1M", {160, {0.15, 0.3, 0.45, 0.6}}},
-                                             {"iso5M", {256, {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8}}}};
+  const std::map<std::string, Case> sizes = {{"iso1M", {110, {0.15, 0.3, 0.45, 0.6}}},
+                                             {"iso5M", {192, {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8}}}};
   std::size_t start = 0;
   while (start <= a.cases.size()) {
     const std::size_t comma = std::min(a.cases.find(',', start), a.cases.size());
