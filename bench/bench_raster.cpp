@@ -2,7 +2,8 @@
 //
 //   bench_raster [--cases iso1M,iso5M] [--frames N]
 //       makes the isosurfaces itself (4 or 8 nested values of `gauss` on a uniform grid,
-//       about 1.0M and 5.1M triangles, coloured by `distance`), fits the camera VTK-style, and times all threads and one;
+//       about 1.0M and 5.1M triangles, coloured by `distance`), fits the camera VTK-style
+//       (then azimuth 30, elevation 20), and times all threads and one;
 //   bench_raster MESH [--size WxH] [--frames N] [--threads T] [--color-by F]
 //                [--camera-position x,y,z --focal-point x,y,z --view-up x,y,z --view-angle D]
 //       times a given surface (bench/raster passes the peers' camera this way).
