@@ -97,6 +97,23 @@ DataArray convert_array(const DataArray& data, DType type) {
   return out;
 }
 
+DataArray narrow_ids(const DataArray& ids) {
+  if (ids.dtype() != DType::Int64 || ids.components() != 1 || ids.size() > std::numeric_limits<std::int32_t>::max())
+    return ids;
+  const auto view = ids.view<std::int64_t>();
+  const bool fits = reduce(
+      IndexRange{0, view.size()}, true,
+      [&](std::size_t begin, std::size_t end) {
+        constexpr std::int64_t lo = std::numeric_limits<std::int32_t>::min();
+        constexpr std::int64_t hi = std::numeric_limits<std::int32_t>::max();
+        bool ok = true;
+        for (std::size_t i = begin; i < end; ++i) ok &= view(i) >= lo && view(i) <= hi;
+        return ok;
+      },
+      [](bool a, bool b) { return a && b; }, kTupleGrain);
+  return fits ? convert_array(ids, DType::Int32) : ids;
+}
+
 DataArray as_dtype(const DataArray& data, DType type) {
   return data.dtype() == type ? data : convert_array(data, type);
 }

@@ -24,6 +24,10 @@ void parallel_copy(std::span<std::byte> dst, std::span<const std::byte> src);
 /// static_cast does; callers check ranges where it matters).
 DataArray convert_array(const DataArray& data, DType type);
 
+/// Int64 ids as Int32 when every value fits (they usually do: a mesh has fewer than 2^31
+/// points), which halves the memory traffic of every filter pass; else `ids` itself.
+DataArray narrow_ids(const DataArray& ids);
+
 /// `data` itself when it already has element type `type`, else convert_array(data, type).
 DataArray as_dtype(const DataArray& data, DType type);
 

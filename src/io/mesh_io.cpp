@@ -23,9 +23,10 @@ std::string extension(const std::string& path) {
 mesh::Mesh read_mesh(const std::string& path) {
   const std::string ext = extension(path);
   if (ext == ".vtu") return read_vtu(path);
+  if (ext == ".vtp") return read_vtp(path);
   if (ext == ".vtk") return read_legacy_vtk(path);
   if (ext == ".msh") return read_gmsh(path);
-  fail("{}: unknown mesh format '{}' (strata reads .vtu, .vtk and .msh)", path, ext);
+  fail("{}: unknown mesh format '{}' (strata reads .vtu, .vtp, .vtk and .msh)", path, ext);
 }
 
 void write_mesh(const mesh::Mesh& mesh, const std::string& path, const VtuWriteOptions& options) {

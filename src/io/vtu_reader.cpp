@@ -6,6 +6,7 @@
 
 #include "core/parallel.hpp"
 #include "io/array_ops.hpp"
+#include "io/cell_arrays.hpp"
 #include "io/owned_array.hpp"
 #include "io/piece_merge.hpp"
 #include "io/vtk_xml_document.hpp"
@@ -39,6 +40,7 @@ class VtuParser {
       : doc_(document), budget_(read_budget(document.buffer()->size())) {}
 
   MeshPiece piece(pugi::xml_node element) const;
+  MeshPiece poly_piece(pugi::xml_node element) const;
   std::vector<mesh::Field> fields(pugi::xml_node section, Association association,
                                   std::optional<std::uint64_t> tuples) const;
 
@@ -51,6 +53,8 @@ class VtuParser {
   template <class Id>
   DataArray strata_offsets(pugi::xml_node node, const DataArray& vtk, std::uint64_t connectivity_size) const;
   std::optional<CellShape> check_types(pugi::xml_node node, const DataArray& types) const;
+  mesh::UnstructuredMesh poly_cells(pugi::xml_node piece, DataArray points, std::vector<std::size_t>& origin,
+                                    std::uint64_t& vtk_cells) const;
 
   const VtkXmlDocument& doc_;
   mutable std::uint64_t budget_;  // shared by every array of the file
@@ -176,10 +180,10 @@ mesh::UnstructuredMesh VtuParser::cells(pugi::xml_node piece, DataArray points, 
   const std::int64_t last = count == 0 ? 0 : vtk_offsets.as_int64(static_cast<std::size_t>(count - 1));
   if (last < 0) doc_.error(offsets_node, "the last offset is {}", last);
   DataArray connectivity = integer_array(connectivity_node, static_cast<std::uint64_t>(last));
-  // Ids other than Int32 and Int64 become Int64, and so do Int32 ids whose offsets would not fit.
-  if (connectivity.dtype() != DType::Int64 &&
-      (connectivity.dtype() != DType::Int32 || connectivity.size() > std::numeric_limits<std::int32_t>::max()))
-    connectivity = convert_array(connectivity, DType::Int64);
+  // Ids become Int32 whenever they fit (Int32 files are viewed as they are): that halves the
+  // memory traffic of every filter pass. Otherwise, and when offsets would not fit, Int64.
+  if (connectivity.dtype() != DType::Int32 || connectivity.size() > std::numeric_limits<std::int32_t>::max())
+    connectivity = narrow_ids(as_dtype(connectivity, DType::Int64));
   if (types.dtype() != DType::UInt8) {
     // Codes that do not fit a byte are no cell type strata knows; make them 0 (invalid).
     types = types.visit([&](auto view) {
@@ -241,6 +245,104 @@ MeshPiece VtuParser::piece(pugi::xml_node element) const {
   return piece;
 }
 
+
+// PolyData's cell sections in VTK's order, which is also the order of its cell data.
+constexpr std::array<const char*, 4> kPolySections = {"Verts", "Lines", "Polys", "Strips"};
+
+// Adds the strata cells of one PolyData cell: a poly-vertex becomes vertices, a polyline
+// segments, a polygon of more than four points a triangle fan and a strip its triangles
+// (every other one flipped, so all keep the strip's orientation). `origin` records the
+// PolyData cell of each strata cell, for its cell data. False when there are too few ids.
+bool add_poly_cell(int section, std::span<const std::int64_t> v, std::size_t cell, CellArrays& out,
+                   std::vector<std::size_t>& origin) {
+  const std::size_t n = v.size();
+  auto add = [&](CellShape shape, std::initializer_list<std::int64_t> ids) {
+    out.add(shape, std::span<const std::int64_t>(ids.begin(), ids.size()));
+    origin.push_back(cell);
+  };
+  switch (section) {
+    case 0:
+      if (n < 1) return false;
+      for (std::int64_t id : v) add(CellShape::Vertex, {id});
+      return true;
+    case 1:
+      if (n < 2) return false;
+      for (std::size_t i = 0; i + 1 < n; ++i) add(CellShape::Line, {v[i], v[i + 1]});
+      return true;
+    case 2:
+      if (n < 3) return false;
+      if (n == 4) {
+        add(CellShape::Quad, {v[0], v[1], v[2], v[3]});
+        return true;
+      }
+      for (std::size_t i = 1; i + 1 < n; ++i) add(CellShape::Triangle, {v[0], v[i], v[i + 1]});
+      return true;
+    default:
+      if (n < 3) return false;
+      for (std::size_t i = 0; i + 2 < n; ++i)
+        i % 2 == 0 ? add(CellShape::Triangle, {v[i], v[i + 1], v[i + 2]})
+                   : add(CellShape::Triangle, {v[i + 1], v[i], v[i + 2]});
+      return true;
+  }
+}
+
+mesh::UnstructuredMesh VtuParser::poly_cells(pugi::xml_node piece, DataArray points, std::vector<std::size_t>& origin,
+                                             std::uint64_t& vtk_cells) const {
+  CellArrays cells;
+  std::size_t cell = 0;
+  std::vector<std::int64_t> ids;
+  for (int s = 0; s < static_cast<int>(kPolySections.size()); ++s) {
+    const char* name = kPolySections[static_cast<std::size_t>(s)];
+    const std::uint64_t count = doc_.count_attribute(piece, fmt::format("NumberOf{}", name).c_str(), 0);
+    if (count == 0) continue;
+    const pugi::xml_node section = piece.child(name);
+    const pugi::xml_node connectivity_node = named_array(section, "connectivity");
+    const pugi::xml_node offsets_node = named_array(section, "offsets");
+    if (!connectivity_node || !offsets_node)
+      doc_.error(piece, "has {} {} but no <{}> with connectivity and offsets arrays", count, name, name);
+    const DataArray offsets = integer_array(offsets_node, count);
+    const std::int64_t last = offsets.as_int64(static_cast<std::size_t>(count - 1));
+    if (last < 0) doc_.error(offsets_node, "the last offset is {}", last);
+    const DataArray connectivity = integer_array(connectivity_node, static_cast<std::uint64_t>(last));
+    std::int64_t begin = 0;
+    for (std::size_t i = 0; i < count; ++i, ++cell) {
+      const std::int64_t end = offsets.as_int64(i);
+      if (end < begin || end > last)
+        doc_.error(offsets_node, "cell {} ends at offset {}: offsets must not decrease and must stay within the {} ids",
+                   i, end, last);
+      ids.clear();
+      for (std::int64_t k = begin; k < end; ++k) ids.push_back(connectivity.as_int64(static_cast<std::size_t>(k)));
+      if (!add_poly_cell(s, ids, cell, cells, origin))
+        doc_.error(offsets_node, "cell {} has {} points, too few for {}", i, ids.size(), name);
+      begin = end;
+    }
+  }
+  vtk_cells = cell;
+  return make_unstructured(std::move(points), std::move(cells));
+}
+
+MeshPiece VtuParser::poly_piece(pugi::xml_node element) const {
+  const std::uint64_t point_count = doc_.count_attribute(element, "NumberOfPoints");
+  MeshPiece piece;
+  piece.where = doc_.location(element);
+  std::vector<std::size_t> origin;
+  std::uint64_t vtk_cells = 0;
+  try {
+    piece.cells = poly_cells(element, points(element, point_count), origin, vtk_cells);
+    piece.cells.verify(VtkXmlDocument::describe(element));
+  } catch (const Error& e) {
+    if (e.where()) throw;
+    doc_.error(element, "{}", e.message());
+  }
+  piece.fields = fields(element.child("PointData"), Association::Point, point_count);
+  for (auto& field : fields(element.child("CellData"), Association::Cell, vtk_cells)) {
+    // Cells that were split share their PolyData cell's values.
+    if (origin.size() != vtk_cells) field.data = gather_tuples(field.data, origin);
+    piece.fields.push_back(std::move(field));
+  }
+  return piece;
+}
+
 }  // namespace
 
 mesh::Mesh read_vtu(const std::string& path) { return read_vtu_buffer(FileBuffer::read(path)); }
@@ -250,6 +352,20 @@ mesh::Mesh read_vtu_buffer(std::shared_ptr<const FileBuffer> buffer) {
   const VtuParser parser(document);
   std::vector<MeshPiece> pieces;
   for (pugi::xml_node element : document.dataset().children("Piece")) pieces.push_back(parser.piece(element));
+  if (pieces.empty()) document.error(document.dataset(), "no <Piece> element");
+  mesh::Mesh mesh = merge_pieces(std::move(pieces));
+  for (auto& field : parser.fields(document.dataset().child("FieldData"), Association::Global, std::nullopt))
+    mesh.add_field(std::move(field));
+  return mesh;
+}
+
+mesh::Mesh read_vtp(const std::string& path) { return read_vtp_buffer(FileBuffer::read(path)); }
+
+mesh::Mesh read_vtp_buffer(std::shared_ptr<const FileBuffer> buffer) {
+  const VtkXmlDocument document(std::move(buffer), "PolyData");
+  const VtuParser parser(document);
+  std::vector<MeshPiece> pieces;
+  for (pugi::xml_node element : document.dataset().children("Piece")) pieces.push_back(parser.poly_piece(element));
   if (pieces.empty()) document.error(document.dataset(), "no <Piece> element");
   mesh::Mesh mesh = merge_pieces(std::move(pieces));
   for (auto& field : parser.fields(document.dataset().child("FieldData"), Association::Global, std::nullopt))

@@ -1,4 +1,4 @@
-// Reading VTK XML UnstructuredGrid files (.vtu).
+// Reading VTK XML UnstructuredGrid (.vtu) and PolyData (.vtp) files.
 //
 // Every variant VTK writes is read: ascii, inline base64 and appended (raw or base64) data,
 // zlib-compressed or not, UInt32 or UInt64 headers, either byte order, any numeric element
@@ -21,5 +21,12 @@ mesh::Mesh read_vtu(const std::string& path);
 /// Reads a .vtu held in memory; buffer->name() names it in messages. The mesh's arrays may
 /// view the buffer and keep it alive.
 mesh::Mesh read_vtu_buffer(std::shared_ptr<const FileBuffer> buffer);
+
+/// Reads a VTK XML PolyData file (.vtp) with the same encodings. Vertices, lines, polygons
+/// and strips become vertex, line, triangle and quad cells: poly-vertices, polylines,
+/// polygons of more than four points and strips are split (a split cell's cell data is
+/// repeated on each part).
+mesh::Mesh read_vtp(const std::string& path);
+mesh::Mesh read_vtp_buffer(std::shared_ptr<const FileBuffer> buffer);
 
 }  // namespace strata::io

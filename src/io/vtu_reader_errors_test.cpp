@@ -33,10 +33,11 @@ TEST(VtuReaderErrors, TruncatedAppendedData) {
 }
 
 TEST(VtuReaderErrors, TruncatedInsideAnArray) {
-  // The closing tags survive but the last arrays' bytes (offsets: 16, types: 9) do not.
+  // The closing tags survive but the last bytes do not: all of types (9 bytes) and the end
+  // of offsets (12 bytes: the tetrahedron's ids are read back as Int32).
   const std::string file = appended_tet();
   const std::string tail = "\n  </AppendedData>\n</VTKFile>\n";
-  expect_read_error(file.substr(0, file.size() - tail.size() - 15) + tail, "remain");
+  expect_read_error(file.substr(0, file.size() - tail.size() - 11) + tail, "remain");
 }
 
 TEST(VtuReaderErrors, TruncatedXml) {
@@ -105,7 +106,7 @@ TEST(VtuReaderErrors, AbsurdCellCountAscii) {
 
 TEST(VtuReaderErrors, AbsurdCellCountAppended) {
   const std::string file = replaced(appended_tet(), "NumberOfCells=\"1\"", "NumberOfCells=\"1000000000000000\"");
-  expect_read_error(file, "need 8000000000000000");
+  expect_read_error(file, "need 4000000000000000");
 }
 
 TEST(VtuReaderErrors, AbsurdPointCountOverflows) {

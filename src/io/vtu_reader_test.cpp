@@ -288,13 +288,25 @@ TEST(VtuReader, SkipsStringArrays) {
   EXPECT_TRUE(read_text(file).fields().empty());
 }
 
-TEST(VtuReader, ConvertsOtherIdTypesToInt64) {
-  for (const char* type : {"Int8", "UInt8", "Int16", "UInt16", "UInt32", "UInt64"}) {
+TEST(VtuReader, NarrowsIdsOfAnyTypeToInt32) {
+  for (const char* type : {"Int8", "UInt8", "Int16", "UInt16", "UInt32", "Int64", "UInt64"}) {
     std::string file = ascii_tet();
     file.replace(file.find("type=\"Int64\" Name=\"connectivity\""), 12, std::string("type=\"") + type + "\"");
     const mesh::Mesh m = read_text(file);
-    EXPECT_EQ(cells(m).connectivity().dtype(), DType::Int64) << type;
+    EXPECT_EQ(cells(m).connectivity().dtype(), DType::Int32) << type;
     EXPECT_EQ(cells_of(m)[0].second, (std::vector<std::int64_t>{0, 1, 2, 3})) << type;
+  }
+}
+
+TEST(VtuReader, AnIdBeyond32BitsIsNotWrappedIntoRange) {
+  // 2^32 + 1 would become 1 if narrowed blindly; it must stay wide and be rejected.
+  std::string file = ascii_tet();
+  file.replace(file.find("0 1 2 3"), 7, "0 1 2 4294967297");
+  try {
+    read_text(file);
+    FAIL() << "accepted an id beyond the points";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("4294967297"), std::string::npos) << e.what();
   }
 }
 
