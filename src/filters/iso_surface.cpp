@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <tbb/parallel_for.h>
 
@@ -157,14 +158,34 @@ class TriangleGenerator {
 template <class Source, class S>
 std::vector<RawTriangle> generate_triangles(const Source& source, ScalarArray<S> scalars, const IsoOptions& options,
                                             std::size_t& visited) {
+  visited = 0;
+  if (options.values.empty()) return {};
   const TriangleGenerator<Source, S> generator(source, scalars, options.values);
   const std::size_t n = options.use_cell_list ? options.cells.size() : source.cell_count();
   visited = n;
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
   std::vector<std::vector<RawTriangle>> parts(chunks);
+  // Tetrahedra with packed ids are first tested against the range of all values right
+  // from the connectivity: most cells of a scan lie off every surface and cost only this.
+  const std::int32_t* tets = nullptr;
+  if constexpr (requires { source.packed_ids(); })
+    if constexpr (std::is_same_v<std::remove_cvref_t<decltype(*source.packed_ids())>, std::int32_t>)
+      if (!options.use_cell_list && n > 0 && source.shape(0) == CellShape::Tetra) tets = source.packed_ids();
+  const auto [lowest, highest] = std::minmax_element(options.values.begin(), options.values.end());
+  const S low = static_cast<S>(*lowest), high = static_cast<S>(*highest);
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t chunk) {
     const std::size_t begin = chunk * kChunk, end = std::min(n, begin + kChunk);
     auto& out = parts[chunk];
+    if (tets) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::int32_t* t = tets + 4 * i;
+        const S s0 = scalars[t[0]], s1 = scalars[t[1]], s2 = scalars[t[2]], s3 = scalars[t[3]];
+        const S lo = std::min(std::min(s0, s1), std::min(s2, s3)), hi = std::max(std::max(s0, s1), std::max(s2, s3));
+        if (hi < low || lo > high) continue;  // conservative: the exact test follows in cell()
+        generator.cell(i, out);
+      }
+      return;
+    }
     for (std::size_t i = begin; i < end; ++i) generator.cell(options.use_cell_list ? options.cells[i] : i, out);
   });
   std::size_t total = 0;

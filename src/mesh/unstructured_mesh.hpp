@@ -85,6 +85,11 @@ class UnstructuredCells {
     for (int k = 0; k < out.count; ++k) out.ids[k] = static_cast<std::int64_t>(connectivity_(begin + k));
   }
 
+  /// When every cell has the same shape and the connectivity is packed, the ids of cell i
+  /// start at packed_ids() + i * vertex_count(shape); null otherwise. Filters that scan all
+  /// cells use it for a tight first pass.
+  const Id* packed_ids() const { return single_ && connectivity_.contiguous() ? connectivity_.data() : nullptr; }
+
   Vec3d point(std::int64_t id) const {
     const auto i = static_cast<std::size_t>(id);
     return {static_cast<double>(points_(i, 0)), static_cast<double>(points_(i, 1)),
