@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 
+#include "core/uninitialized_array.hpp"
+
 namespace strata::mesh {
 namespace {
 
@@ -19,18 +21,35 @@ struct Entry {
   std::array<std::uint32_t, 3> rest;
   std::uint32_t cell;
   std::uint8_t local;
+  // Element by element: std::array's operators call memcmp, which dominated the sort.
   bool operator<(const Entry& o) const {
-    if (rest != o.rest) return rest < o.rest;
+    if (rest[0] != o.rest[0]) return rest[0] < o.rest[0];
+    if (rest[1] != o.rest[1]) return rest[1] < o.rest[1];
+    if (rest[2] != o.rest[2]) return rest[2] < o.rest[2];
     if (cell != o.cell) return cell < o.cell;
     return local < o.local;
   }
-  bool same_key(const Entry& o) const { return rest == o.rest; }
+  bool same_key(const Entry& o) const {
+    return rest[0] == o.rest[0] && rest[1] == o.rest[1] && rest[2] == o.rest[2];
+  }
 };
+
+// Sorts a bucket; buckets hold about 20 entries, where insertion sort beats std::sort.
+void sort_bucket(Entry* first, Entry* last) {
+  if (last - first > 32) return std::sort(first, last);
+  for (Entry* i = first + 1; i < last; ++i) {
+    const Entry e = *i;
+    Entry* j = i;
+    for (; j > first && e < *(j - 1); --j) *j = *(j - 1);
+    *j = e;
+  }
+}
 
 // Counting sort of entries into buckets by smallest point id. `emit(source, cell, ids, f)`
 // calls f(min_id, Entry) for every face or edge of a cell.
 template <class Emit>
-void bucket_entries(const Mesh& mesh, Emit emit, std::vector<std::uint32_t>& offsets, std::vector<Entry>& entries) {
+void bucket_entries(const Mesh& mesh, Emit emit, std::vector<std::uint32_t>& offsets,
+                    UninitializedArray<Entry>& entries) {
   const std::size_t npoints = mesh.point_count();
   std::vector<std::uint32_t> counts(npoints + 1, 0);
   visit_cells(mesh, [&](const auto& source) {
@@ -46,7 +65,7 @@ void bucket_entries(const Mesh& mesh, Emit emit, std::vector<std::uint32_t>& off
   });
   const std::uint32_t total = exclusive_scan(counts);
   offsets = counts;  // bucket starts; counts becomes the fill cursor
-  entries.resize(total);
+  entries = UninitializedArray<Entry>(total);  // the fill below writes every entry
   visit_cells(mesh, [&](const auto& source) {
     for_each_chunk(IndexRange{0, source.cell_count()}, [&](std::size_t begin, std::size_t end) {
       CellIds ids;
@@ -61,14 +80,24 @@ void bucket_entries(const Mesh& mesh, Emit emit, std::vector<std::uint32_t>& off
   offsets.back() = total;
   // Sort each bucket so that equal keys are adjacent and the order is deterministic.
   for_each(IndexRange{0, npoints}, [&](std::size_t p) {
-    std::sort(entries.begin() + offsets[p], entries.begin() + offsets[p + 1]);
+    sort_bucket(entries.begin() + offsets[p], entries.begin() + offsets[p + 1]);
   }, 1024);
 }
 
 // Sorts up to four ids and files the face under the smallest.
 template <class Sink>
 void file_face(std::size_t cell, int local, std::array<std::uint32_t, 4> v, int n, Sink& sink) {
-  std::sort(v.begin(), v.begin() + n);
+  // A sorting network for 2, 3 or 4 ids (std::sort's call overhead showed in profiles).
+  auto order = [&v](int i, int j) {
+    if (v[j] < v[i]) std::swap(v[i], v[j]);
+  };
+  if (n == 4) {
+    order(0, 1), order(2, 3), order(0, 2), order(1, 3), order(1, 2);
+  } else if (n == 3) {
+    order(0, 1), order(1, 2), order(0, 1);
+  } else if (n == 2) {
+    order(0, 1);
+  }
   Entry e{{n > 1 ? v[1] : kPad, n > 2 ? v[2] : kPad, n > 3 ? v[3] : kPad},
           static_cast<std::uint32_t>(cell),
           static_cast<std::uint8_t>(local)};
@@ -104,7 +133,7 @@ std::vector<std::array<std::uint32_t, 2>> unique_edges(const Mesh& mesh) {
     }
   };
   std::vector<std::uint32_t> offsets;
-  std::vector<Entry> entries;
+  UninitializedArray<Entry> entries;
   bucket_entries(mesh, emit, offsets, entries);
   // Count unique edges per point, then write them in point order.
   const std::size_t npoints = mesh.point_count();
@@ -132,7 +161,7 @@ FaceTopology unique_faces(const Mesh& mesh) {
     file_cell_faces(dimension, cell, ids, sink);
   };
   std::vector<std::uint32_t> offsets;
-  std::vector<Entry> entries;
+  UninitializedArray<Entry> entries;
   if (dimension >= 2) bucket_entries(mesh, emit, offsets, entries);
 
   // Runs of equal keys are one face: one entry on the boundary, two inside.
@@ -197,7 +226,7 @@ std::vector<CellFace> exposed_faces(const Mesh& mesh, std::span<const std::uint8
     if (keep.empty() || keep[cell]) file_cell_faces(dimension, cell, ids, sink);
   };
   std::vector<std::uint32_t> offsets;
-  std::vector<Entry> entries;
+  UninitializedArray<Entry> entries;
   bucket_entries(mesh, emit, offsets, entries);
   const std::size_t npoints = mesh.point_count();
   // Unmatched entries, counted per point and then written in point order.
