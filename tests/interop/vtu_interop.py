@@ -286,6 +286,56 @@ class VtkWritesStrataReads(unittest.TestCase):
                              [surface.GetCell(int(cell)).GetPointId(j)
                               for j in range(surface.GetCell(int(cell)).GetNumberOfPoints())])
 
+    def test_reads_polydata_vtk_wrote(self):
+        # A triangle strip, a pentagon and a polyline as VTK writes them; strata splits them.
+        points = vtk.vtkPoints()
+        for p in [(0, 0, 0), (1, 0, 0), (0, 1, 0), (1, 1, 0), (0, 2, 0), (1, 2, 0)]:
+            points.InsertNextPoint(p)
+        poly = vtk.vtkPolyData()
+        poly.SetPoints(points)
+        strips, polys, lines = vtk.vtkCellArray(), vtk.vtkCellArray(), vtk.vtkCellArray()
+        strips.InsertNextCell(5, [0, 1, 2, 3, 4])
+        polys.InsertNextCell(5, [0, 1, 3, 5, 4])
+        lines.InsertNextCell(3, [0, 2, 4])
+        poly.SetStrips(strips)
+        poly.SetPolys(polys)
+        poly.SetLines(lines)
+        order = ns.numpy_to_vtk(np.array([7, 8, 9], dtype=np.int32), deep=1)  # lines, polys, strips
+        order.SetName("order")
+        poly.GetCellData().AddArray(order)
+        path = work("vtk_written.vtp")
+        w = vtk.vtkXMLPolyDataWriter()
+        w.SetFileName(path)
+        w.SetInputData(poly)
+        w.SetDataModeToAppended()
+        self.assertEqual(w.Write(), 1)
+        j = info(path)
+        # 2 line segments, 3 fan triangles, 3 strip triangles.
+        self.assertEqual(j["cells"], 8)
+        self.assertEqual(j["points"], 6)
+        area = 0.0
+        tri = vtk.vtkTriangleFilter()
+        tri.SetInputData(poly)
+        tri.Update()
+        for k in range(tri.GetOutput().GetNumberOfCells()):
+            c = tri.GetOutput().GetCell(k)
+            if c.GetNumberOfPoints() == 3:
+                area += c.ComputeArea()
+        converted = work("vtk_written_copy.vtp")
+        run("convert", path, converted)
+        back = read_with_vtk(converted, polydata=True)
+        self.assertEqual(back.GetNumberOfLines(), 2)
+        self.assertEqual(back.GetNumberOfPolys(), 6)
+        np.testing.assert_array_equal(ns.vtk_to_numpy(back.GetCellData().GetArray("order")), [7, 7, 8, 8, 8, 9, 9, 9])
+        mass = vtk.vtkMassProperties()
+        clean = vtk.vtkTriangleFilter()
+        clean.SetInputData(back)
+        clean.PassLinesOff()
+        clean.Update()
+        mass.SetInputData(clean.GetOutput())
+        mass.Update()
+        self.assertAlmostEqual(mass.GetSurfaceArea(), area, places=5)
+
 
 class StrataWritesVtkReads(unittest.TestCase):
     """(b): files written by `strata generate`, read by VTK."""
