@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
+#include <concepts>
 
 #include <tbb/parallel_for.h>
 
@@ -168,9 +168,8 @@ std::vector<RawTriangle> generate_triangles(const Source& source, ScalarArray<S>
   // Tetrahedra with packed ids are first tested against the range of all values right
   // from the connectivity: most cells of a scan lie off every surface and cost only this.
   const std::int32_t* tets = nullptr;
-  if constexpr (requires { source.packed_ids(); })
-    if constexpr (std::is_same_v<std::remove_cvref_t<decltype(*source.packed_ids())>, std::int32_t>)
-      if (!options.use_cell_list && n > 0 && source.shape(0) == CellShape::Tetra) tets = source.packed_ids();
+  if constexpr (requires { { source.packed_ids() } -> std::same_as<const std::int32_t*>; })
+    if (!options.use_cell_list && n > 0 && source.shape(0) == CellShape::Tetra) tets = source.packed_ids();
   const auto [lowest, highest] = std::minmax_element(options.values.begin(), options.values.end());
   const S low = static_cast<S>(*lowest), high = static_cast<S>(*highest);
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t chunk) {

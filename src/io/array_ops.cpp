@@ -7,6 +7,7 @@
 #include <limits>
 #include <new>
 #include <type_traits>
+#include <utility>
 
 #include "core/parallel.hpp"
 #include "io/owned_array.hpp"
@@ -98,20 +99,25 @@ DataArray convert_array(const DataArray& data, DType type) {
 }
 
 DataArray narrow_ids(const DataArray& ids) {
-  if (ids.dtype() != DType::Int64 || ids.components() != 1 || ids.size() > std::numeric_limits<std::int32_t>::max())
-    return ids;
-  const auto view = ids.view<std::int64_t>();
-  const bool fits = reduce(
-      IndexRange{0, view.size()}, true,
-      [&](std::size_t begin, std::size_t end) {
-        constexpr std::int64_t lo = std::numeric_limits<std::int32_t>::min();
-        constexpr std::int64_t hi = std::numeric_limits<std::int32_t>::max();
-        bool ok = true;
-        for (std::size_t i = begin; i < end; ++i) ok &= view(i) >= lo && view(i) <= hi;
-        return ok;
-      },
-      [](bool a, bool b) { return a && b; }, kTupleGrain);
-  return fits ? convert_array(ids, DType::Int32) : ids;
+  // Offsets into more than 2^31 ids would not fit Int32 either.
+  if (ids.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    return as_dtype(ids, DType::Int64);
+  if (ids.dtype() == DType::Int32) return ids;
+  const bool fits = ids.visit([&](auto view) {
+    return reduce(
+        IndexRange{0, view.size()}, true,
+        [&](std::size_t begin, std::size_t end) {
+          bool ok = true;
+          for (std::size_t i = begin; i < end; ++i) {
+            const auto id = view(i);
+            if constexpr (std::is_integral_v<decltype(id)>) ok &= std::in_range<std::int32_t>(id);
+            else ok = false;  // not ids: the caller has checked the type, keep it wide
+          }
+          return ok;
+        },
+        [](bool x, bool y) { return x && y; }, kTupleGrain);
+  });
+  return convert_array(ids, fits ? DType::Int32 : DType::Int64);
 }
 
 DataArray as_dtype(const DataArray& data, DType type) {

@@ -24,8 +24,9 @@ void parallel_copy(std::span<std::byte> dst, std::span<const std::byte> src);
 /// static_cast does; callers check ranges where it matters).
 DataArray convert_array(const DataArray& data, DType type);
 
-/// Int64 ids as Int32 when every value fits (they usually do: a mesh has fewer than 2^31
-/// points), which halves the memory traffic of every filter pass; else `ids` itself.
+/// Integer ids of any type as Int32 when every value fits and there are fewer than 2^31 of
+/// them (nearly always: a mesh has fewer than 2^31 points), which halves the memory traffic
+/// of every filter pass against Int64; else as Int64.
 DataArray narrow_ids(const DataArray& ids);
 
 /// `data` itself when it already has element type `type`, else convert_array(data, type).

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "io/file_buffer.hpp"
+#include "io/png_errors.hpp"
 
 namespace strata::io {
 namespace {
@@ -15,16 +16,7 @@ struct ReadState {
   const std::uint8_t* data;
   std::size_t size;
   std::size_t pos = 0;
-  char message[256] = "unknown libpng error";
 };
-
-void on_error(png_structp png, png_const_charp message) {
-  auto* state = static_cast<ReadState*>(png_get_error_ptr(png));
-  std::snprintf(state->message, sizeof(state->message), "%s", message);
-  png_longjmp(png, 1);
-}
-
-void on_warning(png_structp, png_const_charp) {}
 
 void on_read(png_structp png, png_bytep out, png_size_t length) {
   auto* state = static_cast<ReadState*>(png_get_io_ptr(png));
@@ -38,14 +30,15 @@ void on_read(png_structp png, png_bytep out, png_size_t length) {
 RgbaImage decode_png(const std::uint8_t* data, std::size_t size, const std::string& what) {
   if (size < 8 || png_sig_cmp(data, 0, 8) != 0) fail("{}: not a PNG file (bad signature)", what);
   ReadState state{data, size};
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state, on_error, on_warning);
+  PngErrorSink sink;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &sink, png_error_to_sink, png_ignore_warning);
   if (!png) fail("png: out of memory");
   png_infop info = png_create_info_struct(png);
   RgbaImage image;
   std::vector<png_bytep> rows;
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    fail("{}: invalid PNG: {}", what, state.message);
+    fail("{}: invalid PNG: {}", what, sink.message);
   }
   if (!info) png_error(png, "out of memory");
   png_set_read_fn(png, &state, on_read);

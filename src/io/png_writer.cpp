@@ -7,23 +7,10 @@
 #include <png.h>
 
 #include "core/error.hpp"
+#include "io/png_errors.hpp"
 
 namespace strata::io {
 namespace {
-
-// libpng reports errors through a callback that must not return; we keep the message and
-// longjmp back to encode_png, which throws it as strata::Error once libpng is cleaned up.
-struct ErrorSink {
-  char message[256] = "unknown libpng error";
-};
-
-void on_error(png_structp png, png_const_charp message) {
-  auto* sink = static_cast<ErrorSink*>(png_get_error_ptr(png));
-  std::snprintf(sink->message, sizeof(sink->message), "%s", message);
-  png_longjmp(png, 1);
-}
-
-void on_warning(png_structp, png_const_charp) {}
 
 void on_write(png_structp png, png_bytep data, png_size_t length) {
   auto* out = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(png));
@@ -39,8 +26,8 @@ std::vector<std::uint8_t> encode_png(const std::uint8_t* rgba, int width, int he
   if (options.level < 0 || options.level > 9) fail("png: zlib level {} is not in 0..9", options.level);
   std::vector<std::uint8_t> out;
   out.reserve(static_cast<std::size_t>(width) * height / 2 + 1024);
-  ErrorSink sink;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, on_error, on_warning);
+  PngErrorSink sink;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, png_error_to_sink, png_ignore_warning);
   if (!png) fail("png: out of memory");
   png_infop info = png_create_info_struct(png);
   // RGB output needs its own rows (libpng's strip-filler transform works on the fly too, but

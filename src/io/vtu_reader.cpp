@@ -182,8 +182,7 @@ mesh::UnstructuredMesh VtuParser::cells(pugi::xml_node piece, DataArray points, 
   DataArray connectivity = integer_array(connectivity_node, static_cast<std::uint64_t>(last));
   // Ids become Int32 whenever they fit (Int32 files are viewed as they are): that halves the
   // memory traffic of every filter pass. Otherwise, and when offsets would not fit, Int64.
-  if (connectivity.dtype() != DType::Int32 || connectivity.size() > std::numeric_limits<std::int32_t>::max())
-    connectivity = narrow_ids(as_dtype(connectivity, DType::Int64));
+  connectivity = narrow_ids(connectivity);
   if (types.dtype() != DType::UInt8) {
     // Codes that do not fit a byte are no cell type strata knows; make them 0 (invalid).
     types = types.visit([&](auto view) {
@@ -343,15 +342,13 @@ MeshPiece VtuParser::poly_piece(pugi::xml_node element) const {
   return piece;
 }
 
-}  // namespace
-
-mesh::Mesh read_vtu(const std::string& path) { return read_vtu_buffer(FileBuffer::read(path)); }
-
-mesh::Mesh read_vtu_buffer(std::shared_ptr<const FileBuffer> buffer) {
-  const VtkXmlDocument document(std::move(buffer), "UnstructuredGrid");
+// Reads every <Piece> of a VTK XML dataset with `read_piece`, merges them, and adds FieldData.
+mesh::Mesh read_xml_mesh(std::shared_ptr<const FileBuffer> buffer, std::string_view dataset_type,
+                         MeshPiece (VtuParser::*read_piece)(pugi::xml_node) const) {
+  const VtkXmlDocument document(std::move(buffer), dataset_type);
   const VtuParser parser(document);
   std::vector<MeshPiece> pieces;
-  for (pugi::xml_node element : document.dataset().children("Piece")) pieces.push_back(parser.piece(element));
+  for (pugi::xml_node element : document.dataset().children("Piece")) pieces.push_back((parser.*read_piece)(element));
   if (pieces.empty()) document.error(document.dataset(), "no <Piece> element");
   mesh::Mesh mesh = merge_pieces(std::move(pieces));
   for (auto& field : parser.fields(document.dataset().child("FieldData"), Association::Global, std::nullopt))
@@ -359,18 +356,18 @@ mesh::Mesh read_vtu_buffer(std::shared_ptr<const FileBuffer> buffer) {
   return mesh;
 }
 
+}  // namespace
+
+mesh::Mesh read_vtu(const std::string& path) { return read_vtu_buffer(FileBuffer::read(path)); }
+
+mesh::Mesh read_vtu_buffer(std::shared_ptr<const FileBuffer> buffer) {
+  return read_xml_mesh(std::move(buffer), "UnstructuredGrid", &VtuParser::piece);
+}
+
 mesh::Mesh read_vtp(const std::string& path) { return read_vtp_buffer(FileBuffer::read(path)); }
 
 mesh::Mesh read_vtp_buffer(std::shared_ptr<const FileBuffer> buffer) {
-  const VtkXmlDocument document(std::move(buffer), "PolyData");
-  const VtuParser parser(document);
-  std::vector<MeshPiece> pieces;
-  for (pugi::xml_node element : document.dataset().children("Piece")) pieces.push_back(parser.poly_piece(element));
-  if (pieces.empty()) document.error(document.dataset(), "no <Piece> element");
-  mesh::Mesh mesh = merge_pieces(std::move(pieces));
-  for (auto& field : parser.fields(document.dataset().child("FieldData"), Association::Global, std::nullopt))
-    mesh.add_field(std::move(field));
-  return mesh;
+  return read_xml_mesh(std::move(buffer), "PolyData", &VtuParser::poly_piece);
 }
 
 }  // namespace strata::io

@@ -115,27 +115,24 @@ void Binner::build(const std::vector<FrameDrawable>& draws, const FrameTransform
     return chunks_[n++];
   };
   stats_ = {};
+  auto add_chunks = [&](std::uint32_t drawable, bool lines, std::size_t count, std::size_t size) {
+    for (std::size_t b = 0; b < count; b += size) {
+      Chunk& c = next();
+      c.drawable = drawable;
+      c.lines = lines;
+      c.begin = b;
+      c.end = std::min(count, b + size);
+    }
+  };
   for (std::uint32_t k = 0; k < draws.size(); ++k) {
     const PreparedDrawable& d = *draws[k].prepared;
     if (draws[k].draw_surface) {
       stats_.triangles += d.triangle_count;
-      for (std::size_t b = 0; b < d.triangle_count; b += kTriangleChunk) {
-        Chunk& c = next();
-        c.drawable = k;
-        c.lines = false;
-        c.begin = b;
-        c.end = std::min(d.triangle_count, b + kTriangleChunk);
-      }
+      add_chunks(k, false, d.triangle_count, kTriangleChunk);
     }
     if (draws[k].draw_lines) {
       stats_.lines += d.line_count;
-      for (std::size_t b = 0; b < d.line_count; b += kLineChunk) {
-        Chunk& c = next();
-        c.drawable = k;
-        c.lines = true;
-        c.begin = b;
-        c.end = std::min(d.line_count, b + kLineChunk);
-      }
+      add_chunks(k, true, d.line_count, kLineChunk);
     }
   }
   const std::size_t chunk_count = n;
