@@ -1,5 +1,8 @@
 // strata render IN [--boundary] [--contour F=v1,v2]... [--slice o,n]... [--color-by F] ... -o OUT.png
+// strata render SCENE.json -o OUT.png
 //
+// The flags (or the scene file, render/scene_json.hpp) become a SceneSpec, which
+// render::build_scene reads, filters and places the camera for.
 // Extracts surfaces from a mesh with the filters and renders them in software. Without any
 // of --boundary, --contour or --slice a volume mesh draws its boundary and a surface mesh
 // (a .vtp, say) draws itself. The camera is VTK's: explicit (--camera-position and
@@ -17,12 +20,10 @@
 #include "apps/strata/filter_command.hpp"
 #include "core/parallel.hpp"
 #include "core/timer.hpp"
-#include "filters/boundary.hpp"
-#include "filters/contour.hpp"
-#include "filters/edges.hpp"
-#include "filters/slice.hpp"
-#include "io/mesh_io.hpp"
+#include "filters/plane.hpp"
 #include "render/renderer.hpp"
+#include "render/scene_builder.hpp"
+#include "render/scene_json.hpp"
 
 namespace strata::cli {
 namespace {
@@ -37,6 +38,10 @@ struct RenderCommand {
   float line_width = 1;
   std::string position, focal_point, view_up;
   double view_angle = 0, azimuth = 0, elevation = 0, zoom = 1;
+  double shrink = 0;  ///< 0: off
+  bool element_edges = false, clip_inside_out = false;
+  std::string partition, clip_mode = "exact";
+  std::vector<std::string> clips;
 };
 
 Vec3d parse_vec3(const std::string& text, const std::string& what) {
@@ -61,174 +66,146 @@ std::pair<int, int> parse_size(const std::string& text) {
   return {w, h};
 }
 
-/// "FIELD=v1,v2" -> the contour options.
-filters::ContourOptions parse_contour(const std::string& text) {
+/// "FIELD=v1,v2" -> the field and its values.
+std::pair<std::string, std::vector<double>> parse_contour(const std::string& text) {
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
     fail("--contour: '{}' is not FIELD=V1,V2,... (e.g. gauss=0.3,0.6)", text);
-  filters::ContourOptions o;
-  o.field = text.substr(0, eq);
-  o.values = parse_numbers(text.substr(eq + 1), "--contour");
-  return o;
+  return {text.substr(0, eq), parse_numbers(text.substr(eq + 1), "--contour")};
 }
 
-/// The surfaces to draw, extracted from the input.
-struct Surfaces {
-  std::vector<mesh::Mesh> meshes;
-  std::vector<std::optional<mesh::Mesh>> edges;  ///< per mesh: the edges to draw, if not its triangles'
-  double seconds = 0;
-};
-
-Surfaces extract(const mesh::Mesh& input, const RenderCommand& o) {
-  Surfaces out;
-  std::vector<std::string> carry;
-  if (!o.color_by.empty() && input.fields().find(o.color_by, mesh::Association::Point)) carry = {o.color_by};
-  filters::FilterReport report;
-  auto warn = [&] {
-    for (const auto& w : report.warnings) fmt::print(stderr, "strata: warning: {}\n", w);
-    report.warnings.clear();
-  };
-  const bool any = o.boundary || !o.contours.empty() || !o.slices.empty();
-  if (o.boundary || !any) {
-    if (input.dimension() == 3) {
-      out.meshes.push_back(filters::boundary(input, {}, &report));
-      std::optional<mesh::Mesh> lines;
-      if (o.edges || o.wireframe) lines = filters::edges(input, {filters::EdgesOptions::Boundary});
-      out.edges.push_back(std::move(lines));
-    } else {
-      out.meshes.push_back(input);  // a surface draws itself
-      out.edges.emplace_back();
-    }
-    out.seconds += report.seconds;
-    warn();
-  }
-  for (const auto& text : o.contours) {
-    filters::ContourOptions c = parse_contour(text);
-    c.carry = carry;
-    out.meshes.push_back(filters::contour(input, c, &report));
-    out.edges.emplace_back();
-    out.seconds += report.seconds;
-    warn();
-  }
-  if (!o.slices.empty()) {
-    filters::SliceOptions s;
-    for (const auto& p : o.slices) {
-      const auto v = parse_numbers(p, "--slice");
-      if (v.size() != 6) fail("--slice: '{}' needs 6 numbers ox,oy,oz,nx,ny,nz, not {}", p, v.size());
-      const filters::Plane plane{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
-      if (!(length(plane.normal) > 0)) fail("--slice: '{}' has a zero normal", p);
-      s.planes.push_back(plane.unit());
-    }
-    s.carry = carry;
-    out.meshes.push_back(filters::slice(input, s, &report));
-    out.edges.emplace_back();
-    out.seconds += report.seconds;
-    warn();
-  }
-  return out;
+filters::Plane parse_plane(const std::string& text, const std::string& what) {
+  const auto v = parse_numbers(text, what);
+  if (v.size() != 6) fail("{}: '{}' needs 6 numbers ox,oy,oz,nx,ny,nz, not {}", what, text, v.size());
+  const filters::Plane plane{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+  if (!(length(plane.normal) > 0)) fail("{}: '{}' has a zero normal", what, text);
+  return plane.unit();
 }
 
-render::Camera make_camera(const RenderCommand& o, const render::Scene& scene, int width, int height) {
-  render::Camera camera;
-  camera.parallel = o.parallel;
-  if (o.view_angle != 0) camera.view_angle = o.view_angle;
-  if (!(camera.view_angle > 0 && camera.view_angle < 180))
-    fail("--view-angle: {} is not in (0, 180) degrees", camera.view_angle);
-  if (!o.view_up.empty()) camera.view_up = parse_vec3(o.view_up, "--view-up");
-  const bool explicit_camera = !o.position.empty() || !o.focal_point.empty();
-  if (explicit_camera) {
-    if (o.position.empty() || o.focal_point.empty())
-      fail("--camera-position and --focal-point go together (give both, or neither to fit the view)");
-    camera.position = parse_vec3(o.position, "--camera-position");
-    camera.focal_point = parse_vec3(o.focal_point, "--focal-point");
-    if (!(length(camera.focal_point - camera.position) > 0))
-      fail("--camera-position: the camera sits on the focal point");
-    if (!(length(cross(camera.direction(), camera.view_up)) > 1e-9))
-      fail("--view-up: parallel to the view direction (or zero)");
-    // The parallel scale that fitting would give, so --parallel works with explicit cameras.
-    render::Camera fitted = camera;
-    fitted.fit(scene.bounds(), static_cast<double>(width) / height);
-    camera.parallel_scale = fitted.parallel_scale;
-  } else {
-    if (length(camera.view_up) == 0) fail("--view-up: the zero vector");
-    camera = render::fit_camera(scene, width, height, camera);
-  }
-  if (o.azimuth != 0) camera.azimuth(o.azimuth);
-  if (o.elevation != 0) {
-    camera.elevation(o.elevation);
-    camera.orthogonalize_view_up();
-  }
-  if (!(o.zoom > 0)) fail("--zoom: {} must be positive", o.zoom);
-  camera.zoom(o.zoom);
-  camera.fit_clipping_range(scene.bounds());
-  camera.validate();
-  return camera;
-}
-
-void run(const RenderCommand& o) {
-  Stopwatch total;
-  const auto [width, height] = parse_size(o.size);
-  if (o.frames < 1) fail("--frames: {} must be at least 1", o.frames);
-  render::RenderOptions options;
-  options.width = width;
-  options.height = height;
-  options.background = render::parse_color(o.background, "--background");
-  options.ssaa = o.ssaa;
-  const render::Rgba8 color = render::parse_color(o.color, "--color");
-  const render::Rgba8 edge_color = render::parse_color(o.edge_color, "--edge-color");
-  const render::ColorMap color_map = render::ColorMap::from_name_or_file(o.colormap);
-  std::optional<std::pair<double, double>> range;
+/// The style every object drawn from the command line shares.
+render::ObjectSpec style(const RenderCommand& o) {
+  render::ObjectSpec s;
+  s.input = o.input;
+  s.color_by = o.color_by;
+  s.component = o.component;
+  s.colormap = o.colormap;
   if (!o.range.empty()) {
     const auto r = parse_numbers(o.range, "--range");
     if (r.size() != 2 || !(r[1] >= r[0])) fail("--range: '{}' is not LO,HI with LO <= HI", o.range);
-    range = std::make_pair(r[0], r[1]);
+    s.range = std::make_pair(r[0], r[1]);
   }
-  if (o.edges && o.wireframe) fail("--edges and --wireframe exclude each other");
+  s.color = render::parse_color(o.color, "--color");
+  s.edge_color = render::parse_color(o.edge_color, "--edge-color");
   if (!(o.line_width >= 1 && o.line_width <= 3)) fail("--line-width: {} is not in 1..3 pixels", o.line_width);
+  s.line_width = o.line_width;
+  s.shading = o.shading == "gouraud" ? render::Shading::Gouraud : render::Shading::Phong;
+  const int modes = o.edges + o.wireframe + (o.shrink > 0) + o.element_edges + !o.partition.empty();
+  if (modes > 1) fail("--edges, --wireframe, --shrink, --element-edges and --partition exclude each other");
+  if (o.shrink != 0 && !(o.shrink > 0 && o.shrink <= 1)) fail("--shrink: {} is not in (0, 1]", o.shrink);
+  using render::ObjectMode;
+  s.mode = o.edges ? ObjectMode::SurfaceWithEdges
+           : o.wireframe ? ObjectMode::Wireframe
+           : o.shrink > 0 ? ObjectMode::Shrink
+           : o.element_edges ? ObjectMode::ElementEdges
+           : !o.partition.empty() ? ObjectMode::Partition
+                                  : ObjectMode::Surface;
+  if (o.shrink > 0) s.shrink_factor = o.shrink;
+  if (!o.partition.empty()) s.partition_field = o.partition;
+  for (const auto& p : o.clips) s.clip.push_back(parse_plane(p, "--clip"));
+  s.clip_mode = o.clip_mode == "element" ? filters::ClipOptions::Element : filters::ClipOptions::Exact;
+  s.clip_inside_out = o.clip_inside_out;
+  return s;
+}
 
-  const mesh::Mesh input = io::read_mesh(o.input);
-  if (!o.color_by.empty()) {
-    const mesh::Field* f = input.fields().find(o.color_by);
-    if (!f) fail("--color-by: no field '{}' in {} (present: {})", o.color_by, o.input, input.fields().describe());
-    // One range for all surfaces: the input field's, as ParaView shows it.
-    if (!range) range = mesh::value_range(f->data, f->data.components() > 1 ? o.component : 0);
+/// The scene the command-line flags describe: one object per --boundary, --contour and
+/// the --slice planes together.
+render::SceneSpec scene_from_flags(const RenderCommand& o) {
+  render::SceneSpec spec;
+  spec.syntax = render::SceneSpec::Syntax::Flags;
+  std::tie(spec.width, spec.height) = parse_size(o.size);
+  spec.background = render::parse_color(o.background, "--background");
+  spec.ssaa = o.ssaa;
+  const render::ObjectSpec base = style(o);
+  const bool any = o.boundary || !o.contours.empty() || !o.slices.empty();
+  if (o.boundary || !any) {
+    render::ObjectSpec b = base;
+    b.name = o.boundary ? "--boundary" : o.input;
+    b.source = o.boundary ? render::ObjectSpec::Source::Boundary : render::ObjectSpec::Source::Auto;
+    spec.objects.push_back(b);
   }
-  Surfaces surfaces = extract(input, o);
-
-  render::Scene scene;
-  for (std::size_t k = 0; k < surfaces.meshes.size(); ++k) {
-    render::Drawable d;
-    d.mesh = std::move(surfaces.meshes[k]);
-    d.edges = std::move(surfaces.edges[k]);
-    if (!o.color_by.empty()) {
-      d.color_by = o.color_by;
-      d.component = o.component;
-      d.color_map = color_map;
-      d.range = range;
-    }
-    d.color = color;
-    d.edge_color = edge_color;
-    d.line_width = o.line_width;
-    d.mode = o.wireframe ? render::DrawMode::Wireframe
-             : o.edges   ? render::DrawMode::SurfaceWithEdges
-                         : render::DrawMode::Surface;
-    d.shading = o.shading == "gouraud" ? render::Shading::Gouraud : render::Shading::Phong;
-    if (!d.color_by.empty() && !d.mesh.fields().find(d.color_by)) {
-      fmt::print(stderr, "strata: warning: a surface has no field '{}'; drawn in its solid colour\n", d.color_by);
-      d.color_by.clear();
-    }
-    scene.add(std::move(d));
+  for (const auto& text : o.contours) {
+    render::ObjectSpec c = base;
+    c.name = "--contour " + text;
+    c.source = render::ObjectSpec::Source::Contour;
+    std::tie(c.contour_field, c.contour_values) = parse_contour(text);
+    spec.objects.push_back(c);
   }
-  if (scene.triangle_count() == 0)
-    fmt::print(stderr, "strata: warning: nothing to draw (the surfaces are empty); the image is the background\n");
+  if (!o.slices.empty()) {
+    render::ObjectSpec sl = base;
+    sl.name = "--slice";
+    sl.source = render::ObjectSpec::Source::Slice;
+    for (const auto& p : o.slices) sl.slices.push_back(parse_plane(p, "--slice"));
+    spec.objects.push_back(sl);
+  }
 
-  const render::Camera camera = make_camera(o, scene, width, height);
+  render::CameraSpec& c = spec.camera;
+  c.parallel = o.parallel;
+  if (o.view_angle != 0) {
+    if (!(o.view_angle > 0 && o.view_angle < 180)) fail("--view-angle: {} is not in (0, 180) degrees", o.view_angle);
+    c.view_angle = o.view_angle;
+  }
+  if (!o.view_up.empty()) {
+    c.view_up = parse_vec3(o.view_up, "--view-up");
+    if (!(length(*c.view_up) > 0)) fail("--view-up: the zero vector");
+  }
+  if (!o.position.empty() || !o.focal_point.empty()) {
+    if (o.position.empty() || o.focal_point.empty())
+      fail("--camera-position and --focal-point go together (give both, or neither to fit the view)");
+    c.position = parse_vec3(o.position, "--camera-position");
+    c.focal_point = parse_vec3(o.focal_point, "--focal-point");
+    if (!(length(*c.focal_point - *c.position) > 0)) fail("--camera-position: the camera sits on the focal point");
+    const Vec3d up = c.view_up.value_or(Vec3d{0, 1, 0});
+    if (!(length(cross(normalize(*c.focal_point - *c.position), up)) > 1e-9))
+      fail("--view-up: parallel to the view direction (or zero)");
+  }
+  if (!(o.zoom > 0)) fail("--zoom: {} must be positive", o.zoom);
+  c.azimuth = o.azimuth;
+  c.elevation = o.elevation;
+  c.zoom = o.zoom;
+  return spec;
+}
+
+/// Flags that describe the scene, which a scene file describes instead.
+constexpr const char* kSceneFlags[] = {
+    "--boundary", "--contour", "--slice", "--color-by", "--component", "--colormap", "--range", "--color",
+    "--edges", "--wireframe", "--edge-color", "--line-width", "--shading", "--size", "--camera-position",
+    "--focal-point", "--view-up", "--view-angle", "--parallel", "--azimuth", "--elevation", "--zoom",
+    "--background", "--ssaa", "--shrink", "--element-edges", "--partition", "--clip", "--clip-mode",
+    "--clip-inside-out"};
+
+void run(const RenderCommand& o, const CLI::App& cmd) {
+  Stopwatch total;
+  if (o.frames < 1) fail("--frames: {} must be at least 1", o.frames);
+  render::SceneSpec spec;
+  if (o.input.ends_with(".json")) {
+    for (const char* flag : kSceneFlags)
+      if (cmd.count(flag) > 0) fail("{}: with a scene file, {} belongs in the scene", o.input, flag);
+    spec = render::read_scene_json(o.input);
+  } else {
+    spec = scene_from_flags(o);
+  }
+  render::BuiltScene built = render::build_scene(spec);
+  for (const auto& w : built.warnings) fmt::print(stderr, "strata: warning: {}\n", w);
+  const render::Scene& scene = built.scene;
+  const render::Camera& camera = built.camera;
+  const int width = spec.width, height = spec.height;
+
   render::Renderer renderer;
   render::RenderStats stats;
   std::vector<double> times;
   const render::Framebuffer* image = nullptr;
   for (int f = 0; f < o.frames; ++f) {
-    image = &renderer.render(scene, camera, options, &stats);
+    image = &renderer.render(scene, camera, built.options, &stats);
     times.push_back(stats.seconds);
   }
   // Steady state: the median of the frames after the first (which also allocates).
@@ -244,7 +221,8 @@ void run(const RenderCommand& o) {
     j["triangles"] = scene.triangle_count();
     j["render_s"] = render_s;
     j["total_s"] = total_s;
-    j["filter_s"] = surfaces.seconds;
+    j["read_s"] = built.read_s;
+    j["filter_s"] = built.filter_s;
     j["width"] = width;
     j["height"] = height;
     j["lines"] = stats.lines;
@@ -270,7 +248,8 @@ void run(const RenderCommand& o) {
 void add_render_command(CLI::App& app) {
   auto o = std::make_shared<RenderCommand>();
   CLI::App* cmd = app.add_subcommand("render", "Render surfaces of a mesh (boundary, contours, slices) to a PNG");
-  cmd->add_option("input", o->input, "Input mesh (.vtu, .vtp, .vtk, .msh)")->required();
+  cmd->add_option("input", o->input, "Input mesh (.vtu, .vtp, .vtk, .msh), or a scene file (.json, docs/scene.md)")
+      ->required();
   cmd->add_option("-o,--output", o->output, "Output image (.png)")->required();
   cmd->add_flag("--boundary", o->boundary, "Draw the boundary surface (the default when nothing else is asked)");
   cmd->add_option("--contour", o->contours, "Isosurfaces FIELD=V1,V2,... (repeat for more fields)")->take_all();
@@ -302,8 +281,17 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--depth", o->depth_output, "Also write the depth buffer as raw float32, rows top to bottom");
   cmd->add_option("--frames", o->frames, "Render this many frames and report the median after the first")
       ->capture_default_str();
+  cmd->add_option("--shrink", o->shrink, "Draw every element shrunk toward its centroid by this factor in (0, 1]");
+  cmd->add_flag("--element-edges", o->element_edges, "Draw every edge of every element");
+  cmd->add_option("--partition", o->partition, "Colour the surfaces by this cell field of partition ids");
+  cmd->add_option("--clip", o->clips, "Clip by a plane ox,oy,oz,nx,ny,nz, keeping the side the normal points to")
+      ->take_all();
+  cmd->add_option("--clip-mode", o->clip_mode, "exact (cut cells) or element (keep whole cells by centroid)")
+      ->check(CLI::IsMember({"exact", "element"}))
+      ->capture_default_str();
+  cmd->add_flag("--clip-inside-out", o->clip_inside_out, "Keep the complement of the clipped region instead");
   cmd->add_flag("--json", o->json, "Print one JSON object: triangles, render_s, total_s, camera, ...");
-  cmd->callback([o] { run(*o); });
+  cmd->callback([o, cmd] { run(*o, *cmd); });
 }
 
 }  // namespace strata::cli

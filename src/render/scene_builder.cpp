@@ -1,0 +1,263 @@
+#include "render/scene_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/error.hpp"
+#include "core/timer.hpp"
+#include "filters/boundary.hpp"
+#include "filters/contour.hpp"
+#include "filters/edges.hpp"
+#include "filters/shrink.hpp"
+#include "filters/slice.hpp"
+#include "io/mesh_io.hpp"
+
+namespace strata::render {
+namespace {
+
+/// Runs the filters and accumulates their time and warnings.
+struct FilterRun {
+  BuiltScene& out;
+  filters::FilterReport report;
+
+  template <class F>
+  mesh::Mesh operator()(F&& filter) {
+    mesh::Mesh m = filter(&report);
+    out.filter_s += report.seconds;
+    for (auto& w : report.warnings) out.warnings.push_back(std::move(w));
+    report = {};
+    return m;
+  }
+};
+
+filters::ClipOptions clip_options(const ObjectSpec& o) {
+  filters::ClipOptions c;
+  c.planes = o.clip;
+  c.mode = o.clip_mode;
+  c.inside_out = o.clip_inside_out;
+  return c;
+}
+
+/// The surface (and the edges to draw, when not the surface's own) of one object.
+struct Extracted {
+  mesh::Mesh surface;
+  std::optional<mesh::Mesh> edges;
+};
+
+std::vector<std::string> carried(const mesh::Mesh& input, const ObjectSpec& o) {
+  if (!o.color_by.empty() && input.fields().find(o.color_by, mesh::Association::Point)) return {o.color_by};
+  return {};
+}
+
+/// Boundary of a volume: clipped, shrunk or whole, with the edges its mode asks for.
+Extracted extract_volume(const mesh::Mesh& input, const ObjectSpec& o, FilterRun& run) {
+  using filters::EdgesOptions;
+  Extracted x;
+  const bool clipped = !o.clip.empty();
+  if (o.mode == ObjectMode::Shrink || o.mode == ObjectMode::ElementEdges) {
+    // The kept cells themselves: shrunk, or their edges.
+    mesh::Mesh cells = clipped ? run([&](auto* r) { return filters::clip_cells(input, clip_options(o), r); }) : input;
+    if (o.mode == ObjectMode::Shrink) {
+      x.surface = run([&](auto* r) { return filters::shrink(cells, {o.shrink_factor}, r); });
+    } else {
+      x.surface = run([&](auto* r) { return filters::boundary(cells, {}, r); });
+      x.edges = run([&](auto* r) { return filters::edges(cells, {EdgesOptions::All}, r); });
+    }
+    return x;
+  }
+  if (clipped) {
+    x.surface = run([&](auto* r) { return filters::clip(input, clip_options(o), r); });
+    // The clipped surface's own polygon edges (cell faces and cap triangles).
+    if (o.mode == ObjectMode::SurfaceWithEdges || o.mode == ObjectMode::Wireframe)
+      x.edges = run([&](auto* r) { return filters::edges(x.surface, {EdgesOptions::All}, r); });
+    return x;
+  }
+  x.surface = run([&](auto* r) { return filters::boundary(input, {}, r); });
+  if (o.mode == ObjectMode::SurfaceWithEdges || o.mode == ObjectMode::Wireframe)
+    x.edges = run([&](auto* r) { return filters::edges(input, {EdgesOptions::Boundary}, r); });
+  return x;
+}
+
+/// A surface from a filter (or the input itself), then clipped and shrunk as asked.
+Extracted extract_surface(const mesh::Mesh& input, const ObjectSpec& o, FilterRun& run) {
+  Extracted x;
+  switch (o.source) {
+    case ObjectSpec::Source::Contour: {
+      filters::ContourOptions c;
+      c.field = o.contour_field;
+      c.values = o.contour_values;
+      c.carry = carried(input, o);
+      x.surface = run([&](auto* r) { return filters::contour(input, c, r); });
+      break;
+    }
+    case ObjectSpec::Source::Slice: {
+      filters::SliceOptions s;
+      s.planes = o.slices;
+      s.carry = carried(input, o);
+      x.surface = run([&](auto* r) { return filters::slice(input, s, r); });
+      break;
+    }
+    default: x.surface = input;  // a surface mesh draws itself
+  }
+  if (!o.clip.empty()) x.surface = run([&](auto* r) { return filters::clip(x.surface, clip_options(o), r); });
+  if (o.mode == ObjectMode::Shrink) x.surface = run([&](auto* r) { return filters::shrink(x.surface, {o.shrink_factor}, r); });
+  if (o.mode == ObjectMode::ElementEdges) x.edges = run([&](auto* r) { return filters::edges(x.surface, {}, r); });
+  return x;
+}
+
+DrawMode draw_mode(ObjectMode mode) {
+  switch (mode) {
+    case ObjectMode::SurfaceWithEdges: return DrawMode::SurfaceWithEdges;
+    case ObjectMode::Wireframe:
+    case ObjectMode::ElementEdges: return DrawMode::Wireframe;
+    default: return DrawMode::Surface;
+  }
+}
+
+/// The largest integer id of a partition field, checked to be a cell field of integers.
+int partition_count(const mesh::Mesh& input, const ObjectSpec& o, const std::string& key) {
+  const mesh::Field* f = input.fields().find(o.partition_field);
+  if (!f || f->association != mesh::Association::Cell)
+    fail("{}: no cell field '{}' in {} (present: {})", key, o.partition_field, o.input, input.fields().describe());
+  const auto [lo, hi] = mesh::value_range(f->data, 0);
+  if (f->data.size() > 0 && (lo < 0 || hi > 1e6 || std::floor(lo) != lo || std::floor(hi) != hi))
+    fail("{}: cell field '{}' holds {}..{}, not ids 0..1e6", key, o.partition_field, lo, hi);
+  return f->data.size() > 0 ? static_cast<int>(hi) + 1 : 1;
+}
+
+Drawable make_drawable(const mesh::Mesh& input, const ObjectSpec& o, Extracted x, const SceneSpec& spec,
+                       BuiltScene& out) {
+  Drawable d;
+  d.mesh = std::move(x.surface);
+  d.edges = std::move(x.edges);
+  d.mode = draw_mode(o.mode);
+  d.color = o.color;
+  d.edge_color = o.edge_color;
+  d.line_width = o.line_width;
+  d.shading = o.shading;
+  // Loaded even when unused, so that a misspelt map is reported, not ignored.
+  ColorMap color_map = ColorMap::from_name_or_file(o.colormap);
+  if (o.mode == ObjectMode::Partition) {
+    const int count = partition_count(input, o, spec.syntax == SceneSpec::Syntax::Flags ? "--partition" : "partition_field");
+    d.color_by = o.partition_field;
+    d.color_map = categorical_map(count);
+    d.range = std::make_pair(-0.5, count - 0.5);
+    d.shading = Shading::Phong;
+  } else if (!o.color_by.empty()) {
+    const mesh::Field* f = input.fields().find(o.color_by);
+    if (!f)
+      fail("{}: no field '{}' in {} (present: {})", spec.key("color_by"), o.color_by, o.input, input.fields().describe());
+    d.color_by = o.color_by;
+    d.component = o.component;
+    d.color_map = std::move(color_map);
+    // One range for all of an input's surfaces: the input field's, as ParaView shows it.
+    d.range = o.range ? *o.range : mesh::value_range(f->data, f->data.components() > 1 ? o.component : 0);
+  }
+  if (!d.color_by.empty() && !d.mesh.fields().find(d.color_by)) {
+    out.warnings.push_back(fmt::format("{}: the surface has no field '{}'; drawn in its solid colour", o.name, d.color_by));
+    d.color_by.clear();
+  }
+  return d;
+}
+
+}  // namespace
+
+std::string SceneSpec::key(std::string_view name) const {
+  if (syntax == Syntax::Json) return std::string(name);
+  std::string flag = "--" + std::string(name);
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  return flag;
+}
+
+ColorMap categorical_map(int count) {
+  // ColorBrewer's "Paired" palette: 12 colours that stay distinct side by side.
+  static constexpr unsigned char kPalette[12][3] = {
+      {166, 206, 227}, {31, 120, 180}, {178, 223, 138}, {51, 160, 44},  {251, 154, 153}, {227, 26, 28},
+      {253, 191, 111}, {255, 127, 0},  {202, 178, 214}, {106, 61, 154}, {255, 255, 153}, {177, 89, 40}};
+  if (count < 1) count = 1;
+  // Steps: id k covers [k - 0.5, k + 0.5) of the range, i.e. t in [k / count, (k + 1) / count).
+  std::vector<ColorPoint> points;
+  for (int k = 0; k < count; ++k) {
+    const auto* c = kPalette[k % 12];
+    const double r = c[0] / 255.0, g = c[1] / 255.0, b = c[2] / 255.0;
+    points.push_back({static_cast<double>(k) / count, r, g, b});
+    points.push_back({std::nextafter(static_cast<double>(k + 1) / count, 0.0), r, g, b});
+  }
+  return ColorMap("partition", std::move(points));
+}
+
+Camera place_camera(const CameraSpec& spec, const Aabb& bounds, int width, int height) {
+  Camera camera;
+  camera.parallel = spec.parallel;
+  if (spec.view_angle) camera.view_angle = *spec.view_angle;
+  if (!(camera.view_angle > 0 && camera.view_angle < 180))
+    fail("camera view angle {} is not in (0, 180) degrees", camera.view_angle);
+  if (spec.view_up) camera.view_up = *spec.view_up;
+  if (!(length(camera.view_up) > 0)) fail("camera view-up is the zero vector");
+  const double aspect = static_cast<double>(width) / height;
+  if (spec.position || spec.focal_point) {
+    if (!spec.position || !spec.focal_point)
+      fail("camera position and focal point go together (give both, or neither to fit the view)");
+    camera.position = *spec.position;
+    camera.focal_point = *spec.focal_point;
+    if (!(length(camera.focal_point - camera.position) > 0)) fail("camera position sits on the focal point");
+    if (!(length(cross(camera.direction(), camera.view_up)) > 1e-9))
+      fail("camera view-up is parallel to the view direction");
+    // The parallel scale that fitting would give, so parallel projection works with explicit cameras.
+    Camera fitted = camera;
+    fitted.fit(bounds, aspect);
+    camera.parallel_scale = fitted.parallel_scale;
+  } else {
+    camera.fit(bounds, aspect);
+  }
+  if (spec.azimuth != 0) camera.azimuth(spec.azimuth);
+  if (spec.elevation != 0) {
+    camera.elevation(spec.elevation);
+    camera.orthogonalize_view_up();
+  }
+  if (!(spec.zoom > 0)) fail("camera zoom {} must be positive", spec.zoom);
+  camera.zoom(spec.zoom);
+  camera.fit_clipping_range(bounds);
+  camera.validate();
+  return camera;
+}
+
+BuiltScene build_scene(const SceneSpec& spec) {
+  BuiltScene out;
+  if (spec.width < 1 || spec.height < 1 || spec.width > 16384 || spec.height > 16384)
+    fail("image size {}x{} is not within 1x1 .. 16384x16384", spec.width, spec.height);
+  out.options.width = spec.width;
+  out.options.height = spec.height;
+  out.options.background = spec.background;
+  out.options.ssaa = spec.ssaa;
+
+  std::map<std::string, mesh::Mesh> inputs;  // each file read once, however many objects use it
+  FilterRun run{out, {}};
+  for (const ObjectSpec& o : spec.objects) {
+    try {
+      auto it = inputs.find(o.input);
+      if (it == inputs.end()) {
+        Stopwatch clock;
+        it = inputs.emplace(o.input, io::read_mesh(o.input)).first;
+        out.read_s += clock.seconds();
+      }
+      const mesh::Mesh& input = it->second;
+      if (o.source == ObjectSpec::Source::Boundary && input.dimension() != 3)
+        fail("boundary of {} asked for, but it has no 3D cells", o.input);
+      const bool volume = input.dimension() == 3 && (o.source == ObjectSpec::Source::Auto ||
+                                                     o.source == ObjectSpec::Source::Boundary);
+      Extracted x = volume ? extract_volume(input, o, run) : extract_surface(input, o, run);
+      out.scene.add(make_drawable(input, o, std::move(x), spec, out));
+    } catch (const Error& e) {
+      if (o.name.empty()) throw;
+      throw Error(fmt::format("{}: {}", o.name, e.what()));
+    }
+  }
+  if (out.scene.triangle_count() == 0 && spec.objects.size() > 0)
+    out.warnings.push_back("nothing to draw (the surfaces are empty); the image is the background");
+  out.camera = place_camera(spec.camera, out.scene.bounds(), spec.width, spec.height);
+  return out;
+}
+
+}  // namespace strata::render

@@ -1,0 +1,281 @@
+#include "render/scene_json.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+
+namespace strata::render {
+namespace {
+
+using nlohmann::json;
+
+const char* type_name(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::string: return "a string";
+    case json::value_t::array: return "an array";
+    case json::value_t::object: return "an object";
+    case json::value_t::discarded: return "nothing";
+    default: return "a number";
+  }
+}
+
+/// A JSON value and its key path, with typed getters whose errors name both.
+class Node {
+ public:
+  Node(const json& j, std::string path, const std::string& what) : j_(j), path_(std::move(path)), what_(what) {}
+
+  const json& value() const { return j_; }
+  const std::string& path() const { return path_; }
+
+  template <class... Args>
+  [[noreturn]] void error(fmt::format_string<Args...> format, Args&&... args) const {
+    fail("{}: {}: {}", what_, path_, fmt::format(format, std::forward<Args>(args)...));
+  }
+
+  /// Rejects keys other than `known` (a scene typo must not pass silently).
+  void expect_object(std::initializer_list<const char*> known) const {
+    if (!j_.is_object()) error("expected an object, got {}", type_name(j_));
+    for (const auto& [key, v] : j_.items()) {
+      bool ok = false;
+      for (const char* k : known) ok |= key == k;
+      if (!ok) fail("{}: {}: unknown key (known: {})", what_, child_path(key), fmt::join(known, ", "));
+    }
+  }
+  bool has(const char* key) const { return j_.contains(key); }
+  Node operator[](const char* key) const { return {j_.at(key), child_path(key), what_}; }
+  Node operator[](std::size_t i) const { return {j_.at(i), fmt::format("{}[{}]", path_, i), what_}; }
+
+  double number() const {
+    if (!j_.is_number()) error("expected a number, got {}", type_name(j_));
+    const double x = j_.get<double>();
+    if (!std::isfinite(x)) error("{} is not finite", x);
+    return x;
+  }
+  int integer() const {
+    const double x = number();
+    if (std::floor(x) != x || std::abs(x) > 1e9) error("expected an integer, got {}", x);
+    return static_cast<int>(x);
+  }
+  bool boolean() const {
+    if (!j_.is_boolean()) error("expected true or false, got {}", type_name(j_));
+    return j_.get<bool>();
+  }
+  std::string string() const {
+    if (!j_.is_string()) error("expected a string, got {}", type_name(j_));
+    return j_.get<std::string>();
+  }
+  std::size_t array_size() const {
+    if (!j_.is_array()) error("expected an array, got {}", type_name(j_));
+    return j_.size();
+  }
+  std::vector<double> numbers(std::size_t count = 0) const {
+    const std::size_t n = array_size();
+    if (count > 0 && n != count) error("expected {} numbers, got {}", count, n);
+    std::vector<double> v;
+    for (std::size_t i = 0; i < n; ++i) v.push_back((*this)[i].number());
+    return v;
+  }
+  Vec3d vec3() const {
+    const auto v = numbers(3);
+    return {v[0], v[1], v[2]};
+  }
+  /// One of `names`, returned as its index.
+  int choice(std::initializer_list<const char*> names) const {
+    const std::string s = string();
+    int k = 0;
+    for (const char* n : names) {
+      if (s == n) return k;
+      ++k;
+    }
+    error("'{}' is not one of {}", s, fmt::join(names, ", "));
+  }
+  /// "#rrggbb", "r,g,b" (0..1, as ParaView writes it) or [r, g, b] in 0..1.
+  Rgba8 color() const {
+    if (j_.is_string()) {
+      try {
+        return parse_color(j_.get<std::string>(), path_);
+      } catch (const Error& e) {
+        fail("{}: {}", what_, e.what());
+      }
+    }
+    const auto v = numbers(3);
+    Rgba8 c;
+    std::uint8_t* out[3] = {&c.r, &c.g, &c.b};
+    for (int i = 0; i < 3; ++i) {
+      if (!(v[i] >= 0 && v[i] <= 1)) error("colour component {} is not in 0..1", v[i]);
+      *out[i] = static_cast<std::uint8_t>(std::lround(v[i] * 255));
+    }
+    return c;
+  }
+  /// [ox, oy, oz, nx, ny, nz] with a non-zero normal, returned with a unit normal.
+  filters::Plane plane() const {
+    const auto v = numbers(6);
+    const filters::Plane p{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+    if (!(length(p.normal) > 0)) error("the plane's normal is zero");
+    return p.unit();
+  }
+  std::vector<filters::Plane> planes() const {
+    std::vector<filters::Plane> out;
+    const std::size_t n = array_size();
+    if (n == 0) error("expected at least one plane [ox, oy, oz, nx, ny, nz]");
+    for (std::size_t i = 0; i < n; ++i) out.push_back((*this)[i].plane());
+    return out;
+  }
+
+ private:
+  std::string child_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  const json& j_;
+  std::string path_;
+  const std::string& what_;
+};
+
+void read_clip(const Node& n, ObjectSpec& o) {
+  n.expect_object({"planes", "mode", "inside_out"});
+  if (!n.has("planes")) n.error("needs \"planes\": [[ox, oy, oz, nx, ny, nz], ...]");
+  o.clip = n["planes"].planes();
+  if (n.has("mode"))
+    o.clip_mode = n["mode"].choice({"exact", "element"}) == 0 ? filters::ClipOptions::Exact : filters::ClipOptions::Element;
+  if (n.has("inside_out")) o.clip_inside_out = n["inside_out"].boolean();
+}
+
+void read_source(const Node& n, ObjectSpec& o) {
+  int sources = 0;
+  if (n.has("boundary")) {
+    ++sources;
+    if (!n["boundary"].boolean()) n["boundary"].error("only true makes sense (leave it out otherwise)");
+    o.source = ObjectSpec::Source::Boundary;
+  }
+  if (n.has("contour")) {
+    ++sources;
+    const Node c = n["contour"];
+    c.expect_object({"field", "values"});
+    if (!c.has("field") || !c.has("values")) c.error("needs \"field\" and \"values\"");
+    o.source = ObjectSpec::Source::Contour;
+    o.contour_field = c["field"].string();
+    o.contour_values = c["values"].numbers();
+    if (o.contour_values.empty()) c["values"].error("expected at least one isovalue");
+  }
+  if (n.has("slice")) {
+    ++sources;
+    o.source = ObjectSpec::Source::Slice;
+    o.slices = n["slice"].planes();
+  }
+  if (sources > 1) n.error("give at most one of \"boundary\", \"contour\" and \"slice\"");
+}
+
+void read_style(const Node& n, ObjectSpec& o) {
+  if (n.has("mode")) {
+    o.mode = static_cast<ObjectMode>(n["mode"].choice(
+        {"surface", "surface_with_edges", "wireframe", "shrink", "element_edges", "partition"}));
+  }
+  if (n.has("shrink_factor")) {
+    o.shrink_factor = n["shrink_factor"].number();
+    if (!(o.shrink_factor > 0 && o.shrink_factor <= 1)) n["shrink_factor"].error("{} is not in (0, 1]", o.shrink_factor);
+  }
+  if (n.has("partition_field")) o.partition_field = n["partition_field"].string();
+  if (n.has("color_by")) o.color_by = n["color_by"].string();
+  if (n.has("component")) o.component = n["component"].integer();
+  if (n.has("colormap")) o.colormap = n["colormap"].string();
+  if (n.has("range")) {
+    const auto r = n["range"].numbers(2);
+    if (!(r[1] >= r[0])) n["range"].error("[{}, {}] has its low end above its high end", r[0], r[1]);
+    o.range = std::make_pair(r[0], r[1]);
+  }
+  if (n.has("color")) o.color = n["color"].color();
+  if (n.has("edge_color")) o.edge_color = n["edge_color"].color();
+  if (n.has("line_width")) {
+    o.line_width = static_cast<float>(n["line_width"].number());
+    if (!(o.line_width >= 1 && o.line_width <= 3)) n["line_width"].error("{} is not in 1..3 pixels", o.line_width);
+  }
+  if (n.has("shading")) o.shading = n["shading"].choice({"phong", "gouraud"}) == 0 ? Shading::Phong : Shading::Gouraud;
+}
+
+ObjectSpec read_object(const Node& n, const std::string& base_dir) {
+  n.expect_object({"input", "boundary", "contour", "slice", "clip", "mode", "shrink_factor", "partition_field",
+                   "color_by", "component", "colormap", "range", "color", "edge_color", "line_width", "shading"});
+  ObjectSpec o;
+  o.name = n.path();
+  if (!n.has("input")) n.error("needs \"input\": a mesh file");
+  o.input = n["input"].string();
+  if (!base_dir.empty() && std::filesystem::path(o.input).is_relative())
+    o.input = (std::filesystem::path(base_dir) / o.input).string();
+  read_source(n, o);
+  if (n.has("clip")) read_clip(n["clip"], o);
+  read_style(n, o);
+  // A colour map file is relative to the scene too.
+  if (!base_dir.empty() && o.colormap.ends_with(".json") && std::filesystem::path(o.colormap).is_relative())
+    o.colormap = (std::filesystem::path(base_dir) / o.colormap).string();
+  return o;
+}
+
+void read_camera(const Node& n, CameraSpec& c) {
+  n.expect_object({"position", "focal_point", "view_up", "view_angle", "parallel", "azimuth", "elevation", "zoom"});
+  if (n.has("position")) c.position = n["position"].vec3();
+  if (n.has("focal_point")) c.focal_point = n["focal_point"].vec3();
+  if (n.has("position") != n.has("focal_point")) n.error("\"position\" and \"focal_point\" go together");
+  if (n.has("view_up")) c.view_up = n["view_up"].vec3();
+  if (n.has("view_angle")) {
+    c.view_angle = n["view_angle"].number();
+    if (!(*c.view_angle > 0 && *c.view_angle < 180)) n["view_angle"].error("{} is not in (0, 180) degrees", *c.view_angle);
+  }
+  if (n.has("parallel")) c.parallel = n["parallel"].boolean();
+  if (n.has("azimuth")) c.azimuth = n["azimuth"].number();
+  if (n.has("elevation")) c.elevation = n["elevation"].number();
+  if (n.has("zoom")) {
+    c.zoom = n["zoom"].number();
+    if (!(c.zoom > 0)) n["zoom"].error("{} must be positive", c.zoom);
+  }
+}
+
+}  // namespace
+
+SceneSpec parse_scene_json(std::string_view text, const std::string& what, const std::string& base_dir) {
+  json doc;
+  try {
+    doc = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    // nlohmann's message already says "at line L, column C".
+    fail("{}: not valid JSON: {}", what, e.what());
+  }
+  const Node root(doc, "", what);
+  if (!doc.is_object()) fail("{}: expected a JSON object at the top, got {}", what, type_name(doc));
+  root.expect_object({"objects", "camera", "size", "background", "ssaa"});
+  SceneSpec spec;
+  if (!root.has("objects")) fail("{}: needs \"objects\": the list of things to draw", what);
+  const Node objects = root["objects"];
+  const std::size_t n = objects.array_size();
+  if (n == 0) objects.error("expected at least one object");
+  for (std::size_t i = 0; i < n; ++i) spec.objects.push_back(read_object(objects[i], base_dir));
+  if (root.has("camera")) read_camera(root["camera"], spec.camera);
+  if (root.has("size")) {
+    const Node s = root["size"];
+    const auto v = s.numbers(2);
+    if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]) || v[0] < 1 || v[1] < 1 || v[0] > 16384 || v[1] > 16384)
+      s.error("[{}, {}] is not [width, height] with integer sides in 1..16384", v[0], v[1]);
+    spec.width = static_cast<int>(v[0]);
+    spec.height = static_cast<int>(v[1]);
+  }
+  if (root.has("background")) spec.background = root["background"].color();
+  if (root.has("ssaa")) spec.ssaa = root["ssaa"].boolean();
+  return spec;
+}
+
+SceneSpec read_scene_json(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail("{}: cannot open the scene file", path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  return parse_scene_json(buffer.str(), path, dir);
+}
+
+}  // namespace strata::render

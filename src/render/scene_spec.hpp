@@ -1,0 +1,86 @@
+// SceneSpec: what a user asks to see, before anything is read or extracted — the inputs,
+// the filters applied to them, how each result is drawn, the camera and the image.
+//
+// Both front ends produce one: `strata render IN [flags]` (seed 000's first scenario: a
+// script drives the renderer from the command line) and `strata render SCENE.json`
+// (scene_json.hpp). build_scene (scene_builder.hpp) turns it into a Scene, a Camera and the
+// RenderOptions, so the two front ends cannot drift apart.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "core/math.hpp"
+#include "filters/clip.hpp"
+#include "filters/plane.hpp"
+#include "render/framebuffer.hpp"
+#include "render/scene.hpp"
+
+namespace strata::render {
+
+/// How an object's extracted surface is drawn (seed 000, figure 9).
+enum class ObjectMode : std::uint8_t {
+  Surface,           ///< filled surfaces
+  SurfaceWithEdges,  ///< surfaces with the edges of their polygons (cell faces for a boundary)
+  Wireframe,         ///< only those edges
+  Shrink,            ///< every element shrunk toward its centroid, so each stands apart
+  ElementEdges,      ///< every edge of every element (a volume's interior edges too)
+  Partition,         ///< surfaces coloured by a cell field of partition ids, one colour each
+};
+
+/// One thing to draw: a filter applied to an input mesh, and its style.
+struct ObjectSpec {
+  std::string name;   ///< how messages call it: "objects[2]", "--contour gauss=0.3"
+  std::string input;  ///< mesh file (.vtu, .vtp, .vtk, .msh)
+  /// What to extract. Auto: a volume mesh gives its boundary, a surface mesh itself.
+  enum class Source : std::uint8_t { Auto, Boundary, Contour, Slice } source = Source::Auto;
+  std::string contour_field;            ///< Contour: a point field
+  std::vector<double> contour_values;   ///< Contour: isovalues
+  std::vector<filters::Plane> slices;   ///< Slice: planes (unit normals)
+  /// Clipping planes: the kept side is where every plane's distance is >= 0 (or the
+  /// complement with inside_out). For a boundary they clip the volume, so the cut shows its
+  /// interior (element mode: whole cells); for other sources they clip the extracted surface.
+  std::vector<filters::Plane> clip;
+  filters::ClipOptions::Mode clip_mode = filters::ClipOptions::Exact;
+  bool clip_inside_out = false;
+
+  ObjectMode mode = ObjectMode::Surface;
+  double shrink_factor = 0.8;                ///< Shrink: in (0, 1]
+  std::string partition_field = "partition";  ///< Partition: a cell field of integer ids
+
+  std::string color_by;  ///< point or cell field; empty: solid colour
+  int component = 0;     ///< of a vector field; -1 for the magnitude
+  std::string colormap = "viridis";  ///< a built-in name or a ParaView .json path
+  std::optional<std::pair<double, double>> range;  ///< default: the input field's range
+  Rgba8 color{255, 255, 255, 255};
+  Rgba8 edge_color{0, 0, 0, 255};
+  float line_width = 1;
+  Shading shading = Shading::Phong;
+};
+
+/// The camera as vtkCamera is driven: explicit position and focal point, or fitted to the
+/// drawn bounds (vtkRenderer::ResetCamera); then azimuth, elevation and zoom, in that order.
+struct CameraSpec {
+  std::optional<Vec3d> position, focal_point, view_up;
+  std::optional<double> view_angle;  ///< degrees; default 30
+  bool parallel = false;
+  double azimuth = 0, elevation = 0, zoom = 1;
+};
+
+struct SceneSpec {
+  /// Which front end wrote it, so that messages name its keys ("color_by" or "--color-by").
+  enum class Syntax : std::uint8_t { Json, Flags } syntax = Syntax::Json;
+  /// A key as this syntax spells it: "color_by" or "--color-by".
+  std::string key(std::string_view name) const;
+
+  std::vector<ObjectSpec> objects;
+  CameraSpec camera;
+  int width = 1280, height = 1024;
+  Rgba8 background{82, 87, 110, 255};  ///< ParaView's default (0.32, 0.34, 0.43)
+  bool ssaa = false;
+};
+
+}  // namespace strata::render
