@@ -199,11 +199,11 @@ void read_style(const Node& n, ObjectSpec& o) {
   if (n.has("shading")) o.shading = n["shading"].choice({"phong", "gouraud"}) == 0 ? Shading::Phong : Shading::Gouraud;
 }
 
-ObjectSpec read_object(const Node& n, const std::string& base_dir) {
+ObjectSpec read_object(const Node& n, const std::string& what, const std::string& base_dir) {
   n.expect_object({"input", "boundary", "contour", "slice", "clip", "mode", "shrink_factor", "partition_field",
                    "color_by", "component", "colormap", "range", "color", "edge_color", "line_width", "shading"});
   ObjectSpec o;
-  o.name = n.path();
+  o.name = what + ": " + n.path();
   if (!n.has("input")) n.error("needs \"input\": a mesh file");
   o.input = n["input"].string();
   if (!base_dir.empty() && std::filesystem::path(o.input).is_relative())
@@ -254,7 +254,7 @@ SceneSpec parse_scene_json(std::string_view text, const std::string& what, const
   const Node objects = root["objects"];
   const std::size_t n = objects.array_size();
   if (n == 0) objects.error("expected at least one object");
-  for (std::size_t i = 0; i < n; ++i) spec.objects.push_back(read_object(objects[i], base_dir));
+  for (std::size_t i = 0; i < n; ++i) spec.objects.push_back(read_object(objects[i], what, base_dir));
   if (root.has("camera")) read_camera(root["camera"], spec.camera);
   if (root.has("size")) {
     const Node s = root["size"];

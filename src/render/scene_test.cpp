@@ -55,7 +55,7 @@ TEST(SceneJson, ReadsEveryKey) {
   EXPECT_EQ(s.camera.zoom, 1.5);
   ASSERT_EQ(s.objects.size(), 4u);
   const ObjectSpec& c = s.objects[0];
-  EXPECT_EQ(c.name, "objects[0]");
+  EXPECT_EQ(c.name, "scene.json: objects[0]");
   EXPECT_EQ(c.input, "/scenes/a.vtu");  // relative to the scene's directory
   EXPECT_EQ(c.source, ObjectSpec::Source::Contour);
   EXPECT_EQ(c.contour_values, (std::vector<double>{0.2, 0.8}));
