@@ -31,7 +31,7 @@ struct BoxOptions {
 /// Point fields: `gauss` (gauss_field) and `distance` (to the cube's centre).
 Mesh generate_box(const BoxOptions& options);
 
-/// A ShellGrid with the point field `temperature` (mantle_temperature).
+/// A ShellGrid with the point fields `temperature` (mantle_temperature) and `radius`.
 Mesh generate_shell(int mt, int nr, double r_inner = 0.55, double r_outer = 1.0);
 
 /// The gridlib heat-dissipation case: a tetrahedral unit box (n cubes per axis, 6 tets each)
