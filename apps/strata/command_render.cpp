@@ -212,8 +212,10 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
   if (times.size() > 1) times.erase(times.begin());
   std::sort(times.begin(), times.end());
   const double render_s = times[times.size() / 2];
+  Stopwatch write_clock;
   if (!o.output.empty()) image->write_png(o.output);
   if (!o.depth_output.empty()) image->write_depth(o.depth_output);
+  const double write_s = write_clock.seconds();
 
   const double total_s = total.seconds();
   if (o.json) {
@@ -223,6 +225,12 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
     j["total_s"] = total_s;
     j["read_s"] = built.read_s;
     j["filter_s"] = built.filter_s;
+    j["write_s"] = write_s;
+    // The last frame's stages (render_s is the median frame).
+    j["stages"] = {{"transform_s", stats.transform_s},
+                   {"bin_s", stats.bin_s},
+                   {"raster_s", stats.raster_s},
+                   {"resolve_s", stats.resolve_s}};
     j["width"] = width;
     j["height"] = height;
     j["lines"] = stats.lines;
