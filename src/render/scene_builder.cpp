@@ -68,9 +68,12 @@ Extracted extract_volume(const mesh::Mesh& input, const ObjectSpec& o, FilterRun
   }
   if (clipped) {
     x.surface = run([&](auto* r) { return filters::clip(input, clip_options(o), r); });
-    // The clipped surface's own polygon edges (cell faces and cap triangles).
-    if (o.mode == ObjectMode::SurfaceWithEdges || o.mode == ObjectMode::Wireframe)
-      x.edges = run([&](auto* r) { return filters::edges(x.surface, {EdgesOptions::All}, r); });
+    // The edges of the kept cells' faces (hexahedra show quadrilaterals, not the triangles
+    // the surface is drawn with).
+    if (o.mode == ObjectMode::SurfaceWithEdges || o.mode == ObjectMode::Wireframe) {
+      const mesh::Mesh cells = run([&](auto* r) { return filters::clip_cells(input, clip_options(o), r); });
+      x.edges = run([&](auto* r) { return filters::edges(cells, {EdgesOptions::Boundary}, r); });
+    }
     return x;
   }
   x.surface = run([&](auto* r) { return filters::boundary(input, {}, r); });
