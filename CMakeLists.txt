@@ -38,6 +38,7 @@ target_include_directories(strata PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE
 target_include_directories(strata_cli_includes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata PUBLIC TBB::tbb fmt::fmt PRIVATE strata_warnings ZLIB::ZLIB PNG::PNG pugixml::pugixml
                       nlohmann_json::nlohmann_json)
+target_link_libraries(strata PRIVATE Freetype::Freetype)  # render/font: annotation text
 target_compile_definitions(strata PUBLIC STRATA_VERSION="${PROJECT_VERSION}")
 
 file(GLOB STRATA_CLI_SOURCES CONFIGURE_DEPENDS apps/strata/*.cpp)
