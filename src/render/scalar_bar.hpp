@@ -1,0 +1,34 @@
+// Scalar bar: the colour map as a vertical gradient at the right of the image, ParaView's
+// placement, with the title above it, nice tick values on its left and a thin outline.
+// All sizes follow the image height, so the bar looks the same at any resolution.
+#pragma once
+
+#include <string>
+
+#include "render/color_map.hpp"
+#include "render/font.hpp"
+#include "render/framebuffer.hpp"
+
+namespace strata::render {
+
+struct ScalarBarLayout {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< the gradient, [x0, x1) x [y0, y1), high values on top
+  int outline = 1;                     ///< outline width, drawn just outside the gradient
+  int tick_length = 0;                 ///< tick marks left of the outline
+  int font_px = 0;
+  int max_ticks = 2;
+};
+
+/// The placement for an image of `width` x `height`.
+ScalarBarLayout scalar_bar_layout(int width, int height);
+
+/// The scalar that row y of the gradient shows: the value at the row's centre, lo at the
+/// bottom edge and hi at the top edge.
+double scalar_bar_value(const ScalarBarLayout& layout, double lo, double hi, int y);
+
+/// Draws the bar: every gradient pixel is lut.lookup(scalar_bar_value(...)), made opaque;
+/// ticks at nice values of [lo, hi]; the text in `font` (at layout.font_px) and `color`.
+void draw_scalar_bar(Framebuffer& image, const ScalarBarLayout& layout, const ColorLut& lut, double lo, double hi,
+                     const std::string& title, Font& font, Rgba8 color);
+
+}  // namespace strata::render
