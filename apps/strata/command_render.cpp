@@ -22,6 +22,7 @@
 #include "filters/edges.hpp"
 #include "filters/slice.hpp"
 #include "io/mesh_io.hpp"
+#include "render/annotations.hpp"
 #include "render/renderer.hpp"
 
 namespace strata::cli {
@@ -37,6 +38,8 @@ struct RenderCommand {
   float line_width = 1;
   std::string position, focal_point, view_up;
   double view_angle = 0, azimuth = 0, elevation = 0, zoom = 1;
+  bool scalar_bar = false, axes = false, bounding_box = false;
+  std::string scalar_bar_title;
 };
 
 Vec3d parse_vec3(const std::string& text, const std::string& what) {
@@ -185,6 +188,8 @@ void run(const RenderCommand& o) {
   }
   if (o.edges && o.wireframe) fail("--edges and --wireframe exclude each other");
   if (!(o.line_width >= 1 && o.line_width <= 3)) fail("--line-width: {} is not in 1..3 pixels", o.line_width);
+  if (o.scalar_bar && o.color_by.empty()) fail("--scalar-bar needs --color-by FIELD (the bar shows that field's map)");
+  if (!o.scalar_bar_title.empty() && !o.scalar_bar) fail("--scalar-bar-title needs --scalar-bar");
 
   const mesh::Mesh input = io::read_mesh(o.input);
   if (!o.color_by.empty()) {
@@ -219,6 +224,7 @@ void run(const RenderCommand& o) {
     }
     scene.add(std::move(d));
   }
+  if (o.bounding_box) render::add_bounding_box(scene, {255, 255, 255, 255}, o.line_width);
   if (scene.triangle_count() == 0)
     fmt::print(stderr, "strata: warning: nothing to draw (the surfaces are empty); the image is the background\n");
 
@@ -235,6 +241,15 @@ void run(const RenderCommand& o) {
   if (times.size() > 1) times.erase(times.begin());
   std::sort(times.begin(), times.end());
   const double render_s = times[times.size() / 2];
+  // Overlays go on a copy of the resolved frame, and only when asked for.
+  const render::Annotations annotations{
+      .scalar_bar = o.scalar_bar, .scalar_bar_title = o.scalar_bar_title, .axes = o.axes};
+  render::Framebuffer annotated;
+  if (annotations.any()) {
+    annotated = *image;
+    render::draw_annotations(annotated, scene, camera, annotations);
+    image = &annotated;
+  }
   if (!o.output.empty()) image->write_png(o.output);
   if (!o.depth_output.empty()) image->write_depth(o.depth_output);
 
@@ -299,6 +314,10 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--zoom", o->zoom, "Zoom factor (> 1 magnifies)");
   cmd->add_option("--background", o->background, "Background colour, #rrggbb or r,g,b in 0..1")->capture_default_str();
   cmd->add_flag("--ssaa", o->ssaa, "2x2 supersampling (edges blend with the background)");
+  cmd->add_flag("--scalar-bar", o->scalar_bar, "Draw a scalar bar of the --color-by field at the right");
+  cmd->add_option("--scalar-bar-title", o->scalar_bar_title, "The scalar bar's title (default: the field's name)");
+  cmd->add_flag("--axes", o->axes, "Draw an axes triad (X red, Y green, Z blue) at the bottom left");
+  cmd->add_flag("--bounding-box", o->bounding_box, "Draw the edges of the drawn bounds, depth-tested");
   cmd->add_option("--depth", o->depth_output, "Also write the depth buffer as raw float32, rows top to bottom");
   cmd->add_option("--frames", o->frames, "Render this many frames and report the median after the first")
       ->capture_default_str();
