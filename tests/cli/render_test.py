@@ -138,6 +138,44 @@ class Render(unittest.TestCase):
         r = run("render", work("nonexistent.vtu"), "-o", work("bad.png"), check=False)
         self.assertEqual(r.returncode, 2)
 
+    def test_annotations(self):
+        plain, bar = work("plain.png"), work("bar.png")
+        common = ["render", self.box, "--color-by", "gauss", "--size", "160x120"]
+        run(*common, "-o", plain)
+        _, _, plain_rows = png_pixels(plain)
+        background = (82, 87, 110)
+        n_plain = covered(plain_rows, background)
+        # Without annotations nothing changes: the same pixels, bit for bit, so the same count.
+        run(*common, "-o", bar)
+        self.assertEqual(png_pixels(bar)[2], plain_rows)
+        self.assertEqual(covered(png_pixels(bar)[2], background), n_plain)
+        # With the bar, only more pixels differ from the background, all in the right third.
+        run(*common, "--scalar-bar", "--scalar-bar-title", "Gauss", "-o", bar)
+        w, h, rows = png_pixels(bar)
+        self.assertGreater(covered(rows, background), n_plain + 200)
+        for y in range(h):
+            for x in range(0, 2 * w // 3):
+                self.assertEqual(rows[y][4 * x:4 * x + 4], plain_rows[y][4 * x:4 * x + 4], (x, y))
+        # The triad changes only the bottom-left corner; the box adds lines.
+        triad = work("triad.png")
+        run(*common, "--axes", "-o", triad)
+        _, _, trows = png_pixels(triad)
+        changed = [(x, y) for y in range(h) for x in range(w) if trows[y][4 * x:4 * x + 4] != plain_rows[y][4 * x:4 * x + 4]]
+        self.assertGreater(len(changed), 30)
+        self.assertTrue(all(x < w // 2 and y > h // 2 for x, y in changed))
+        box = work("bbox.png")
+        run(*common, "--bounding-box", "--azimuth", "30", "--elevation", "20", "-o", box)
+        run(*common, "--azimuth", "30", "--elevation", "20", "-o", plain)
+        def white(path):
+            return sum(1 for row in png_pixels(path)[2] for i in range(0, len(row), 4) if row[i:i + 4] == b"\xff" * 4)
+        self.assertEqual(white(plain), 0)
+        self.assertGreater(white(box), 100)
+        # --scalar-bar without --color-by, and the title without the bar, are clear errors.
+        for extra, needle in ((["--scalar-bar"], "--color-by"), (["--scalar-bar-title", "T"], "--scalar-bar")):
+            r = run("render", self.box, "--size", "16x16", "-o", work("bad.png"), *extra, check=False)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn(needle, r.stderr)
+
 
 if __name__ == "__main__":
     p = argparse.ArgumentParser()
