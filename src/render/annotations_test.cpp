@@ -1,0 +1,226 @@
+// Annotations: the scalar bar shows the LUT exactly, the triad turns with the camera, the
+// bounding box is depth-tested geometry, and asking for nothing changes nothing.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "render/annotations.hpp"
+#include "render/axes_triad.hpp"
+#include "render/render_test_support.hpp"
+#include "render/renderer.hpp"
+#include "render/scalar_bar.hpp"
+
+namespace strata::render {
+namespace {
+
+using testing::triangles;
+using testing::uv_sphere;
+
+const Rgba8 kBackground{82, 87, 110, 255};
+
+Rgba8 unpack(std::uint32_t packed) {
+  return {static_cast<std::uint8_t>(packed), static_cast<std::uint8_t>(packed >> 8),
+          static_cast<std::uint8_t>(packed >> 16), static_cast<std::uint8_t>(packed >> 24)};
+}
+
+/// A scene with one small triangle coloured by "s" over `range` (none: the data's, [0, 2]).
+Scene coloured_scene(std::optional<std::pair<double, double>> range, const char* map = "viridis") {
+  Scene scene;
+  scene.add({.mesh = triangles({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2}, {0, 2, 1}),
+             .color_by = "s",
+             .color_map = ColorMap::builtin(map),
+             .range = range});
+  return scene;
+}
+
+Framebuffer blank(int w, int h) {
+  Framebuffer fb(w, h);
+  fb.clear(kBackground);
+  return fb;
+}
+
+TEST(ScalarBar, GradientPixelsAreTheLutColoursExactly) {
+  for (auto range : {std::optional<std::pair<double, double>>{{0.0, 1.0}}, std::optional<std::pair<double, double>>{{-3.7, 12.1}},
+                     std::optional<std::pair<double, double>>{}}) {
+    for (const char* map : {"viridis", "cool-warm", "turbo"}) {
+      const Scene scene = coloured_scene(range, map);
+      const int w = 320, h = 240;
+      Framebuffer fb = blank(w, h);
+      draw_annotations(fb, scene, Camera{}, {.scalar_bar = true});
+      const ScalarBarLayout l = scalar_bar_layout(w, h);
+      const ColorLut& lut = scene.drawables()[0].lut;
+      const double lo = range ? range->first : 0, hi = range ? range->second : 2;
+      ASSERT_GT(l.x1 - l.x0, 3);
+      ASSERT_GT(l.y1 - l.y0, 50);
+      for (int y = l.y0; y < l.y1; ++y) {
+        const Rgba8 expected = unpack(lut.lookup(static_cast<float>(scalar_bar_value(l, lo, hi, y))) | 0xff000000u);
+        for (int x = l.x0; x < l.x1; ++x) ASSERT_EQ(fb.pixel(x, y), expected) << map << " " << x << "," << y;
+      }
+      // The bar runs upwards: the bottom row is half a row above lo, the top half below hi.
+      const double half_row = 0.5 * (hi - lo) / (l.y1 - l.y0);
+      EXPECT_DOUBLE_EQ(scalar_bar_value(l, lo, hi, l.y1 - 1), lo + half_row);
+      EXPECT_DOUBLE_EQ(scalar_bar_value(l, lo, hi, l.y0), hi - half_row);
+      // The outline is the text colour, all round.
+      const Rgba8 white{255, 255, 255, 255};
+      EXPECT_EQ(fb.pixel(l.x0 - 1, (l.y0 + l.y1) / 2), white);
+      EXPECT_EQ(fb.pixel(l.x1, (l.y0 + l.y1) / 2), white);
+      EXPECT_EQ(fb.pixel((l.x0 + l.x1) / 2, l.y0 - 1), white);
+      EXPECT_EQ(fb.pixel((l.x0 + l.x1) / 2, l.y1), white);
+    }
+  }
+}
+
+TEST(ScalarBar, LabelsAndTitleSitLeftOfAndAboveTheBarAndNothingElseChanges) {
+  const int w = 400, h = 300;
+  const Scene scene = coloured_scene(std::pair{0.0, 1.0});
+  Framebuffer fb = blank(w, h);
+  draw_annotations(fb, scene, Camera{}, {.scalar_bar = true, .scalar_bar_title = "Temperature"});
+  const ScalarBarLayout l = scalar_bar_layout(w, h);
+  std::size_t labels = 0, title = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (fb.pixel(x, y) == kBackground) continue;
+      EXPECT_GT(x, w / 2) << "changed pixel far from the bar at " << x << "," << y;
+      labels += x < l.x0 - l.outline && y >= l.y0 - l.font_px && y < l.y1 + l.font_px;
+      title += y < l.y0 - l.outline;
+    }
+  EXPECT_GT(labels, 50u);
+  EXPECT_GT(title, 50u);
+  // A longer title covers more pixels; the field's name is the default.
+  Framebuffer named = blank(w, h);
+  draw_annotations(named, scene, Camera{}, {.scalar_bar = true});
+  EXPECT_LT(named.count_not(kBackground), fb.count_not(kBackground));
+}
+
+TEST(ScalarBar, SizesFollowTheImageHeight) {
+  const ScalarBarLayout small = scalar_bar_layout(640, 480), large = scalar_bar_layout(1280, 960);
+  EXPECT_NEAR(large.y1 - large.y0, 2 * (small.y1 - small.y0), 1);
+  EXPECT_NEAR(large.font_px, 2 * small.font_px, 1);
+  EXPECT_EQ(large.x1, 1280 - (1280 - large.x1));
+  EXPECT_LT(large.x1, 1280);
+}
+
+TEST(ScalarBar, NeedsAColouredDrawable) {
+  Scene scene;
+  scene.add({.mesh = triangles({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2})});
+  Framebuffer fb = blank(64, 64);
+  EXPECT_THROW(draw_annotations(fb, scene, Camera{}, {.scalar_bar = true}), Error);
+  try {
+    draw_annotations(fb, scene, Camera{}, {.scalar_bar = true, .font_path = "/nonexistent/font.ttf"});
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("coloured"), std::string::npos) << e.what();
+  }
+  Scene coloured = coloured_scene(std::pair{0.0, 1.0});
+  try {
+    draw_annotations(fb, coloured, Camera{}, {.scalar_bar = true, .font_path = "/nonexistent/font.ttf"});
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/font.ttf"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Annotations, NoneAskedLeavesTheImageBitIdentical) {
+  Scene scene;
+  scene.add({.mesh = uv_sphere(1.0, 12, 16), .color_by = "s"});
+  const int w = 96, h = 80;
+  const Camera camera = fit_camera(scene, w, h);
+  for (bool ssaa : {false, true}) {
+    const RenderOptions options{.width = w, .height = h, .ssaa = ssaa};
+    const Framebuffer before = Renderer().render(scene, camera, options);
+    Framebuffer after = before;
+    draw_annotations(after, scene, camera, {});
+    ASSERT_EQ(std::memcmp(before.color(), after.color(), before.pixel_count() * 4), 0);
+    ASSERT_EQ(std::memcmp(before.depth(), after.depth(), before.pixel_count() * 4), 0);
+    // Overlays change colours only, never depth.
+    draw_annotations(after, scene, camera, {.scalar_bar = true, .axes = true});
+    EXPECT_GT(after.count_not(kBackground), before.count_not(kBackground));
+    EXPECT_EQ(std::memcmp(before.depth(), after.depth(), before.pixel_count() * 4), 0);
+  }
+}
+
+/// Pixels of exactly `color` left and right of column cx, above and below row cy.
+struct Sides {
+  int left = 0, right = 0, up = 0, down = 0;
+};
+Sides sides(const Framebuffer& fb, Rgba8 color, double cx, double cy) {
+  Sides s;
+  for (int y = 0; y < fb.height(); ++y)
+    for (int x = 0; x < fb.width(); ++x)
+      if (fb.pixel(x, y) == color) {
+        s.left += x + 0.5 < cx - 2;
+        s.right += x + 0.5 > cx + 2;
+        s.up += y + 0.5 < cy - 2;
+        s.down += y + 0.5 > cy + 2;
+      }
+  return s;
+}
+
+TEST(AxesTriad, XPointsRightForTheDefaultCameraAndLeftAfterAzimuth180) {
+  Scene scene = coloured_scene(std::pair{0.0, 1.0});
+  const int w = 200, h = 160;
+  Camera camera = fit_camera(scene, w, h);
+  const AxesLayout l = axes_layout(w, h);
+  Framebuffer fb = blank(w, h);
+  draw_annotations(fb, scene, camera, {.axes = true});
+  const Sides x = sides(fb, kAxisColors[0], l.cx, l.cy), y = sides(fb, kAxisColors[1], l.cx, l.cy);
+  EXPECT_GT(x.right, static_cast<int>(l.length));
+  EXPECT_EQ(x.left, 0);
+  EXPECT_GT(y.up, static_cast<int>(l.length));
+  EXPECT_EQ(y.down, 0);
+  // The triad stays in the bottom-left quarter.
+  for (int py = 0; py < h; ++py)
+    for (int px = 0; px < w; ++px)
+      if (fb.pixel(px, py) != kBackground) {
+        EXPECT_TRUE(px < w / 2 && py > h / 2) << px << "," << py;
+      }
+
+  camera.azimuth(180);
+  Framebuffer turned = blank(w, h);
+  draw_annotations(turned, scene, camera, {.axes = true});
+  const Sides xt = sides(turned, kAxisColors[0], l.cx, l.cy), yt = sides(turned, kAxisColors[1], l.cx, l.cy);
+  EXPECT_GT(xt.left, static_cast<int>(l.length));
+  EXPECT_EQ(xt.right, 0);
+  EXPECT_GT(yt.up, static_cast<int>(l.length));  // still up: azimuth turns about view-up
+
+  // The view rotation itself: world x now points to the screen's left.
+  EXPECT_NEAR(axes_in_view(camera)[0].x, -1, 1e-12);
+}
+
+TEST(BoundingBox, EdgesLandOnTheProjectedCornersAndHideBehindTheSurface) {
+  Scene scene;
+  const Rgba8 grey{200, 200, 200, 255}, magenta{255, 0, 255, 255};
+  scene.add({.mesh = uv_sphere(1.0, 32, 48), .color = grey, .material = {1, 0, 0, 1}});
+  const Aabb before = scene.bounds();
+  const std::size_t index = add_bounding_box(scene, magenta, 3);
+  EXPECT_EQ(index, 1u);
+  EXPECT_EQ(scene.drawables()[1].line_count, 12u);
+  EXPECT_EQ(scene.bounds().lo, before.lo);
+  EXPECT_EQ(scene.bounds().hi, before.hi);
+  const int w = 200, h = 200;
+  const Camera camera = fit_camera(scene, w, h);
+  const Framebuffer fb = Renderer().render(scene, camera, {.width = w, .height = h, .background = kBackground});
+  const Mat4 mvp = camera.projection_matrix(1.0) * camera.view_matrix();
+  auto pixel_of = [&](Vec3d p) {
+    const Vec3d ndc = mvp.transform_point(p);
+    return fb.pixel(static_cast<int>(std::floor((ndc.x * 0.5 + 0.5) * w)),
+                    static_cast<int>(std::floor((0.5 - ndc.y * 0.5) * h)));
+  };
+  const Aabb& b = before;
+  for (int k = 0; k < 8; ++k) {
+    const Vec3d corner{k & 1 ? b.hi.x : b.lo.x, k & 2 ? b.hi.y : b.lo.y, k & 4 ? b.hi.z : b.lo.z};
+    EXPECT_EQ(pixel_of(corner), magenta) << "corner " << k;
+  }
+  // The middle of a back edge projects inside the sphere's outline: hidden.
+  EXPECT_EQ(pixel_of({0, b.lo.y, b.lo.z}), grey);
+  EXPECT_EQ(pixel_of({0, b.hi.y, b.lo.z}), grey);
+  // The middle of a front edge lies outside it: drawn.
+  EXPECT_EQ(pixel_of({0, b.lo.y, b.hi.z}), magenta);
+  // An empty scene gets no box.
+  Scene empty;
+  EXPECT_EQ(add_bounding_box(empty), 0u);
+  EXPECT_TRUE(empty.drawables().empty());
+}
+
+}  // namespace
+}  // namespace strata::render
