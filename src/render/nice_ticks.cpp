@@ -1,5 +1,6 @@
 #include "render/nice_ticks.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -38,18 +39,23 @@ std::string trim_fraction(std::string s) {
 
 Ticks nice_ticks(double lo, double hi, int max_count) {
   if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi) fail("ticks: range [{}, {}] is not finite and ordered", lo, hi);
-  if (max_count < 2) fail("ticks: at most {} ticks is too few (2 or more)", max_count);
+  if (max_count < 2 || max_count > 1000) fail("ticks: at most {} ticks is not in 2..1000", max_count);
   Ticks t;
   if (lo == hi) {
     t.values = {lo};
     return t;
   }
   static constexpr int kMantissas[3] = {1, 2, 5};
-  // Start a decade below the step that would give exactly max_count intervals.
-  int e = static_cast<int>(std::floor(std::log10((hi - lo) / max_count))) - 1;
-  for (;; ++e) {
+  // Start a decade below the step that would give exactly max_count intervals. Halves keep
+  // the span finite for [-1e308, 1e308]; the clamp keeps a subnormal span's log finite.
+  const double unit = (hi * 0.5 - lo * 0.5) * (2.0 / max_count);
+  const int first_e = static_cast<int>(std::clamp(std::floor(std::log10(unit)), -330.0, 310.0)) - 1;
+  for (int e = first_e; e <= 310; ++e) {
     for (int m : kMantissas) {
       const double step = tick_value(1, m, e);
+      // Steps that underflow or overflow a double, or ticks too many steps from zero to
+      // count in an integer, are skipped.
+      if (!(step > 0) || !std::isfinite(step) || std::abs(lo / step) > 1e15 || std::abs(hi / step) > 1e15) continue;
       long long first = 0, last = 0;
       tick_span(lo, hi, step, first, last);
       if (last - first + 1 > max_count) continue;
@@ -59,6 +65,9 @@ Ticks nice_ticks(double lo, double hi, int max_count) {
       return t;
     }
   }
+  // No nice step fits (a range of a few ulps far from zero): the ends themselves.
+  t.values = {lo, hi};
+  return t;
 }
 
 std::string format_tick(double value, const Ticks& ticks) {

@@ -13,10 +13,11 @@ struct Ticks {
   int exponent = 0;            ///< step = mantissa * 10^exponent, mantissa 1, 2 or 5
 };
 
-/// The ticks of the finest nice step that puts at most `max_count` (>= 2) values in
+/// The ticks of the finest nice step that puts at most `max_count` (2..1000) values in
 /// [lo, hi]. Each value is the double nearest to its decimal (k * mantissa * 10^e), so 0.6
 /// is 0.6, not 0.6000000000000001. lo == hi gives the one value lo; a non-finite or
-/// inverted range is a strata::Error.
+/// inverted range is a strata::Error. A range of a few ulps far from zero, where no nice
+/// step fits, gets its two ends (step 0).
 Ticks nice_ticks(double lo, double hi, int max_count);
 
 /// A tick's label: fixed notation for moderate magnitudes, scientific otherwise, with just

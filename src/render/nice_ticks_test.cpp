@@ -1,4 +1,7 @@
 // Nice ticks: exact values for typical, negative, tiny and huge ranges; compact labels.
+#include <cmath>
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
@@ -73,6 +76,29 @@ TEST(NiceTicks, DegenerateAndBadRanges) {
   EXPECT_THROW(nice_ticks(0, std::numeric_limits<double>::infinity(), 5), Error);
   EXPECT_THROW(nice_ticks(std::numeric_limits<double>::quiet_NaN(), 1, 5), Error);
   EXPECT_THROW(nice_ticks(0, 1, 1), Error);
+  EXPECT_THROW(nice_ticks(0, 1, 100000), Error);
+}
+
+TEST(NiceTicks, ExtremeRangesStayFiniteAndFew) {
+  const double big = std::numeric_limits<double>::max();
+  const Ticks wide = nice_ticks(-big, big, 5);
+  ASSERT_GE(wide.values.size(), 1u);
+  EXPECT_LE(wide.values.size(), 5u);
+  for (double v : wide.values) EXPECT_TRUE(std::isfinite(v));
+  EXPECT_EQ(nice_ticks(-1e308, 1e308, 5).values, (V{-1e308, -5e307, 0, 5e307, 1e308}));
+  EXPECT_EQ(labels(nice_ticks(-1e308, 1e308, 5)), (std::vector<std::string>{"-1e308", "-5e307", "0", "5e307", "1e308"}));
+  const Ticks sub = nice_ticks(0, 5e-324, 3);  // one subnormal step
+  EXPECT_LE(sub.values.size(), 3u);
+  // A few ulps at 1e20: no nice step of its own, so the two ends.
+  const double lo = 1e20, hi = std::nextafter(std::nextafter(lo, 2e20), 2e20);
+  const Ticks ulps = nice_ticks(lo, hi, 4);
+  EXPECT_LE(ulps.values.size(), 4u);
+  EXPECT_GE(ulps.values.size(), 1u);
+  for (double v : ulps.values) {
+    EXPECT_GE(v, lo);
+    EXPECT_LE(v, hi);
+    EXPECT_FALSE(format_tick(v, ulps).empty());
+  }
 }
 
 }  // namespace
