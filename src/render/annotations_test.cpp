@@ -105,12 +105,14 @@ TEST(ScalarBar, NeedsAColouredDrawable) {
   Scene scene;
   scene.add({.mesh = triangles({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2})});
   Framebuffer fb = blank(64, 64);
-  EXPECT_THROW(draw_annotations(fb, scene, Camera{}, {.scalar_bar = true}), Error);
+  // The missing field is reported first, whatever the font.
   try {
     draw_annotations(fb, scene, Camera{}, {.scalar_bar = true, .font_path = "/nonexistent/font.ttf"});
+    FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("coloured"), std::string::npos) << e.what();
   }
+  EXPECT_EQ(fb.count_not(kBackground), 0u);  // and nothing was drawn
   Scene coloured = coloured_scene(std::pair{0.0, 1.0});
   try {
     draw_annotations(fb, coloured, Camera{}, {.scalar_bar = true, .font_path = "/nonexistent/font.ttf"});
