@@ -1,4 +1,5 @@
 // strata render IN [--boundary] [--contour F=v1,v2]... [--slice o,n]... [--color-by F] ... -o OUT.png
+//               [--scalar-bar [--scalar-bar-title T]] [--axes] [--bounding-box]
 //
 // Extracts surfaces from a mesh with the filters and renders them in software. Without any
 // of --boundary, --contour or --slice a volume mesh draws its boundary and a surface mesh
