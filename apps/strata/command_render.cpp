@@ -1,4 +1,5 @@
 // strata render IN [--boundary] [--contour F=v1,v2]... [--slice o,n]... [--color-by F] ... -o OUT.png
+//               [--scalar-bar [--scalar-bar-title T]] [--axes] [--bounding-box]
 // strata render SCENE.json -o OUT.png
 //
 // The flags (or the scene file, render/scene_json.hpp) become a SceneSpec, which
@@ -21,6 +22,7 @@
 #include "core/parallel.hpp"
 #include "core/timer.hpp"
 #include "filters/plane.hpp"
+#include "render/annotations.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_builder.hpp"
 #include "render/scene_json.hpp"
@@ -42,6 +44,8 @@ struct RenderCommand {
   bool element_edges = false, clip_inside_out = false;
   std::string partition, clip_mode = "exact";
   std::vector<std::string> clips;
+  bool scalar_bar = false, axes = false, bounding_box = false;
+  std::string scalar_bar_title;
 };
 
 Vec3d parse_vec3(const std::string& text, const std::string& what) {
@@ -117,6 +121,15 @@ render::ObjectSpec style(const RenderCommand& o) {
   return s;
 }
 
+void annotations_from_flags(const RenderCommand& o, render::SceneSpec& spec) {
+  if (o.scalar_bar && o.color_by.empty()) fail("--scalar-bar needs --color-by FIELD (the bar shows that field's map)");
+  if (!o.scalar_bar_title.empty() && !o.scalar_bar) fail("--scalar-bar-title needs --scalar-bar");
+  spec.annotations.scalar_bar = o.scalar_bar;
+  spec.annotations.scalar_bar_title = o.scalar_bar_title;
+  spec.annotations.axes = o.axes;
+  spec.bounding_box = o.bounding_box;
+}
+
 /// The scene the command-line flags describe: one object per --boundary, --contour and
 /// the --slice planes together.
 render::SceneSpec scene_from_flags(const RenderCommand& o) {
@@ -172,6 +185,7 @@ render::SceneSpec scene_from_flags(const RenderCommand& o) {
   c.azimuth = o.azimuth;
   c.elevation = o.elevation;
   c.zoom = o.zoom;
+  annotations_from_flags(o, spec);
   return spec;
 }
 
@@ -181,7 +195,7 @@ constexpr const char* kSceneFlags[] = {
     "--edges", "--wireframe", "--edge-color", "--line-width", "--shading", "--size", "--camera-position",
     "--focal-point", "--view-up", "--view-angle", "--parallel", "--azimuth", "--elevation", "--zoom",
     "--background", "--ssaa", "--shrink", "--element-edges", "--partition", "--clip", "--clip-mode",
-    "--clip-inside-out"};
+    "--clip-inside-out", "--scalar-bar", "--scalar-bar-title", "--axes", "--bounding-box"};
 
 void run(const RenderCommand& o, const CLI::App& cmd) {
   Stopwatch total;
@@ -212,6 +226,13 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
   if (times.size() > 1) times.erase(times.begin());
   std::sort(times.begin(), times.end());
   const double render_s = times[times.size() / 2];
+  // Overlays go on a copy of the resolved frame, and only when asked for.
+  render::Framebuffer annotated;
+  if (built.annotations.any()) {
+    annotated = *image;
+    render::draw_annotations(annotated, scene, camera, built.annotations);
+    image = &annotated;
+  }
   Stopwatch write_clock;
   if (!o.output.empty()) image->write_png(o.output);
   if (!o.depth_output.empty()) image->write_depth(o.depth_output);
@@ -298,6 +319,10 @@ void add_render_command(CLI::App& app) {
       ->check(CLI::IsMember({"exact", "element"}))
       ->capture_default_str();
   cmd->add_flag("--clip-inside-out", o->clip_inside_out, "Keep the complement of the clipped region instead");
+  cmd->add_flag("--scalar-bar", o->scalar_bar, "Draw a scalar bar of the --color-by field at the right");
+  cmd->add_option("--scalar-bar-title", o->scalar_bar_title, "The scalar bar's title (default: the field's name)");
+  cmd->add_flag("--axes", o->axes, "Draw an axes triad (X red, Y green, Z blue) at the bottom left");
+  cmd->add_flag("--bounding-box", o->bounding_box, "Draw the edges of the drawn bounds, depth-tested");
   cmd->add_flag("--json", o->json, "Print one JSON object: triangles, render_s, total_s, camera, ...");
   cmd->callback([o, cmd] { run(*o, *cmd); });
 }

@@ -12,6 +12,7 @@
 #include "filters/shrink.hpp"
 #include "filters/slice.hpp"
 #include "io/mesh_io.hpp"
+#include "render/annotations.hpp"
 
 namespace strata::render {
 namespace {
@@ -259,6 +260,13 @@ BuiltScene build_scene(const SceneSpec& spec) {
   }
   if (out.scene.triangle_count() == 0 && spec.objects.size() > 0)
     out.warnings.push_back("nothing to draw (the surfaces are empty); the image is the background");
+  if (spec.bounding_box) add_bounding_box(out.scene);
+  out.annotations = spec.annotations;
+  if (spec.annotations.scalar_bar) {
+    bool coloured = false;
+    for (const auto& d : out.scene.drawables()) coloured |= !d.source.color_by.empty();
+    if (!coloured) fail("{}: no surface is coloured by a field (give one a {})", spec.key("scalar_bar"), spec.key("color_by"));
+  }
   out.camera = place_camera(spec.camera, out.scene.bounds(), spec.width, spec.height);
   return out;
 }

@@ -236,6 +236,17 @@ void read_camera(const Node& n, CameraSpec& c) {
   }
 }
 
+/// true, false, or {"title": T}.
+void read_scalar_bar(const Node& n, Annotations& a) {
+  if (n.value().is_boolean()) {
+    a.scalar_bar = n.boolean();
+    return;
+  }
+  n.expect_object({"title"});
+  a.scalar_bar = true;
+  if (n.has("title")) a.scalar_bar_title = n["title"].string();
+}
+
 }  // namespace
 
 SceneSpec parse_scene_json(std::string_view text, const std::string& what, const std::string& base_dir) {
@@ -248,7 +259,7 @@ SceneSpec parse_scene_json(std::string_view text, const std::string& what, const
   }
   const Node root(doc, "", what);
   if (!doc.is_object()) fail("{}: expected a JSON object at the top, got {}", what, type_name(doc));
-  root.expect_object({"objects", "camera", "size", "background", "ssaa"});
+  root.expect_object({"objects", "camera", "size", "background", "ssaa", "scalar_bar", "axes", "bounding_box"});
   SceneSpec spec;
   if (!root.has("objects")) fail("{}: needs \"objects\": the list of things to draw", what);
   const Node objects = root["objects"];
@@ -266,6 +277,9 @@ SceneSpec parse_scene_json(std::string_view text, const std::string& what, const
   }
   if (root.has("background")) spec.background = root["background"].color();
   if (root.has("ssaa")) spec.ssaa = root["ssaa"].boolean();
+  if (root.has("scalar_bar")) read_scalar_bar(root["scalar_bar"], spec.annotations);
+  if (root.has("axes")) spec.annotations.axes = root["axes"].boolean();
+  if (root.has("bounding_box")) spec.bounding_box = root["bounding_box"].boolean();
   return spec;
 }
 

@@ -16,6 +16,7 @@
 #include "core/math.hpp"
 #include "filters/clip.hpp"
 #include "filters/plane.hpp"
+#include "render/annotations.hpp"
 #include "render/framebuffer.hpp"
 #include "render/scene.hpp"
 
@@ -81,6 +82,8 @@ struct SceneSpec {
   int width = 1280, height = 1024;
   Rgba8 background{82, 87, 110, 255};  ///< ParaView's default (0.32, 0.34, 0.43)
   bool ssaa = false;
+  Annotations annotations;    ///< scalar bar and axes triad (overlays)
+  bool bounding_box = false;  ///< the drawn bounds' edges, as depth-tested white lines
 };
 
 }  // namespace strata::render

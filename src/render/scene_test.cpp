@@ -31,7 +31,8 @@ std::string error_of(const std::string& text) {
 
 TEST(SceneJson, ReadsEveryKey) {
   const SceneSpec s = parse_scene_json(R"({
-    "size": [320, 200], "background": "#102030", "ssaa": true,
+    "size": [320, 200], "background": "#102030", "ssaa": true, "scalar_bar": {"title": "T (K)"}, "axes": true,
+    "bounding_box": true,
     "camera": {"position": [1, 2, 3], "focal_point": [0, 0, 0], "view_up": [0, 0, 1], "view_angle": 40,
                "parallel": true, "azimuth": 10, "elevation": -5, "zoom": 1.5},
     "objects": [
@@ -48,6 +49,10 @@ TEST(SceneJson, ReadsEveryKey) {
   EXPECT_EQ(s.height, 200);
   EXPECT_EQ(s.background, (Rgba8{16, 32, 48, 255}));
   EXPECT_TRUE(s.ssaa);
+  EXPECT_TRUE(s.annotations.scalar_bar);
+  EXPECT_EQ(s.annotations.scalar_bar_title, "T (K)");
+  EXPECT_TRUE(s.annotations.axes);
+  EXPECT_TRUE(s.bounding_box);
   EXPECT_EQ(s.camera.position->z, 3);
   EXPECT_EQ(s.camera.view_up->z, 1);
   EXPECT_EQ(*s.camera.view_angle, 40);
@@ -100,6 +105,8 @@ TEST(SceneJson, ErrorsNameTheKeyPath) {
   EXPECT_THAT(error_of(R"({"objects": []})"), HasSubstr("objects: expected at least one object"));
   EXPECT_THAT(error_of(R"({"camera": {}})"), HasSubstr("needs \"objects\""));
   EXPECT_THAT(error_of(R"({"objects": [{"input": "a"}], "lights": 2})"), HasSubstr("lights: unknown key"));
+  EXPECT_THAT(error_of(R"({"objects": [{"input": "a"}], "scalar_bar": {"titel": "x"}})"),
+              HasSubstr("scalar_bar.titel: unknown key (known: title)"));
   EXPECT_THAT(error_of("[1, 2]"), HasSubstr("expected a JSON object at the top, got an array"));
   EXPECT_THAT(error_of("{\n  \"objects\": [\n    {\"input\": \"a\",}\n  ]\n}"),
               AllOf(HasSubstr("scene.json: not valid JSON"), HasSubstr("line 3")));
