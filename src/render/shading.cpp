@@ -98,6 +98,31 @@ inline const FrameDrawable& drawable_of(const std::vector<FrameDrawable>& draws,
   return draws[k];
 }
 
+/// The colour of primitive `id` (not kNoPrimitive) at raster pixel (px, py).
+inline std::uint32_t shade_primitive(std::uint32_t id, int px, int py, const std::vector<FrameDrawable>& draws,
+                                     const std::vector<ExplicitTriangle>& extra, const FrameTransform& frame) {
+  float b[3];
+  if (id & kExplicitBit) {
+    const ExplicitTriangle& t = extra[id & ~kExplicitBit];
+    if (t.kind == ExplicitKind::LineQuad) return draws[t.source].prepared->edge | 0xff000000u;
+    float piece[3];
+    barycentrics(t.x, t.y, t.inv_w, px, py, piece);
+    for (int k = 0; k < 3; ++k) b[k] = piece[0] * t.bary[0][k] + piece[1] * t.bary[1][k] + piece[2] * t.bary[2][k];
+    const FrameDrawable& fd = drawable_of(draws, t.source);
+    return shade_triangle(fd, t.source - fd.first_triangle, b, frame);
+  }
+  const FrameDrawable& fd = drawable_of(draws, id);
+  const std::uint32_t local = id - fd.first_triangle;
+  const std::uint32_t* tri = fd.prepared->triangles + 3 * static_cast<std::size_t>(local);
+  const ScreenVertex* sv = fd.screen->v.data();
+  const ScreenVertex &v0 = sv[tri[0]], &v1 = sv[tri[1]], &v2 = sv[tri[2]];
+  const std::int32_t xs[3] = {v0.x, v1.x, v2.x};
+  const std::int32_t ys[3] = {v0.y, v1.y, v2.y};
+  const float ws[3] = {v0.inv_w, v1.inv_w, v2.inv_w};
+  barycentrics(xs, ys, ws, px, py, b);
+  return shade_triangle(fd, local, b, frame);
+}
+
 }  // namespace
 
 void shade_tile(const TileBuffer& tile, const std::vector<FrameDrawable>& draws, const Binner& bins,
@@ -112,39 +137,16 @@ void shade_tile(const TileBuffer& tile, const std::vector<FrameDrawable>& draws,
     for (int x = 0; x < tile.width; ++x) {
       const int i = y * kTileSize + x;
       const std::uint32_t id = tile.id[i];
-      std::uint32_t rgba = bg;
-      if (id != kNoPrimitive) {
-        const int px = tile.x0 + x;
-        float b[3];
-        if (id & kExplicitBit) {
-          const ExplicitTriangle& t = extra[id & ~kExplicitBit];
-          if (t.kind == ExplicitKind::LineQuad) {
-            rgba = draws[t.source].prepared->edge | 0xff000000u;
-          } else {
-            float piece[3];
-            barycentrics(t.x, t.y, t.inv_w, px, py, piece);
-            for (int k = 0; k < 3; ++k)
-              b[k] = piece[0] * t.bary[0][k] + piece[1] * t.bary[1][k] + piece[2] * t.bary[2][k];
-            const FrameDrawable& fd = drawable_of(draws, t.source);
-            rgba = shade_triangle(fd, t.source - fd.first_triangle, b, frame);
-          }
-        } else {
-          const FrameDrawable& fd = drawable_of(draws, id);
-          const std::uint32_t local = id - fd.first_triangle;
-          const std::uint32_t* tri = fd.prepared->triangles + 3 * static_cast<std::size_t>(local);
-          const ScreenVertex* sv = fd.screen->v.data();
-          const ScreenVertex &v0 = sv[tri[0]], &v1 = sv[tri[1]], &v2 = sv[tri[2]];
-          const std::int32_t xs[3] = {v0.x, v1.x, v2.x};
-          const std::int32_t ys[3] = {v0.y, v1.y, v2.y};
-          const float ws[3] = {v0.inv_w, v1.inv_w, v2.inv_w};
-          barycentrics(xs, ys, ws, px, py, b);
-          rgba = shade_triangle(fd, local, b, frame);
-        }
-      }
+      const std::uint32_t rgba = id == kNoPrimitive ? bg : shade_primitive(id, tile.x0 + x, py, draws, extra, frame);
       std::memcpy(color_row + 4 * x, &rgba, 4);
       depth_row[x] = tile.depth[i];
     }
   }
+}
+
+std::uint32_t shade_fragment(std::uint32_t id, int px, int py, const std::vector<FrameDrawable>& draws,
+                             const Binner& bins, const FrameTransform& frame) {
+  return shade_primitive(id, px, py, draws, bins.explicit_triangles(), frame);
 }
 
 }  // namespace strata::render

@@ -16,4 +16,9 @@ namespace strata::render {
 void shade_tile(const TileBuffer& tile, const std::vector<FrameDrawable>& draws, const Binner& bins,
                 const FrameTransform& frame, Rgba8 background, Framebuffer& target);
 
+/// The colour (packed RGBA8, opaque) that shade_tile gives primitive `id` of `bins` at raster
+/// pixel (px, py): the transparent pass shades its fragments with it.
+std::uint32_t shade_fragment(std::uint32_t id, int px, int py, const std::vector<FrameDrawable>& draws,
+                             const Binner& bins, const FrameTransform& frame);
+
 }  // namespace strata::render
