@@ -7,6 +7,7 @@
 #include "core/timer.hpp"
 #include "render/geometry_stage.hpp"
 #include "render/shading.hpp"
+#include "render/transparency.hpp"
 
 namespace strata::render {
 
@@ -22,6 +23,8 @@ const Framebuffer& Renderer::render(const Scene& scene, const Camera& camera, co
   const int scale = options.ssaa ? 2 : 1;
   if (options.width < 1 || options.height < 1 || options.width * scale > 16384 || options.height * scale > 16384)
     fail("image size {}x{} is not within 1x1 .. {}x{}", options.width, options.height, 16384 / scale, 16384 / scale);
+  if (options.transparent_layers < 1 || options.transparent_layers > kMaxTransparentLayers)
+    fail("transparent layers {} is not in 1..{}", options.transparent_layers, kMaxTransparentLayers);
   const int width = options.width * scale, height = options.height * scale;
   Framebuffer& target = raster_;
   target.resize(width, height);
@@ -51,10 +54,16 @@ const Framebuffer& Renderer::render(const Scene& scene, const Camera& camera, co
   frame.polygon_offset = any_lines;
   s.transform_s = clock.seconds();
 
-  // Binning.
+  // Binning; transparent surfaces into bins of their own.
   clock.restart();
   const TileGrid grid(width, height);
+  std::vector<FrameDrawable> see_through;
+  const bool transparent = split_transparent(draws, see_through);
   binner_.build(draws, frame, grid);
+  if (transparent) {
+    if (!transparent_) transparent_ = std::make_shared<TransparentPass>();
+    transparent_->begin_frame(see_through, frame, grid, options.transparent_layers);
+  }
   s.bin_s = clock.seconds();
 
   // Rasterize and resolve, tile by tile; each thread keeps one tile buffer.
@@ -68,6 +77,7 @@ const Framebuffer& Renderer::render(const Scene& scene, const Camera& camera, co
     for (int t = range.begin(); t < range.end(); ++t) {
       rasterize_tile(t, grid, binner_, draws, settings, buffer);
       shade_tile(buffer, draws, binner_, frame, options.background, target);
+      if (transparent) transparent_->composite_tile(t, grid, see_through, settings, buffer, frame, target);
     }
   });
   s.raster_s = clock.seconds();
@@ -82,6 +92,15 @@ const Framebuffer& Renderer::render(const Scene& scene, const Camera& camera, co
   s.binned = b.binned;
   s.clipped = b.clipped;
   s.lines = b.lines;
+  if (transparent) {
+    const BinStats& tb = transparent_->binner().stats();
+    s.transparent_triangles = tb.triangles;
+    s.triangles += tb.triangles;
+    s.binned += tb.binned;
+    s.clipped += tb.clipped;
+    s.transparent_fragments = transparent_->kept();
+    s.transparent_dropped = transparent_->dropped();
+  }
   s.seconds = frame_clock.seconds();
   if (stats) *stats = s;
   return options.ssaa ? resolved_ : target;

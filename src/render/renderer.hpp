@@ -1,15 +1,18 @@
 // Renderer: one frame of a Scene through a Camera into a Framebuffer.
 //
 //   transform (per vertex, parallel) -> bin (per triangle chunk, parallel)
-//   -> rasterize + shade (per tile, parallel: threads own tiles) [-> 2x2 resolve]
+//   -> rasterize + shade (per tile, parallel: threads own tiles)
+//      [-> transparent fragments of the tile, sorted and composited] [-> 2x2 resolve]
 //
 // A Renderer keeps its per-frame buffers (screen-space vertices, bins) between frames, so
 // rendering the same scene again allocates nothing; a Renderer is used by one thread at a
 // time (it is parallel inside). The renderer needs no memory beyond those buffers, the
-// framebuffer, and one tile buffer per thread.
+// framebuffer, one tile buffer per thread and, for scenes with transparent surfaces, one
+// k-buffer per thread (transparency.hpp: 388 KiB at the default 8 layers).
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "render/binning.hpp"
@@ -26,8 +29,11 @@ struct RenderOptions {
   /// 2x2 supersampling: rasterize at twice the size and average. Off by default: then no
   /// pixel is blended with the background, and the background colour is exact.
   bool ssaa = false;
-  /// Sees every covered sample (testing; the future fragment-list path). Slows rendering.
+  /// Sees every opaque surface's covered samples (testing). Slows rendering.
   FragmentHook fragment_hook{};
+  /// Transparent fragments kept per pixel (per sample with ssaa), 1 to 64; a pixel with more
+  /// keeps its nearest ones (transparency.hpp). Each thread holds 4096 (12 K + 1) bytes.
+  int transparent_layers = 8;
 };
 
 struct RenderStats {
@@ -35,6 +41,9 @@ struct RenderStats {
   std::size_t binned = 0;     ///< that reached a tile (the rest were culled, outside, or too small)
   std::size_t clipped = 0;    ///< that went through the clipper
   std::size_t lines = 0;
+  std::size_t transparent_triangles = 0;  ///< of the triangles, those with opacity < 1
+  std::size_t transparent_fragments = 0;  ///< kept and composited
+  std::size_t transparent_dropped = 0;    ///< beyond transparent_layers in their pixel
   double transform_s = 0, bin_s = 0, raster_s = 0, resolve_s = 0;
   double seconds = 0;  ///< the whole frame
 };
@@ -42,6 +51,8 @@ struct RenderStats {
 /// A camera looking at the scene VTK-style: the default camera (looking down -z, y up,
 /// 30 degrees) fitted to the scene's bounds, as vtkRenderer::ResetCamera does.
 Camera fit_camera(const Scene& scene, int width, int height, Camera camera = {});
+
+class TransparentPass;
 
 class Renderer {
  public:
@@ -55,6 +66,7 @@ class Renderer {
   Framebuffer raster_, resolved_;
   std::vector<ScreenVertices> screen_;
   Binner binner_;
+  std::shared_ptr<TransparentPass> transparent_;  ///< made by the first frame that needs it
 };
 
 }  // namespace strata::render

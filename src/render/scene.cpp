@@ -127,6 +127,8 @@ std::size_t Scene::add(Drawable drawable) {
   const mesh::Mesh& m = d.source.mesh;
   if (!(d.source.line_width >= 1 && d.source.line_width <= 3))
     fail("render: line width {} is not in 1..3 pixels", d.source.line_width);
+  if (!(d.source.opacity > 0 && d.source.opacity <= 1))
+    fail("render: opacity {} is not in (0, 1] (1 is opaque)", d.source.opacity);
   d.point_count = m.point_count();
   if (d.point_count >= (1ull << 32) - 1) fail("render: meshes of 2^32 points or more are not supported");
 

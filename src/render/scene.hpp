@@ -56,6 +56,9 @@ struct Drawable {
   Material material{};
   Shading shading = Shading::Phong;
   bool cull_back_faces = false;  ///< skip triangles facing away (counter-clockwise is front)
+  /// In (0, 1]; below 1 the surface is composited order-independently over what is behind
+  /// it (transparency.hpp); its lines stay opaque.
+  float opacity = 1;
 };
 
 /// A drawable resolved to flat arrays (see the file comment). The pointers view either the

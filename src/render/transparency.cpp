@@ -1,0 +1,192 @@
+#include "render/transparency.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <tbb/enumerable_thread_specific.h>
+
+#include "render/shading.hpp"
+
+namespace strata::render {
+namespace {
+
+/// The order of the k-buffer: nearer first, then the lower scene triangle id.
+inline bool nearer(const Fragment& a, const Fragment& b) {
+  return a.depth < b.depth || (a.depth == b.depth && a.triangle < b.triangle);
+}
+
+/// A fragment after shading, in compositing order.
+struct Shaded {
+  float depth;
+  std::uint32_t drawable;
+  std::uint32_t rgba;
+};
+
+/// Compositing order: depth, then drawable, then colour. Fragments equal in all three are
+/// interchangeable, so the result does not depend on which triangle came first.
+inline bool before(const Shaded& a, const Shaded& b) {
+  if (a.depth != b.depth) return a.depth < b.depth;
+  if (a.drawable != b.drawable) return a.drawable < b.drawable;
+  return a.rgba < b.rgba;
+}
+
+inline std::uint32_t drawable_index(const std::vector<FrameDrawable>& draws, std::uint32_t triangle) {
+  std::uint32_t k = 0;
+  while (k + 1 < draws.size() && triangle >= draws[k + 1].first_triangle) ++k;
+  return k;
+}
+
+/// Front-to-back "over" of n shaded fragments onto the opaque colour `under` (RGBA8 bytes).
+void composite(const Shaded* s, int n, const std::vector<FrameDrawable>& draws, std::uint8_t* under) {
+  float acc[3] = {0, 0, 0};
+  float t = 1;  // transmittance of the layers so far
+  for (int j = 0; j < n; ++j) {
+    const float a = draws[s[j].drawable].prepared->source.opacity;
+    for (int c = 0; c < 3; ++c) acc[c] += t * a * static_cast<float>((s[j].rgba >> (8 * c)) & 0xffu);
+    t *= 1 - a;
+  }
+  for (int c = 0; c < 3; ++c) {
+    const float v = acc[c] + t * static_cast<float>(under[c]);
+    under[c] = static_cast<std::uint8_t>(std::min(255.0f, v + 0.5f));
+  }
+  under[3] = 255;
+}
+
+}  // namespace
+
+KBuffer::KBuffer(int layers)
+    : layers_(layers),
+      slots_(static_cast<std::size_t>(kTileSize) * kTileSize * layers),
+      count_(static_cast<std::size_t>(kTileSize) * kTileSize, 0) {}
+
+void KBuffer::clear() {
+  std::fill(count_.begin(), count_.end(), std::uint8_t{0});
+}
+
+void KBuffer::insert(int pixel, const Fragment& f) {
+  Fragment* list = slots_.data() + static_cast<std::size_t>(pixel) * layers_;
+  int n = count_[static_cast<std::size_t>(pixel)];
+  if (n == layers_) {
+    // Full: the new fragment displaces the farthest, or is itself the farthest and dropped.
+    ++dropped_;
+    if (!nearer(f, list[n - 1])) return;
+    --n;
+  }
+  int j = n;
+  for (; j > 0 && nearer(f, list[j - 1]); --j) list[j] = list[j - 1];
+  list[j] = f;
+  count_[static_cast<std::size_t>(pixel)] = static_cast<std::uint8_t>(n + 1);
+}
+
+std::size_t KBuffer::kept() const {
+  std::size_t n = 0;
+  for (std::uint8_t c : count_) n += c;
+  return n;
+}
+
+std::size_t KBuffer::bytes(int layers) {
+  return static_cast<std::size_t>(kTileSize) * kTileSize * (sizeof(Fragment) * layers + 1);
+}
+
+struct TransparentPass::PerThread {
+  KBuffer fragments{1};
+  TileBuffer scratch;  // the opaque rasterizer's own depth test, unused here
+  std::vector<Shaded> shaded;
+  std::size_t kept = 0, dropped = 0;
+};
+
+struct TransparentPass::Threads {
+  tbb::enumerable_thread_specific<PerThread> local;
+};
+
+TransparentPass::TransparentPass() : threads_(std::make_unique<Threads>()) {}
+TransparentPass::~TransparentPass() = default;
+
+TransparentPass::PerThread& TransparentPass::local() {
+  PerThread& p = threads_->local.local();
+  if (p.fragments.layers() != layers_) p.fragments = KBuffer(layers_);
+  return p;
+}
+
+void TransparentPass::begin_frame(const std::vector<FrameDrawable>& draws, const FrameTransform& frame,
+                                  const TileGrid& grid, int layers) {
+  layers_ = layers;
+  binner_.build(draws, frame, grid);
+  for (PerThread& p : threads_->local) p.kept = p.dropped = 0;
+}
+
+void TransparentPass::composite_tile(int tile, const TileGrid& grid, const std::vector<FrameDrawable>& draws,
+                                     const RasterSettings& opaque_settings, const TileBuffer& opaque,
+                                     const FrameTransform& frame, Framebuffer& target) {
+  if (binner_.tile_begin(tile) == binner_.tile_begin(tile + 1)) return;
+  PerThread& p = local();
+  KBuffer& kb = p.fragments;
+  kb.clear();
+  const std::size_t dropped_before = kb.dropped();
+  const int x0 = opaque.x0, y0 = opaque.y0;
+  struct Target {
+    KBuffer& kb;
+    const TileBuffer& opaque;
+    const std::vector<ExplicitTriangle>& extra;
+  } sink{kb, opaque, binner_.explicit_triangles()};
+  // One pointer captured: the std::function needs no allocation.
+  const FragmentHook keep = [s = &sink](int x, int y, float z, std::uint32_t id) {
+    const int i = (y - s->opaque.y0) * kTileSize + (x - s->opaque.x0);
+    if (!(z < s->opaque.depth[static_cast<std::size_t>(i)])) return;  // behind the opaque surface
+    const std::uint32_t triangle = (id & kExplicitBit) ? s->extra[id & ~kExplicitBit].source : id;
+    s->kb.insert(i, {z, triangle, id});
+  };
+  RasterSettings settings = opaque_settings;
+  settings.hook = &keep;
+  rasterize_tile(tile, grid, binner_, draws, settings, p.scratch);
+
+  std::vector<Shaded>& shaded = p.shaded;
+  shaded.resize(static_cast<std::size_t>(kb.layers()));
+  const int width = target.width();
+  for (int y = 0; y < opaque.height; ++y) {
+    std::uint8_t* row = target.color() + (static_cast<std::size_t>(y0 + y) * width + x0) * 4;
+    for (int x = 0; x < opaque.width; ++x) {
+      const int i = y * kTileSize + x;
+      const int n = kb.count(i);
+      if (n == 0) continue;
+      const Fragment* f = kb.fragments(i);
+      for (int j = 0; j < n; ++j) {
+        shaded[j] = {f[j].depth, drawable_index(draws, f[j].triangle),
+                     shade_fragment(f[j].primitive, x0 + x, y0 + y, draws, binner_, frame)};
+        // Already in depth order: this only reorders fragments tied in depth.
+        for (int k = j; k > 0 && before(shaded[k], shaded[k - 1]); --k) std::swap(shaded[k], shaded[k - 1]);
+      }
+      composite(shaded.data(), n, draws, row + 4 * x);
+      p.kept += static_cast<std::size_t>(n);
+    }
+  }
+  p.dropped += kb.dropped() - dropped_before;
+}
+
+std::size_t TransparentPass::kept() const {
+  std::size_t n = 0;
+  for (const PerThread& p : threads_->local) n += p.kept;
+  return n;
+}
+
+std::size_t TransparentPass::dropped() const {
+  std::size_t n = 0;
+  for (const PerThread& p : threads_->local) n += p.dropped;
+  return n;
+}
+
+bool split_transparent(std::vector<FrameDrawable>& draws, std::vector<FrameDrawable>& transparent) {
+  bool any = false;
+  transparent = draws;
+  for (std::size_t k = 0; k < draws.size(); ++k) {
+    const bool see_through = draws[k].draw_surface && draws[k].prepared->source.opacity < 1;
+    transparent[k].draw_lines = false;
+    transparent[k].draw_surface = see_through;
+    if (see_through) draws[k].draw_surface = false;
+    any |= see_through;
+  }
+  return any;
+}
+
+}  // namespace strata::render
