@@ -35,6 +35,7 @@ struct RenderCommand {
   std::string background = "0.32,0.34,0.43", color = "1,1,1", edge_color = "0,0,0", shading = "phong";
   int component = 0, frames = 1;
   float line_width = 1;
+  float opacity = 1;
   std::string position, focal_point, view_up;
   double view_angle = 0, azimuth = 0, elevation = 0, zoom = 1;
 };
@@ -185,6 +186,7 @@ void run(const RenderCommand& o) {
   }
   if (o.edges && o.wireframe) fail("--edges and --wireframe exclude each other");
   if (!(o.line_width >= 1 && o.line_width <= 3)) fail("--line-width: {} is not in 1..3 pixels", o.line_width);
+  if (!(o.opacity > 0 && o.opacity <= 1)) fail("--opacity: {} is not in (0, 1] (1 is opaque)", o.opacity);
 
   const mesh::Mesh input = io::read_mesh(o.input);
   if (!o.color_by.empty()) {
@@ -209,6 +211,7 @@ void run(const RenderCommand& o) {
     d.color = color;
     d.edge_color = edge_color;
     d.line_width = o.line_width;
+    d.opacity = o.opacity;
     d.mode = o.wireframe ? render::DrawMode::Wireframe
              : o.edges   ? render::DrawMode::SurfaceWithEdges
                          : render::DrawMode::Surface;
@@ -249,6 +252,7 @@ void run(const RenderCommand& o) {
     j["height"] = height;
     j["lines"] = stats.lines;
     j["binned"] = stats.binned;
+    j["transparent_fragments"] = stats.transparent_fragments;
     j["threads"] = thread_count();
     j["camera"] = {{"position", {camera.position.x, camera.position.y, camera.position.z}},
                    {"focal_point", {camera.focal_point.x, camera.focal_point.y, camera.focal_point.z}},
@@ -285,6 +289,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--wireframe", o->wireframe, "Draw only the edges");
   cmd->add_option("--edge-color", o->edge_color, "Edge colour")->capture_default_str();
   cmd->add_option("--line-width", o->line_width, "Edge width in pixels, 1 to 3")->capture_default_str();
+  cmd->add_option("--opacity", o->opacity, "Opacity of every surface drawn, in (0, 1]; below 1 they are transparent")
+      ->capture_default_str();
   cmd->add_option("--shading", o->shading, "phong (per pixel) or gouraud (per vertex)")
       ->check(CLI::IsMember({"phong", "gouraud"}))
       ->capture_default_str();

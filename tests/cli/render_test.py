@@ -114,6 +114,26 @@ class Render(unittest.TestCase):
         self.assertEqual(cam["position"], [2.0, -1.5, 1.8])
         self.assertEqual(cam["view_angle"], 35.0)
 
+    def test_opacity_blends_the_surfaces_over_the_background(self):
+        opaque, half = work("opaque.png"), work("half.png")
+        base = ["render", self.box, "--contour", "gauss=0.3,0.6", "--slice", "0.5,0.5,0.5,0,0,1", "--size", "64x48",
+                "--background", "#000000"]
+        r = json.loads(run(*base, "-o", opaque, "--json").stdout)
+        self.assertEqual(r["transparent_fragments"], 0)
+        t = json.loads(run(*base, "--opacity", "0.5", "-o", half, "--json").stdout)
+        self.assertGreater(t["transparent_fragments"], 0)
+        self.assertEqual(t["triangles"], r["triangles"])
+        _, _, a = png_pixels(opaque)
+        _, _, b = png_pixels(half)
+        # The same pixels are covered (the surfaces are lit, so never black), differently.
+        self.assertEqual(covered(a, (0, 0, 0)), covered(b, (0, 0, 0)))
+        self.assertGreater(covered(a, (0, 0, 0)), 0.1 * 64 * 48)
+        self.assertNotEqual(a, b)
+        for bad in ("0", "1.5", "-1", "nan"):
+            r = run(*base, "--opacity", bad, "-o", work("bad.png"), check=False)
+            self.assertEqual(r.returncode, 2, (bad, r.stderr))
+            self.assertIn("--opacity", r.stderr)
+
     def test_bad_options_exit_2_naming_the_option(self):
         cases = [
             (["--size", "0x5"], "--size"),
