@@ -1,9 +1,11 @@
 // bench_raster: strata's software renderer at 1280x1024, smooth-shaded, Z-buffered, opaque.
 //
-//   bench_raster [--cases iso1M,iso5M] [--frames N]
+//   bench_raster [--cases iso1M,iso5M,transp] [--frames N]
 //       makes the isosurfaces itself (4 or 8 nested values of `gauss` on a uniform grid,
 //       about 1.0M and 5.1M triangles, coloured by `distance`), fits the camera VTK-style
-//       (then azimuth 30, elevation 20), and times all threads and one;
+//       (then azimuth 30, elevation 20), and times all threads and one; `transp` is two
+//       transparent isosurfaces (gauss 0.3 at opacity 0.4, 0.6 at 0.6) over an opaque slice
+//       (z = 0.5) on iso1M's grid;
 //   bench_raster MESH [--size WxH] [--frames N] [--threads T] [--color-by F]
 //                [--camera-position x,y,z --focal-point x,y,z --view-up x,y,z --view-angle D]
 //       times a given surface (bench/raster passes the peers' camera this way).
@@ -23,6 +25,7 @@
 #include "core/parallel.hpp"
 #include "core/timer.hpp"
 #include "filters/contour.hpp"
+#include "filters/slice.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/analytic_fields.hpp"
 #include "mesh/generate.hpp"
@@ -33,7 +36,7 @@ namespace {
 using namespace strata;
 
 struct Args {
-  std::string mesh, color_by = "distance", cases = "iso1M,iso5M";
+  std::string mesh, color_by = "distance", cases = "iso1M,iso5M,transp";
   int width = 1280, height = 1024, frames = 7, threads = 0;
   std::vector<double> position, focal_point, view_up;
   double view_angle = 30;
@@ -112,7 +115,7 @@ render::Camera camera_for(const Args& a, const render::Scene& scene) {
 
 struct Result {
   double median = 0, transform = 0, bin = 0, raster = 0;
-  std::size_t binned = 0;
+  std::size_t binned = 0, transparent_fragments = 0, transparent_dropped = 0;
 };
 
 Result time_frames(const render::Scene& scene, const render::Camera& camera, const Args& a, int threads) {
@@ -131,7 +134,8 @@ Result time_frames(const render::Scene& scene, const render::Camera& camera, con
   }
   std::sort(runs.begin(), runs.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   const auto& m = runs[runs.size() / 2];
-  return {m.first, m.second.transform_s, m.second.bin_s, m.second.raster_s, m.second.binned};
+  return {m.first,          m.second.transform_s, m.second.bin_s, m.second.raster_s, m.second.binned,
+          m.second.transparent_fragments, m.second.transparent_dropped};
 }
 
 void emit(const std::string& name, const render::Scene& scene, const Result& r, int threads, const Args& a) {
@@ -142,6 +146,10 @@ void emit(const std::string& name, const render::Scene& scene, const Result& r, 
                       {"threads", threads},   {"transform_s", r.transform},
                       {"bin_s", r.bin},       {"raster_shade_s", r.raster},
                       {"binned", r.binned}};
+  if (r.transparent_fragments > 0) {
+    j["transparent_fragments"] = r.transparent_fragments;
+    j["transparent_dropped"] = r.transparent_dropped;
+  }
   std::printf("%s\n", j.dump().c_str());
   std::fflush(stdout);
 }
@@ -155,12 +163,45 @@ render::Scene scene_of(mesh::Mesh surface, const std::string& color_by) {
   return scene;
 }
 
+mesh::Mesh gauss_grid(int n) {
+  const double h = 1.0 / n;
+  mesh::Mesh grid(mesh::UniformGrid({0, 0, 0}, {h, h, h}, {n + 1, n + 1, n + 1}));
+  grid.add_field({"gauss", mesh::Association::Point, mesh::sample_points(grid, mesh::gauss_field)});
+  grid.add_field({"distance", mesh::Association::Point,
+                  mesh::sample_points(grid, [](const Vec3d& p) { return mesh::distance_field(p); })});
+  return grid;
+}
+
+/// Two transparent isosurfaces over an opaque slice, all coloured by distance.
+render::Scene transparent_scene(const mesh::Mesh& grid) {
+  render::Scene scene;
+  auto add = [&](mesh::Mesh m, float opacity) {
+    render::Drawable d;
+    d.mesh = std::move(m);
+    d.color_by = "distance";
+    d.opacity = opacity;
+    scene.add(std::move(d));
+  };
+  for (const auto& [value, opacity] : {std::pair{0.3, 0.4f}, std::pair{0.6, 0.6f}}) {
+    filters::ContourOptions c;
+    c.field = "gauss";
+    c.values = {value};
+    c.carry = {"distance"};
+    add(filters::contour(grid, c), opacity);
+  }
+  filters::SliceOptions s;
+  s.planes = {filters::Plane{{0.5, 0.5, 0.5}, {0, 0, 1}}};
+  s.carry = {"distance"};
+  add(filters::slice(grid, s), 1.0f);
+  return scene;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) try {
   if (argc > 1 && std::string(argv[1]) == "--help") {
     std::printf(
-        "usage: bench_raster [--cases iso1M,iso5M] [--frames N] | MESH [--size WxH] [--frames N] "
+        "usage: bench_raster [--cases iso1M,iso5M,transp] [--frames N] | MESH [--size WxH] [--frames N] "
         "[--threads T] [--color-by F] [--camera-position x,y,z --focal-point x,y,z --view-up x,y,z "
         "--view-angle D]\n");
     return 0;
@@ -187,16 +228,19 @@ int main(int argc, char** argv) try {
     const std::size_t comma = std::min(a.cases.find(',', start), a.cases.size());
     const std::string name = a.cases.substr(start, comma - start);
     start = comma + 1;
+    if (name == "transp") {
+      const render::Scene scene = transparent_scene(gauss_grid(sizes.at("iso1M").n));
+      const render::Camera camera = camera_for(a, scene);
+      const std::string label = "transp: 2 transparent isosurfaces over an opaque slice";
+      emit(label, scene, time_frames(scene, camera, a, 0), thread_count(), a);
+      emit(label + ", single thread", scene, time_frames(scene, camera, a, 1), 1, a);
+      continue;
+    }
     const auto it = sizes.find(name);
-    if (it == sizes.end()) fail("unknown case '{}' (iso1M, iso5M)", name);
+    if (it == sizes.end()) fail("unknown case '{}' (iso1M, iso5M, transp)", name);
     mesh::Mesh surface;
     {
-      const int n = it->second.n;
-      const double h = 1.0 / n;
-      mesh::Mesh grid(mesh::UniformGrid({0, 0, 0}, {h, h, h}, {n + 1, n + 1, n + 1}));
-      grid.add_field({"gauss", mesh::Association::Point, mesh::sample_points(grid, mesh::gauss_field)});
-      grid.add_field({"distance", mesh::Association::Point,
-                      mesh::sample_points(grid, [](const Vec3d& p) { return mesh::distance_field(p); })});
+      const mesh::Mesh grid = gauss_grid(it->second.n);
       filters::ContourOptions c;
       c.field = "gauss";
       c.values = it->second.values;
