@@ -5,7 +5,7 @@
 //       about 1.0M and 5.1M triangles, coloured by `distance`), fits the camera VTK-style
 //       (then azimuth 30, elevation 20), and times all threads and one; `transp` is two
 //       transparent isosurfaces (gauss 0.3 at opacity 0.4, 0.6 at 0.6) over an opaque slice
-//       (z = 0.5) on iso1M's grid;
+//       (z = 0.5) on iso1M's grid, and the same surfaces all opaque for reference;
 //   bench_raster MESH [--size WxH] [--frames N] [--threads T] [--color-by F]
 //                [--camera-position x,y,z --focal-point x,y,z --view-up x,y,z --view-angle D]
 //       times a given surface (bench/raster passes the peers' camera this way).
@@ -172,14 +172,15 @@ mesh::Mesh gauss_grid(int n) {
   return grid;
 }
 
-/// Two transparent isosurfaces over an opaque slice, all coloured by distance.
-render::Scene transparent_scene(const mesh::Mesh& grid) {
+/// Two transparent isosurfaces over an opaque slice, all coloured by distance (all opaque
+/// with `opaque`, the reference the cost of transparency is read against).
+render::Scene transparent_scene(const mesh::Mesh& grid, bool opaque) {
   render::Scene scene;
   auto add = [&](mesh::Mesh m, float opacity) {
     render::Drawable d;
     d.mesh = std::move(m);
     d.color_by = "distance";
-    d.opacity = opacity;
+    d.opacity = opaque ? 1.0f : opacity;
     scene.add(std::move(d));
   };
   for (const auto& [value, opacity] : {std::pair{0.3, 0.4f}, std::pair{0.6, 0.6f}}) {
@@ -229,11 +230,14 @@ int main(int argc, char** argv) try {
     const std::string name = a.cases.substr(start, comma - start);
     start = comma + 1;
     if (name == "transp") {
-      const render::Scene scene = transparent_scene(gauss_grid(sizes.at("iso1M").n));
+      const mesh::Mesh grid = gauss_grid(sizes.at("iso1M").n);
+      const render::Scene scene = transparent_scene(grid, false), twin = transparent_scene(grid, true);
       const render::Camera camera = camera_for(a, scene);
       const std::string label = "transp: 2 transparent isosurfaces over an opaque slice";
       emit(label, scene, time_frames(scene, camera, a, 0), thread_count(), a);
       emit(label + ", single thread", scene, time_frames(scene, camera, a, 1), 1, a);
+      emit("transp drawn opaque", twin, time_frames(twin, camera, a, 0), thread_count(), a);
+      emit("transp drawn opaque, single thread", twin, time_frames(twin, camera, a, 1), 1, a);
       continue;
     }
     const auto it = sizes.find(name);
