@@ -107,6 +107,22 @@ TEST(Transparency, SupersamplingCompositesPerSample) {
   EXPECT_EQ(fb.pixel(3, 3), (Rgba8{0, 0, 200, 255}));
 }
 
+TEST(Transparency, EdgesOfATransparentSurfaceStayOpaque) {
+  const int w = 40, h = 40;
+  const Rgba8 bg{0, 0, 0, 255}, edge{0, 255, 0, 255};
+  Scene scene;
+  Drawable d = flat(square(10, 10, 30, 30, 0), {200, 0, 0, 255}, 0.5f);
+  d.mode = DrawMode::SurfaceWithEdges;
+  d.edge_color = edge;
+  scene.add(std::move(d));
+  const Framebuffer fb = Renderer().render(scene, pixel_camera(w, h), {.width = w, .height = h, .background = bg});
+  int edge_pixels = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) edge_pixels += fb.pixel(x, y) == edge;
+  EXPECT_GE(edge_pixels, 4 * 19);  // the outline, in the edge colour exactly
+  expect_near(fb.pixel(20, 20), expected({{{200, 0, 0, 255}, 0.5}}, bg), "inside");
+}
+
 /// The surfaces of an analytic scene: three isosurfaces of `gauss` and a slice.
 std::vector<mesh::Mesh> analytic_surfaces() {
   const int n = 24;
