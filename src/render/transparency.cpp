@@ -60,9 +60,7 @@ KBuffer::KBuffer(int layers)
       slots_(static_cast<std::size_t>(kTileSize) * kTileSize * layers),
       count_(static_cast<std::size_t>(kTileSize) * kTileSize, 0) {}
 
-void KBuffer::clear() {
-  std::fill(count_.begin(), count_.end(), std::uint8_t{0});
-}
+void KBuffer::clear() { std::fill(count_.begin(), count_.end(), std::uint8_t{0}); }
 
 void KBuffer::insert(int pixel, const Fragment& f) {
   Fragment* list = slots_.data() + static_cast<std::size_t>(pixel) * layers_;

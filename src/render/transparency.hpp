@@ -13,10 +13,11 @@
 // (RenderOptions::transparent_layers, K, default 8) of 12 bytes plus a 1-byte count per pixel,
 // 4096 (12 K + 1) bytes: 397,312 bytes (388 KiB) per thread for K = 8, plus a 32 KiB scratch
 // visibility buffer (the rasterizer's), allocated once per thread and reused from frame to
-// frame; the transparent bins are the size of the opaque ones for the same triangles. Overflow: a pixel keeps its K nearest fragments
-// (the K smallest in the (depth, triangle id) order, whatever the arrival order); farther
-// ones are dropped and counted (RenderStats::transparent_dropped). Behind K layers of opacity
-// a the dropped layers can change the pixel by at most (1 - a)^K of full scale.
+// frame; the transparent bins are the size of the opaque ones for the same triangles.
+// Overflow: a pixel keeps its K nearest fragments (the K smallest in the (depth, triangle id)
+// order, whatever the arrival order); farther ones are dropped and counted
+// (RenderStats::transparent_dropped). Behind K layers of opacity a, the dropped layers can
+// change the pixel by at most (1 - a)^K of full scale.
 //
 // Lines (edges) of a transparent drawable are drawn opaque, so they stay crisp; the depth
 // buffer holds the opaque surfaces only. With supersampling, fragments are per sample.

@@ -35,9 +35,7 @@ Drawable flat(mesh::Mesh m, Rgba8 color, float opacity) {
   return {.mesh = std::move(m), .color = color, .material = kFlat, .opacity = opacity};
 }
 
-std::vector<std::uint8_t> pixels(const Framebuffer& fb) {
-  return {fb.color(), fb.color() + fb.pixel_count() * 4};
-}
+std::vector<std::uint8_t> pixels(const Framebuffer& fb) { return {fb.color(), fb.color() + fb.pixel_count() * 4}; }
 
 /// Front-to-back "over" in double precision: layers nearest first, then the opaque colour.
 Rgba8 expected(const std::vector<std::pair<Rgba8, double>>& layers, Rgba8 under) {
@@ -65,10 +63,8 @@ TEST(Transparency, OverlappingSquaresCompositeFrontToBack) {
   const RenderOptions options{.width = w, .height = h, .background = {20, 40, 60, 255}};
   // Nearer is higher z (the camera looks down -z). A red square in front, green behind it,
   // blue behind both, over an opaque grey floor on the right half.
-  std::vector<Drawable> ds = {flat(square(5, 5, 45, 45, 3), red, 0.5f),
-                              flat(square(25, 25, 65, 65, 2), green, 0.25f),
-                              flat(square(15, 15, 55, 55, 1), blue, 0.75f),
-                              flat(square(40, 0, 80, 80, 0), grey, 1.0f)};
+  std::vector<Drawable> ds = {flat(square(5, 5, 45, 45, 3), red, 0.5f), flat(square(25, 25, 65, 65, 2), green, 0.25f),
+                              flat(square(15, 15, 55, 55, 1), blue, 0.75f), flat(square(40, 0, 80, 80, 0), grey, 1.0f)};
   auto render = [&](const std::vector<int>& order) {
     Scene scene;
     for (int k : order) scene.add(ds[static_cast<std::size_t>(k)]);
@@ -242,7 +238,8 @@ TEST(Transparency, OpaqueScenesRenderAsBefore) {
   const int sw = 48, sh = 48;
   Scene wall;
   wall.add(flat(square(0, 0, 48, 48, 2), {10, 200, 30, 255}, 1.0f));
-  const std::vector<std::uint8_t> alone = pixels(Renderer().render(wall, pixel_camera(sw, sh), {.width = sw, .height = sh}));
+  const std::vector<std::uint8_t> alone =
+      pixels(Renderer().render(wall, pixel_camera(sw, sh), {.width = sw, .height = sh}));
   wall.add(flat(square(8, 8, 40, 40, 1), {250, 0, 0, 255}, 0.5f));  // behind the wall
   EXPECT_EQ(pixels(Renderer().render(wall, pixel_camera(sw, sh), {.width = sw, .height = sh}, &stats)), alone);
   EXPECT_EQ(stats.transparent_fragments, 0u);
@@ -257,8 +254,8 @@ TEST(Transparency, OverflowKeepsTheNearestLayers) {
   std::vector<Drawable> ds;
   for (int k = 0; k < n; ++k) {
     const auto c = static_cast<std::uint8_t>(20 * k);
-    ds.push_back(flat(square(4, 4, 28, 28, 1 + 0.5f * static_cast<float>(k)), {c, 255, static_cast<std::uint8_t>(255 - c), 255},
-                      0.5f));
+    ds.push_back(flat(square(4, 4, 28, 28, 1 + 0.5f * static_cast<float>(k)),
+                      {c, 255, static_cast<std::uint8_t>(255 - c), 255}, 0.5f));
   }
   ds.push_back(flat(square(0, 0, 32, 32, 0), floor, 1.0f));
   std::vector<std::pair<Rgba8, double>> nearest;
@@ -272,8 +269,8 @@ TEST(Transparency, OverflowKeepsTheNearestLayers) {
     Scene scene;
     for (std::size_t k : order) scene.add(ds[k]);
     RenderStats stats;
-    Framebuffer fb = Renderer().render(scene, pixel_camera(w, h), {.width = w, .height = h, .transparent_layers = cap},
-                                       &stats);
+    Framebuffer fb =
+        Renderer().render(scene, pixel_camera(w, h), {.width = w, .height = h, .transparent_layers = cap}, &stats);
     const std::size_t covered = 24 * 24;
     EXPECT_EQ(stats.transparent_fragments, covered * cap);
     EXPECT_EQ(stats.transparent_dropped, covered * (n - cap));
