@@ -134,8 +134,13 @@ Result time_frames(const render::Scene& scene, const render::Camera& camera, con
   }
   std::sort(runs.begin(), runs.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   const auto& m = runs[runs.size() / 2];
-  return {m.first,          m.second.transform_s, m.second.bin_s, m.second.raster_s, m.second.binned,
-          m.second.transparent_fragments, m.second.transparent_dropped};
+  return {m.first,
+          m.second.transform_s,
+          m.second.bin_s,
+          m.second.raster_s,
+          m.second.binned,
+          m.second.transparent_fragments,
+          m.second.transparent_dropped};
 }
 
 void emit(const std::string& name, const render::Scene& scene, const Result& r, int threads, const Args& a) {
