@@ -38,6 +38,7 @@ struct RenderCommand {
   std::string background = "0.32,0.34,0.43", color = "1,1,1", edge_color = "0,0,0", shading = "phong";
   int component = 0, frames = 1;
   float line_width = 1;
+  float opacity = 1, slice_opacity = 1;
   std::string position, focal_point, view_up;
   double view_angle = 0, azimuth = 0, elevation = 0, zoom = 1;
   double shrink = 0;  ///< 0: off
@@ -102,6 +103,8 @@ render::ObjectSpec style(const RenderCommand& o) {
   s.edge_color = render::parse_color(o.edge_color, "--edge-color");
   if (!(o.line_width >= 1 && o.line_width <= 3)) fail("--line-width: {} is not in 1..3 pixels", o.line_width);
   s.line_width = o.line_width;
+  if (!(o.opacity > 0 && o.opacity <= 1)) fail("--opacity: {} is not in (0, 1] (1 is opaque)", o.opacity);
+  s.opacity = o.opacity;
   s.shading = o.shading == "gouraud" ? render::Shading::Gouraud : render::Shading::Phong;
   const int modes = o.edges + o.wireframe + (o.shrink > 0) + o.element_edges + !o.partition.empty();
   if (modes > 1) fail("--edges, --wireframe, --shrink, --element-edges and --partition exclude each other");
@@ -157,6 +160,9 @@ render::SceneSpec scene_from_flags(const RenderCommand& o) {
     render::ObjectSpec sl = base;
     sl.name = "--slice";
     sl.source = render::ObjectSpec::Source::Slice;
+    if (!(o.slice_opacity > 0 && o.slice_opacity <= 1))
+      fail("--slice-opacity: {} is not in (0, 1] (1 is opaque)", o.slice_opacity);
+    sl.opacity = o.slice_opacity;
     for (const auto& p : o.slices) sl.slices.push_back(parse_plane(p, "--slice"));
     spec.objects.push_back(sl);
   }
@@ -192,7 +198,7 @@ render::SceneSpec scene_from_flags(const RenderCommand& o) {
 /// Flags that describe the scene, which a scene file describes instead.
 constexpr const char* kSceneFlags[] = {
     "--boundary", "--contour", "--slice", "--color-by", "--component", "--colormap", "--range", "--color",
-    "--edges", "--wireframe", "--edge-color", "--line-width", "--shading", "--size", "--camera-position",
+    "--edges", "--wireframe", "--edge-color", "--line-width", "--opacity", "--slice-opacity", "--shading", "--size", "--camera-position",
     "--focal-point", "--view-up", "--view-angle", "--parallel", "--azimuth", "--elevation", "--zoom",
     "--background", "--ssaa", "--shrink", "--element-edges", "--partition", "--clip", "--clip-mode",
     "--clip-inside-out", "--scalar-bar", "--scalar-bar-title", "--axes", "--bounding-box"};
@@ -256,6 +262,7 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
     j["height"] = height;
     j["lines"] = stats.lines;
     j["binned"] = stats.binned;
+    j["transparent_fragments"] = stats.transparent_fragments;
     j["threads"] = thread_count();
     j["camera"] = {{"position", {camera.position.x, camera.position.y, camera.position.z}},
                    {"focal_point", {camera.focal_point.x, camera.focal_point.y, camera.focal_point.z}},
@@ -293,6 +300,10 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--wireframe", o->wireframe, "Draw only the edges");
   cmd->add_option("--edge-color", o->edge_color, "Edge colour")->capture_default_str();
   cmd->add_option("--line-width", o->line_width, "Edge width in pixels, 1 to 3")->capture_default_str();
+  cmd->add_option("--opacity", o->opacity,
+                  "Opacity of the boundary and isosurfaces, in (0, 1]; below 1 they are transparent")
+      ->capture_default_str();
+  cmd->add_option("--slice-opacity", o->slice_opacity, "Opacity of the slices, in (0, 1]")->capture_default_str();
   cmd->add_option("--shading", o->shading, "phong (per pixel) or gouraud (per vertex)")
       ->check(CLI::IsMember({"phong", "gouraud"}))
       ->capture_default_str();

@@ -139,6 +139,7 @@ Drawable make_drawable(const mesh::Mesh& input, const ObjectSpec& o, Extracted x
   d.color = o.color;
   d.edge_color = o.edge_color;
   d.line_width = o.line_width;
+  d.opacity = o.opacity;
   d.shading = o.shading;
   // Loaded even when unused, so that a misspelt map is reported, not ignored.
   ColorMap color_map = ColorMap::from_name_or_file(o.colormap);

@@ -196,12 +196,17 @@ void read_style(const Node& n, ObjectSpec& o) {
     o.line_width = static_cast<float>(n["line_width"].number());
     if (!(o.line_width >= 1 && o.line_width <= 3)) n["line_width"].error("{} is not in 1..3 pixels", o.line_width);
   }
+  if (n.has("opacity")) {
+    o.opacity = static_cast<float>(n["opacity"].number());
+    if (!(o.opacity > 0 && o.opacity <= 1)) n["opacity"].error("{} is not in (0, 1] (1 is opaque)", o.opacity);
+  }
   if (n.has("shading")) o.shading = n["shading"].choice({"phong", "gouraud"}) == 0 ? Shading::Phong : Shading::Gouraud;
 }
 
 ObjectSpec read_object(const Node& n, const std::string& what, const std::string& base_dir) {
   n.expect_object({"input", "boundary", "contour", "slice", "clip", "mode", "shrink_factor", "partition_field",
-                   "color_by", "component", "colormap", "range", "color", "edge_color", "line_width", "shading"});
+                   "color_by", "component", "colormap", "range", "color", "edge_color", "line_width", "opacity",
+                   "shading"});
   ObjectSpec o;
   o.name = what + ": " + n.path();
   if (!n.has("input")) n.error("needs \"input\": a mesh file");

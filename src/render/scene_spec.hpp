@@ -59,6 +59,7 @@ struct ObjectSpec {
   Rgba8 color{255, 255, 255, 255};
   Rgba8 edge_color{0, 0, 0, 255};
   float line_width = 1;
+  float opacity = 1;  ///< in (0, 1]; below 1 the surface is transparent (edges stay opaque)
   Shading shading = Shading::Phong;
 };
 
