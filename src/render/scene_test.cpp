@@ -38,7 +38,7 @@ TEST(SceneJson, ReadsEveryKey) {
     "objects": [
       {"input": "a.vtu", "contour": {"field": "T", "values": [0.2, 0.8]}, "color_by": "T", "component": -1,
        "colormap": "turbo", "range": [0, 1], "mode": "surface_with_edges", "edge_color": [1, 0, 0],
-       "line_width": 2, "shading": "gouraud"},
+       "line_width": 2, "opacity": 0.25, "shading": "gouraud"},
       {"input": "/data/b.vtu", "slice": [[0, 0, 0, 0, 0, 2]], "clip": {"planes": [[0, 0, 0, 1, 0, 0]],
        "mode": "element", "inside_out": true}, "color": "0.5,0.5,0.5"},
       {"input": "a.vtu", "boundary": true, "mode": "shrink", "shrink_factor": 0.6},
@@ -68,6 +68,7 @@ TEST(SceneJson, ReadsEveryKey) {
   EXPECT_EQ(c.mode, ObjectMode::SurfaceWithEdges);
   EXPECT_EQ(c.edge_color, (Rgba8{255, 0, 0, 255}));
   EXPECT_EQ(c.shading, Shading::Gouraud);
+  EXPECT_EQ(c.opacity, 0.25f);
   const ObjectSpec& sl = s.objects[1];
   EXPECT_EQ(sl.input, "/data/b.vtu");
   ASSERT_EQ(sl.slices.size(), 1u);
@@ -98,6 +99,8 @@ TEST(SceneJson, ErrorsNameTheKeyPath) {
   EXPECT_THAT(error_of(R"({"objects": [{"input": "a", "color": [1, 2, 0]}]})"),
               HasSubstr("objects[0].color: colour component 2 is not in 0..1"));
   EXPECT_THAT(error_of(R"({"objects": [{"input": "a", "color": "#12"}]})"), HasSubstr("objects[0].color"));
+  EXPECT_THAT(error_of(R"({"objects": [{"input": "a", "opacity": 0}]})"),
+              HasSubstr("objects[0].opacity: 0 is not in (0, 1]"));
   EXPECT_THAT(error_of(R"({"objects": [{"input": "a"}], "camera": {"position": [1, 2, 3]}})"),
               HasSubstr("camera: \"position\" and \"focal_point\" go together"));
   EXPECT_THAT(error_of(R"({"objects": [{"input": "a"}], "camera": {"zoom": -1}})"), HasSubstr("camera.zoom: -1 must be positive"));
