@@ -76,7 +76,9 @@ CellBins::CellBins(const UnstructuredMesh& mesh)
       },
       sources_);
   if (bounds_.empty()) fail("point locator: the mesh has no 3D cells");
-  dims_ = bin_dims(bounds_, n);
+  // One bin per two cells: finer bins list each cell in more of them (a tetrahedron's box spans
+  // ~2.4 bins per axis here, ~13 entries), and the build's time goes into writing those.
+  dims_ = bin_dims(bounds_, std::max<std::size_t>(n / 2, 1));
   const Vec3d e = bounds_.extent();
   inv_size_ = {e.x > 0 ? dims_[0] / e.x : 0, e.y > 0 ? dims_[1] / e.y : 0, e.z > 0 ? dims_[2] / e.z : 0};
   const std::size_t bins = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];

@@ -1,8 +1,8 @@
 // CellBins: a uniform bin grid over an unstructured mesh's cells, for point location.
 //
 // Every cell is listed in each bin its bounding box overlaps. The grid has about one bin per
-// cell (the box's aspect ratio kept), so a query reads one bin of a few cells, tests their
-// boxes and runs the exact parametric test on the survivors. The build is parallel and
+// two cells (the box's aspect ratio kept), so a query reads one bin of a few tens of cells,
+// tests their boxes and runs the exact parametric test on the survivors. The build is parallel and
 // deterministic: count per bin (atomics), scan, fill, then sort each bin's list, so a point
 // on a face shared by two cells always goes to the lower cell id.
 #pragma once

@@ -68,11 +68,11 @@ bool ShellLocator::locate(const Vec3d& p, Location& out) const {
   const double zeta = std::clamp((s - lo) / (hi - lo), 0.0, 1.0);
   const double w0 = a / s, w1 = b / s, w2 = c / s;
   out.cell = t * nr + layer;
-  CellIds ids;
-  grid_.get(static_cast<std::size_t>(out.cell), ids);
   out.count = 6;
-  out.ids = ids.ids;
-  // ShellGrid::get lists the triangle as (0, 2, 1) at each level.
+  // The ids ShellGrid::get gives (triangle listed as 0, 2, 1 at each level), from `tri` at hand.
+  const std::int64_t stride = nr + 1;
+  out.ids = {tri[0] * stride + layer,     tri[2] * stride + layer,     tri[1] * stride + layer,
+             tri[0] * stride + layer + 1, tri[2] * stride + layer + 1, tri[1] * stride + layer + 1, 0, 0};
   out.weights = {w0 * (1 - zeta), w2 * (1 - zeta), w1 * (1 - zeta), w0 * zeta, w2 * zeta, w1 * zeta, 0, 0};
   return true;
 }
