@@ -24,6 +24,7 @@ struct FrameDrawable {
   const ScreenVertices* screen = nullptr;
   std::uint32_t first_triangle = 0;  ///< scene id of its triangle 0
   bool draw_surface = false, draw_lines = false;
+  const TextureSliceFrame* slice = nullptr;  ///< texture slices: the frame's pixel -> value map
 };
 
 struct TileGrid {

@@ -6,11 +6,14 @@
 namespace strata::render {
 namespace {
 
-/// Rasterizes one triangle, given in fixed point, into the tile.
-template <bool kHook>
+/// Rasterizes one triangle, given in fixed point, into the tile. With kSlice (a texture
+/// slice's polygon) a sample that wins the depth test is kept only where its plane point lies
+/// in a cell, with the field value there: holes in the mesh leave what is behind visible.
+template <bool kHook, bool kSlice = false>
 inline void draw_triangle(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, std::int64_t x2,
                           std::int64_t y2, float z0, float z1, float z2, std::uint32_t id, bool offset,
-                          const RasterSettings& settings, TileBuffer& tile) {
+                          const RasterSettings& settings, TileBuffer& tile,
+                          const TextureSliceFrame* slice = nullptr) {
   std::int64_t area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
   if (area == 0) return;
   if (area < 0) {
@@ -57,10 +60,23 @@ inline void draw_triangle(std::int64_t x0, std::int64_t y0, std::int64_t x1, std
     for (int x = r.x0; x <= r.x1; ++x) {
       if ((e0 | e1 | e2) >= 0) {
         const float z = bias_z + static_cast<float>(e1) * dz1 + static_cast<float>(e2) * dz2;
-        if constexpr (kHook) (*settings.hook)(tile.x0 + x, tile.y0 + y, z, id);
-        if (z < depth[base + x]) {
-          depth[base + x] = z;
-          ids[base + x] = id;
+        if constexpr (kSlice) {
+          // The locate is the expensive part: only for samples that would be seen (or hooked).
+          float value;
+          if ((kHook || z < depth[base + x]) && slice->sample(tile.x0 + x, tile.y0 + y, value)) {
+            if constexpr (kHook) (*settings.hook)(tile.x0 + x, tile.y0 + y, z, id);
+            if (z < depth[base + x]) {
+              depth[base + x] = z;
+              ids[base + x] = id;
+              tile.slice_value[base + x] = value;
+            }
+          }
+        } else {
+          if constexpr (kHook) (*settings.hook)(tile.x0 + x, tile.y0 + y, z, id);
+          if (z < depth[base + x]) {
+            depth[base + x] = z;
+            ids[base + x] = id;
+          }
         }
       }
       e0 += sx0;
@@ -71,6 +87,13 @@ inline void draw_triangle(std::int64_t x0, std::int64_t y0, std::int64_t x1, std
     row1 += sy1;
     row2 += sy2;
   }
+}
+
+/// The texture slice owning scene triangle `id`, if it belongs to one.
+inline const TextureSliceFrame* slice_of(const std::vector<FrameDrawable>& draws, std::uint32_t id) {
+  for (const FrameDrawable& fd : draws)
+    if (id >= fd.first_triangle && id < fd.first_triangle + fd.prepared->triangle_count) return fd.slice;
+  return nullptr;
 }
 
 template <bool kHook>
@@ -86,8 +109,13 @@ void rasterize_bin(const std::uint32_t* begin, const std::uint32_t* end, const B
     const std::uint32_t id = *p;
     if (id & kExplicitBit) {
       const ExplicitTriangle& t = extra[id & ~kExplicitBit];
-      draw_triangle<kHook>(t.x[0], t.y[0], t.x[1], t.y[1], t.x[2], t.y[2], t.z[0], t.z[1], t.z[2], id, t.polygon_offset,
-                           settings, tile);
+      const TextureSliceFrame* slice = t.kind == ExplicitKind::ClippedTriangle ? slice_of(draws, t.source) : nullptr;
+      if (slice)
+        draw_triangle<kHook, true>(t.x[0], t.y[0], t.x[1], t.y[1], t.x[2], t.y[2], t.z[0], t.z[1], t.z[2], id,
+                                   t.polygon_offset, settings, tile, slice);
+      else
+        draw_triangle<kHook>(t.x[0], t.y[0], t.x[1], t.y[1], t.x[2], t.y[2], t.z[0], t.z[1], t.z[2], id,
+                             t.polygon_offset, settings, tile);
       continue;
     }
     while (id >= drawable_end(k)) fd = &draws[++k];
@@ -95,7 +123,11 @@ void rasterize_bin(const std::uint32_t* begin, const std::uint32_t* end, const B
     const ScreenVertex& a = fd->screen->v[tri[0]];
     const ScreenVertex& b = fd->screen->v[tri[1]];
     const ScreenVertex& c = fd->screen->v[tri[2]];
-    draw_triangle<kHook>(a.x, a.y, b.x, b.y, c.x, c.y, a.z, b.z, c.z, id, settings.polygon_offset, settings, tile);
+    if (fd->slice)
+      draw_triangle<kHook, true>(a.x, a.y, b.x, b.y, c.x, c.y, a.z, b.z, c.z, id, settings.polygon_offset, settings,
+                                 tile, fd->slice);
+    else
+      draw_triangle<kHook>(a.x, a.y, b.x, b.y, c.x, c.y, a.z, b.z, c.z, id, settings.polygon_offset, settings, tile);
   }
 }
 

@@ -29,6 +29,8 @@ struct TileBuffer {
   int x0 = 0, y0 = 0, width = 0, height = 0;  ///< the tile's pixels in the raster
   alignas(64) std::array<float, kTileSize * kTileSize> depth;
   alignas(64) std::array<std::uint32_t, kTileSize * kTileSize> id;
+  /// Texture slices: the field value of the pixel, valid where `id` is a slice's triangle.
+  alignas(64) std::array<float, kTileSize * kTileSize> slice_value;
 };
 
 struct RasterSettings {

@@ -34,6 +34,7 @@ const Framebuffer& Renderer::render(const Scene& scene, const Camera& camera, co
   const auto& drawables = scene.drawables();
   if (screen_.size() < drawables.size()) screen_.resize(drawables.size());
   std::vector<FrameDrawable> draws(drawables.size());
+  std::vector<TextureSliceFrame> slices(drawables.size());
   std::uint32_t first = 0;
   bool any_lines = false;
   for (std::size_t k = 0; k < drawables.size(); ++k) {
@@ -47,6 +48,7 @@ const Framebuffer& Renderer::render(const Scene& scene, const Camera& camera, co
     any_lines |= fd.draw_lines;
     first += static_cast<std::uint32_t>(d.triangle_count);
     if (fd.draw_surface) transform_vertices(d, frame, screen_[k]);
+    if (d.texture) fd.slice = &(slices[k] = TextureSliceFrame(*d.texture, frame));
   }
   frame.polygon_offset = any_lines;
   s.transform_s = clock.seconds();

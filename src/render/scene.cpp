@@ -124,6 +124,7 @@ void build_lighting(PreparedDrawable& d) {
 std::size_t Scene::add(Drawable drawable) {
   PreparedDrawable d;
   d.source = std::move(drawable);
+  if (d.source.texture_slice) prepare_texture_slice(d);  // replaces the mesh by the plane's polygon
   const mesh::Mesh& m = d.source.mesh;
   if (!(d.source.line_width >= 1 && d.source.line_width <= 3))
     fail("render: line width {} is not in 1..3 pixels", d.source.line_width);
@@ -158,7 +159,7 @@ std::size_t Scene::add(Drawable drawable) {
   }
 
   // The colouring scalar, per point or per triangle.
-  if (!d.source.color_by.empty()) {
+  if (!d.source.color_by.empty() && !d.texture) {
     const mesh::Field* f = m.fields().find(d.source.color_by);
     if (!f) fail("color by '{}': no such field (present: {})", d.source.color_by, m.fields().describe());
     if (f->association == mesh::Association::Global)

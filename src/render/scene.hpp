@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "mesh/mesh.hpp"
 #include "render/color_map.hpp"
 #include "render/framebuffer.hpp"
+#include "render/texture_slice.hpp"
 
 namespace strata::render {
 
@@ -56,6 +58,9 @@ struct Drawable {
   Material material{};
   Shading shading = Shading::Phong;
   bool cull_back_faces = false;  ///< skip triangles facing away (counter-clockwise is front)
+  /// Set: this drawable is a texture-mapped slice of the plane through texture_slice->source
+  /// (texture_slice.hpp), coloured by the point field color_by; `mesh` is then ignored.
+  std::optional<TextureSlice> texture_slice{};
 };
 
 /// A drawable resolved to flat arrays (see the file comment). The pointers view either the
@@ -76,6 +81,8 @@ struct PreparedDrawable {
   /// |n.z| of the view-space normal -> (ambient + diffuse term, specular term), sampled.
   static constexpr int kLightSize = 512;
   std::vector<float> light_diffuse, light_specular;
+
+  std::shared_ptr<const TextureSliceData> texture;  ///< texture slices only
 
   std::vector<std::uint32_t> owned_triangles;
   std::vector<float> owned_points, owned_normals, owned_scalars, owned_line_points;

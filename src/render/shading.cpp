@@ -46,7 +46,7 @@ inline std::uint32_t modulate(std::uint32_t rgba, float diffuse, float specular)
 
 /// The colour of triangle `local` of drawable `fd` at barycentrics b.
 inline std::uint32_t shade_triangle(const FrameDrawable& fd, std::uint32_t local, const float b[3],
-                                    const FrameTransform& frame) {
+                                    const FrameTransform& frame, float slice_value = 0) {
   const PreparedDrawable& d = *fd.prepared;
   const std::uint32_t* tri = d.triangles + 3 * static_cast<std::size_t>(local);
   const std::uint32_t i0 = tri[0], i1 = tri[1], i2 = tri[2];
@@ -55,6 +55,8 @@ inline std::uint32_t shade_triangle(const FrameDrawable& fd, std::uint32_t local
     const float s =
         d.cell_scalars ? d.scalars[local] : b[0] * d.scalars[i0] + b[1] * d.scalars[i1] + b[2] * d.scalars[i2];
     base = d.lut.lookup(s);
+  } else if (fd.slice) {
+    base = d.lut.lookup(slice_value);  // located and interpolated by the rasterizer
   }
   float diffuse, specular;
   const ScreenVertices& sv = *fd.screen;
@@ -126,7 +128,7 @@ void shade_tile(const TileBuffer& tile, const std::vector<FrameDrawable>& draws,
             for (int k = 0; k < 3; ++k)
               b[k] = piece[0] * t.bary[0][k] + piece[1] * t.bary[1][k] + piece[2] * t.bary[2][k];
             const FrameDrawable& fd = drawable_of(draws, t.source);
-            rgba = shade_triangle(fd, t.source - fd.first_triangle, b, frame);
+            rgba = shade_triangle(fd, t.source - fd.first_triangle, b, frame, fd.slice ? tile.slice_value[i] : 0.0f);
           }
         } else {
           const FrameDrawable& fd = drawable_of(draws, id);
@@ -138,7 +140,7 @@ void shade_tile(const TileBuffer& tile, const std::vector<FrameDrawable>& draws,
           const std::int32_t ys[3] = {v0.y, v1.y, v2.y};
           const float ws[3] = {v0.inv_w, v1.inv_w, v2.inv_w};
           barycentrics(xs, ys, ws, px, py, b);
-          rgba = shade_triangle(fd, local, b, frame);
+          rgba = shade_triangle(fd, local, b, frame, fd.slice ? tile.slice_value[i] : 0.0f);
         }
       }
       std::memcpy(color_row + 4 * x, &rgba, 4);
