@@ -1,4 +1,5 @@
-// strata render IN [--boundary] [--contour F=v1,v2]... [--slice o,n]... [--color-by F] ... -o OUT.png
+// strata render IN [--boundary] [--contour F=v1,v2]... [--slice o,n]... [--texture-slice o,n]...
+//               [--color-by F] ... -o OUT.png
 //
 // Extracts surfaces from a mesh with the filters and renders them in software. Without any
 // of --boundary, --contour or --slice a volume mesh draws its boundary and a surface mesh
@@ -30,7 +31,7 @@ namespace {
 struct RenderCommand {
   std::string input, output, depth_output;
   bool boundary = false, edges = false, wireframe = false, ssaa = false, json = false, parallel = false;
-  std::vector<std::string> contours, slices;
+  std::vector<std::string> contours, slices, texture_slices;
   std::string color_by, colormap = "viridis", range, size = "1280x1024";
   std::string background = "0.32,0.34,0.43", color = "1,1,1", edge_color = "0,0,0", shading = "phong";
   int component = 0, frames = 1;
@@ -88,7 +89,7 @@ Surfaces extract(const mesh::Mesh& input, const RenderCommand& o) {
     for (const auto& w : report.warnings) fmt::print(stderr, "strata: warning: {}\n", w);
     report.warnings.clear();
   };
-  const bool any = o.boundary || !o.contours.empty() || !o.slices.empty();
+  const bool any = o.boundary || !o.contours.empty() || !o.slices.empty() || !o.texture_slices.empty();
   if (o.boundary || !any) {
     if (input.dimension() == 3) {
       out.meshes.push_back(filters::boundary(input, {}, &report));
@@ -126,6 +127,33 @@ Surfaces extract(const mesh::Mesh& input, const RenderCommand& o) {
     warn();
   }
   return out;
+}
+
+/// The --texture-slice planes as drawables over the input (one point locator for all).
+void add_texture_slices(render::Scene& scene, const mesh::Mesh& input, const RenderCommand& o,
+                        const render::ColorMap& color_map, std::optional<std::pair<double, double>> range) {
+  if (o.texture_slices.empty()) return;
+  if (o.color_by.empty()) fail("--texture-slice: needs --color-by with a point field of {}", o.input);
+  if (!input.fields().find(o.color_by, mesh::Association::Point))
+    fail("--texture-slice: --color-by '{}' is not a point field of {} (a texture slice interpolates point fields)",
+         o.color_by, o.input);
+  if (input.dimension() != 3) fail("--texture-slice: {} has no 3D cells to slice", o.input);
+  auto source = std::make_shared<const mesh::Mesh>(input);  // shares the arrays
+  auto locator = std::make_shared<const mesh::PointLocator>(*source);
+  for (const auto& p : o.texture_slices) {
+    const auto v = parse_numbers(p, "--texture-slice");
+    if (v.size() != 6) fail("--texture-slice: '{}' needs 6 numbers ox,oy,oz,nx,ny,nz, not {}", p, v.size());
+    for (double x : v)
+      if (!std::isfinite(x)) fail("--texture-slice: '{}' is not finite", p);
+    if (!(length(Vec3d{v[3], v[4], v[5]}) > 0)) fail("--texture-slice: '{}' has a zero normal", p);
+    render::Drawable d;
+    d.texture_slice = render::TextureSlice{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, source, locator};
+    d.color_by = o.color_by;
+    d.component = o.component;
+    d.color_map = color_map;
+    d.range = range;
+    scene.add(std::move(d));
+  }
 }
 
 render::Camera make_camera(const RenderCommand& o, const render::Scene& scene, int width, int height) {
@@ -219,6 +247,7 @@ void run(const RenderCommand& o) {
     }
     scene.add(std::move(d));
   }
+  add_texture_slices(scene, input, o, color_map, range);
   if (scene.triangle_count() == 0)
     fmt::print(stderr, "strata: warning: nothing to draw (the surfaces are empty); the image is the background\n");
 
@@ -275,6 +304,10 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--boundary", o->boundary, "Draw the boundary surface (the default when nothing else is asked)");
   cmd->add_option("--contour", o->contours, "Isosurfaces FIELD=V1,V2,... (repeat for more fields)")->take_all();
   cmd->add_option("--slice", o->slices, "A slice plane ox,oy,oz,nx,ny,nz (repeat for more)")->take_all();
+  cmd->add_option("--texture-slice", o->texture_slices,
+                  "A texture-mapped slice plane ox,oy,oz,nx,ny,nz, coloured by the --color-by point field (repeat "
+                  "for more)")
+      ->take_all();
   cmd->add_option("--color-by", o->color_by, "Point or cell field to colour the surfaces by");
   cmd->add_option("--component", o->component, "Component of a vector field (-1: magnitude)")->capture_default_str();
   cmd->add_option("--colormap", o->colormap, "viridis, cool-warm, turbo, grayscale, blue-to-red, or a ParaView .json")

@@ -114,6 +114,39 @@ class Render(unittest.TestCase):
         self.assertEqual(cam["position"], [2.0, -1.5, 1.8])
         self.assertEqual(cam["view_angle"], 35.0)
 
+    def test_texture_slice_matches_geometric_slice(self):
+        camera = ["--camera-position", "1.9,-1.2,2.1", "--focal-point", "0.5,0.5,0.5", "--view-up", "0,0,1"]
+        common = ["--color-by", "gauss", "--size", "96x80", "--range", "0,1.1", *camera]
+        geo, tex = work("slice_geo.png"), work("slice_tex.png")
+        run("render", self.box, "--slice", "0.5,0.5,0.4,0.2,0.1,1", *common, "-o", geo)
+        r = run("render", self.box, "--texture-slice", "0.5,0.5,0.4,0.2,0.1,1", *common, "-o", tex, "--json")
+        self.assertEqual(json.loads(r.stdout)["triangles"], 2)  # the plane cuts the box in a quad: no geometry extracted
+        _, _, a = png_pixels(geo)
+        _, _, b = png_pixels(tex)
+        bg = (82, 87, 110)
+        na, nb = covered(a, bg), covered(b, bg)
+        self.assertGreater(na, 1000)
+        self.assertLess(abs(na - nb), 0.02 * na)
+        diffs = [abs(x - y) for ra, rb in zip(a, b) for x, y in zip(ra, rb)]
+        self.assertLess(sum(diffs) / len(diffs), 2.0)  # mean over all channels, in 1/255
+        # Several planes, and the shell (its file is a wedge mesh: located by the bin grid).
+        run("render", self.shell, "--texture-slice", "0,0,0,0,0,1", "--texture-slice", "0,0,0,1,0,0",
+            "--color-by", "temperature", "--size", "64x64", "-o", work("shell_tex.png"))
+
+    def test_texture_slice_rejects_bad_input(self):
+        spheres = work("render_spheres.vtu")
+        run("generate", "spheres", "--n", "3", "-o", spheres)
+        cases = [
+            (self.box, ["--texture-slice", "0.5,0.5,0.5,0,0,1"], "--color-by"),
+            (self.box, ["--texture-slice", "1,2,3", "--color-by", "gauss"], "--texture-slice"),
+            (self.box, ["--texture-slice", "0,0,0,0,0,0", "--color-by", "gauss"], "zero normal"),
+            (spheres, ["--texture-slice", "0.5,0.5,0.5,0,0,1", "--color-by", "material"], "not a point field"),
+        ]
+        for mesh, extra, needle in cases:
+            r = run("render", mesh, "-o", work("bad.png"), "--size", "16x16", *extra, check=False)
+            self.assertEqual(r.returncode, 2, (extra, r.stderr))
+            self.assertIn(needle, r.stderr, extra)
+
     def test_bad_options_exit_2_naming_the_option(self):
         cases = [
             (["--size", "0x5"], "--size"),
