@@ -123,28 +123,33 @@ std::array<int, 3> CellBins::bin_of(const Vec3d& p) const {
 }
 
 bool CellBins::locate(const Vec3d& p, Location& out) const {
+  const std::int64_t hint = out.cell;
   out.cell = -1;
   if (!bounds_.contains(p)) return false;  // also NaN
-  const std::size_t b = [&] {
-    const auto ijk = bin_of(p);
-    return flat(ijk[0], ijk[1], ijk[2]);
-  }();
   return std::visit(
       [&](const auto& source) {
         Cell cell;
         Vec3d pc;
-        for (std::uint32_t e = begin_[b]; e < begin_[b + 1]; ++e) {
-          const std::uint32_t c = cells_[e];
+        auto try_cell = [&](std::uint32_t c) {
           const float* box = &boxes_[6 * static_cast<std::size_t>(c)];
-          if (p.x < box[0] || p.y < box[1] || p.z < box[2] || p.x > box[3] || p.y > box[4] || p.z > box[5]) continue;
+          if (p.x < box[0] || p.y < box[1] || p.z < box[2] || p.x > box[3] || p.y > box[4] || p.z > box[5])
+            return false;
           load_cell(source, c, cell);
-          if (!parametric_inverse(cell.shape, cell.coordinates(), p, pc)) continue;
+          if (!parametric_inverse(cell.shape, cell.coordinates(), p, pc)) return false;
           out.cell = c;
           out.count = cell.count;
           out.ids = cell.ids;
           interpolation_weights(cell.shape, pc, out.weights);
           return true;
-        }
+        };
+        // Coherent queries (neighbouring pixels) mostly land in the previous answer's cell.
+        if (hint >= 0 && static_cast<std::size_t>(hint) < mesh_.cell_count() &&
+            try_cell(static_cast<std::uint32_t>(hint)))
+          return true;
+        const auto ijk = bin_of(p);
+        const std::size_t b = flat(ijk[0], ijk[1], ijk[2]);
+        for (std::uint32_t e = begin_[b]; e < begin_[b + 1]; ++e)
+          if (try_cell(cells_[e])) return true;
         return false;
       },
       sources_);

@@ -4,7 +4,7 @@
 // two cells (the box's aspect ratio kept), so a query reads one bin of a few tens of cells,
 // tests their boxes and runs the exact parametric test on the survivors. The build is parallel and
 // deterministic: count per bin (atomics), scan, fill, then sort each bin's list, so a point
-// on a face shared by two cells always goes to the lower cell id.
+// on a face shared by two cells goes to the lower cell id (unless a hint names the other).
 #pragma once
 
 #include <array>
@@ -20,6 +20,7 @@ class CellBins {
  public:
   explicit CellBins(const UnstructuredMesh& mesh);
 
+  /// As PointLocator::locate: out.cell, when it names a cell, is tried first.
   bool locate(const Vec3d& p, Location& out) const;
 
   const std::array<int, 3>& dims() const { return dims_; }

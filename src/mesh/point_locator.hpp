@@ -55,7 +55,11 @@ class PointLocator {
   PointLocator(PointLocator&&) noexcept;
   PointLocator& operator=(PointLocator&&) noexcept;
 
-  /// Fills `out` and returns true when `p` lies in a cell; otherwise out.cell = -1.
+  /// Fills `out` and returns true when `p` lies in a cell; otherwise out.cell = -1. On an
+  /// unstructured mesh a cell already in out.cell (the previous answer) is tried first, so
+  /// coherent queries — neighbouring pixels — skip the bin search; pass a fresh Location
+  /// (cell -1) for none. The hint may decide which of two cells gets a point on their
+  /// shared face, never whether a point is found.
   bool locate(const Vec3d& p, Location& out) const;
 
   /// Bounds of the mesh's points.

@@ -181,3 +181,36 @@ TEST(PointLocator, RejectsMeshesWithoutVolume) {
 
 }  // namespace
 }  // namespace strata::mesh
+
+namespace strata::mesh {
+namespace {
+
+TEST(PointLocator, HintIsTriedFirstButNeverChangesWhetherAPointIsFound) {
+  BoxOptions o;
+  o.n = 4;
+  o.jitter = 0.15;
+  const Mesh m = generate_box(o);
+  const PointLocator locator(m);
+  const auto field = linear_field(m);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.01, 0.99);
+  Location fresh, hinted;
+  for (int n = 0; n < 500; ++n) {
+    const Vec3d p{u(rng), u(rng), u(rng)};
+    fresh.cell = -1;
+    ASSERT_TRUE(locator.locate(p, fresh));
+    // A stale hint (some other cell), one out of range, and the right one.
+    for (const std::int64_t hint : {std::int64_t{n % 300}, std::int64_t{1} << 40, fresh.cell}) {
+      hinted.cell = hint;
+      ASSERT_TRUE(locator.locate(p, hinted));
+      EXPECT_EQ(hinted.cell, fresh.cell);  // random points are never on a shared face
+      EXPECT_NEAR(hinted.interpolate(field.data()), linear(p), 1e-9 * std::max(1.0, std::abs(linear(p))));
+    }
+    hinted.cell = fresh.cell;
+    EXPECT_FALSE(locator.locate({p.x, p.y, 1.5}, hinted));
+    EXPECT_EQ(hinted.cell, -1);
+  }
+}
+
+}  // namespace
+}  // namespace strata::mesh

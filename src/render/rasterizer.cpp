@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace strata::render {
 namespace {
@@ -54,6 +55,8 @@ inline void draw_triangle(std::int64_t x0, std::int64_t y0, std::int64_t x1, std
   }
   float* depth = tile.depth.data();
   std::uint32_t* ids = tile.id.data();
+  // Texture slices: the last pixel's cell, tried first for the next (nothing for other triangles).
+  [[maybe_unused]] std::conditional_t<kSlice, mesh::Location, char> at{};
   for (int y = r.y0; y <= r.y1; ++y) {
     std::int64_t e0 = row0, e1 = row1, e2 = row2;
     const int base = y * kTileSize;
@@ -63,7 +66,7 @@ inline void draw_triangle(std::int64_t x0, std::int64_t y0, std::int64_t x1, std
         if constexpr (kSlice) {
           // The locate is the expensive part: only for samples that would be seen (or hooked).
           float value;
-          if ((kHook || z < depth[base + x]) && slice->sample(tile.x0 + x, tile.y0 + y, value)) {
+          if ((kHook || z < depth[base + x]) && slice->sample(tile.x0 + x, tile.y0 + y, value, at)) {
             if constexpr (kHook) (*settings.hook)(tile.x0 + x, tile.y0 + y, z, id);
             if (z < depth[base + x]) {
               depth[base + x] = z;

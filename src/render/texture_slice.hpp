@@ -53,15 +53,15 @@ class TextureSliceFrame {
   TextureSliceFrame(const TextureSliceData& data, const FrameTransform& frame);
 
   /// The field at the plane point seen through the centre of raster pixel (px, py); false
-  /// when that point lies in no cell (or the plane is seen edge-on).
-  bool sample(int px, int py, float& value) const {
+  /// when that point lies in no cell (or the plane is seen edge-on). `at` carries the last
+  /// location from pixel to pixel (PointLocator's hint).
+  bool sample(int px, int py, float& value, mesh::Location& at) const {
     const double x = (px + 0.5) * sx_ - 1, y = 1 - (py + 0.5) * sy_;
     const Vec3d near = inverse_.transform_point({x, y, -1}), far = inverse_.transform_point({x, y, 1});
     const Vec3d ray = far - near;
     const double denom = dot(data_->normal, ray);
     if (!(std::abs(denom) > 0)) return false;
     const Vec3d p = near + ray * (dot(data_->normal, data_->origin - near) / denom);
-    mesh::Location at;
     if (!data_->locator->locate(p, at)) return false;
     value = static_cast<float>(at.interpolate(data_->values.data()));
     return true;
