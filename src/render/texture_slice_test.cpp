@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "filters/slice.hpp"
 #include "mesh/analytic_fields.hpp"
@@ -69,10 +70,11 @@ Agreement compare(const Framebuffer& a, const Framebuffer& b) {
 
 /// Renders the geometric slice (filters/slice) and the texture slice of one plane with the
 /// same camera, colour map and range, and compares the images.
-Agreement geometric_vs_texture(const mesh::Mesh& m, const std::string& field, const filters::Plane& plane) {
+Agreement geometric_vs_texture(const mesh::Mesh& m, const std::string& field, const filters::Plane& plane,
+                               std::optional<Camera> given = {}) {
   const auto* f = m.fields().find(field);
   const auto range = mesh::value_range(f->data, 0);
-  const Camera camera = oblique_camera(m.bounds());
+  const Camera camera = given ? *given : oblique_camera(m.bounds());
 
   filters::SliceOptions so;
   so.planes = {plane.unit()};
@@ -105,6 +107,46 @@ TEST(TextureSlice, MatchesGeometricSliceOnUniformGrid) {
   mesh::Mesh m(mesh::UniformGrid({0, 0, 0}, {1.0 / 24, 1.0 / 20, 1.0 / 16}, {25, 21, 17}));
   m.add_field({"gauss", mesh::Association::Point, mesh::sample_points(m, mesh::gauss_field)});
   expect_agreement(geometric_vs_texture(m, "gauss", {{0.5, 0.45, 0.5}, {0.3, 0.2, 1}}));
+}
+
+TEST(TextureSlice, MatchesGeometricSliceSeenFromInside) {
+  // The camera inside the grid: the polygon reaches behind it and goes through the clipper.
+  mesh::Mesh m(mesh::UniformGrid({0, 0, 0}, {1.0 / 16, 1.0 / 16, 1.0 / 16}, {17, 17, 17}));
+  m.add_field({"gauss", mesh::Association::Point, mesh::sample_points(m, mesh::gauss_field)});
+  Camera c;
+  c.position = {0.5, 0.05, 0.9};
+  c.focal_point = {0.5, 0.7, 0.4};
+  c.view_up = {0, 0, 1};
+  c.fit_clipping_range(m.bounds());
+  expect_agreement(geometric_vs_texture(m, "gauss", {{0.5, 0.5, 0.5}, {0, 0.3, 1}}, c));
+}
+
+TEST(TextureSlice, GeometryInFrontHidesTheSlice) {
+  auto grid = std::make_shared<mesh::Mesh>(mesh::UniformGrid({0, 0, 0}, {0.25, 0.25, 0.25}, {5, 5, 5}));
+  grid->add_field({"s", mesh::Association::Point, mesh::sample_points(*grid, [](const Vec3d& p) { return p.x; })});
+  Scene scene;
+  Drawable slice;
+  slice.texture_slice = TextureSlice{{0.5, 0.5, 0.5}, {0, 0, 1}, grid};
+  slice.color_by = "s";
+  scene.add(std::move(slice));
+  Drawable lid;  // a red square over the left half, above the plane
+  lid.mesh = testing::triangles({0, 0, 0.8f, 0.5f, 0, 0.8f, 0.5f, 1, 0.8f, 0, 1, 0.8f}, {0, 1, 2, 0, 2, 3});
+  lid.color = {255, 0, 0, 255};
+  lid.material.specular = 0;
+  scene.add(std::move(lid));
+  Camera camera;
+  camera.parallel = true;
+  camera.position = {0.5, 0.5, 3};
+  camera.focal_point = {0.5, 0.5, 0};
+  camera.parallel_scale = 0.5;
+  camera.fit_clipping_range(grid->bounds());
+  Renderer renderer;
+  RenderOptions options;
+  options.width = options.height = 64;
+  const Framebuffer& image = renderer.render(scene, camera, options);
+  EXPECT_EQ(image.pixel(16, 32), (Rgba8{255, 0, 0, 255}));  // the lid wins the depth test
+  EXPECT_NE(image.pixel(48, 32), (Rgba8{255, 0, 0, 255}));  // the slice shows beside it
+  EXPECT_NE(image.pixel(48, 32), options.background);
 }
 
 TEST(TextureSlice, MatchesGeometricSliceOnShell) {
