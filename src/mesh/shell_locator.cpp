@@ -20,19 +20,28 @@ ShellLocator::ShellLocator(const ShellGrid& grid) : grid_(grid) {
     // The diamond's corners, read back from the grid (lattice corners are icosahedron vertices).
     const Vec3d top = grid.unit_vector(grid.lateral_id(d, 0, 0)), left = grid.unit_vector(grid.lateral_id(d, m, 0));
     const Vec3d right = grid.unit_vector(grid.lateral_id(d, 0, m)), bottom = grid.unit_vector(grid.lateral_id(d, m, m));
+    corners_[d] = {top, left, bottom, right};
     faces_[2 * d] = {normalize(top + left + right), dual_basis(top, left, right), d, false};
     faces_[2 * d + 1] = {normalize(bottom + left + right), dual_basis(bottom, left, right), d, true};
   }
 }
 
-std::int64_t ShellLocator::lateral_triangle(const Vec3d& p) const {
+Vec3d ShellLocator::lattice_unit_vector(int d, int a, int b) const {
+  const double i = a, j = b, m = grid_.mt();
+  const auto& [top, left, bottom, right] = corners_[d];
+  const Vec3d flat = i + j <= m ? top + (left - top) * (i / m) + (right - top) * (j / m)
+                                : bottom + (left - bottom) * ((m - j) / m) + (right - bottom) * ((m - i) / m);
+  return normalize(flat);
+}
+
+ShellLocator::LatticeTriangle ShellLocator::lattice_triangle(const Vec3d& p) const {
   int best = 0;
   double best_dot = -INFINITY;
   for (int f = 0; f < 20; ++f) {
     const double v = dot(faces_[f].normal, p);
     if (v > best_dot) best_dot = v, best = f;
   }
-  if (!(best_dot > 0)) return -1;
+  if (!(best_dot > 0)) return {};
   const Face& face = faces_[best];
   // Barycentrics of the ray's crossing with the flat face: (corner, left, right).
   const double a = dot(p, face.dual[0]), b = dot(p, face.dual[1]), c = dot(p, face.dual[2]);
@@ -46,16 +55,22 @@ std::int64_t ShellLocator::lateral_triangle(const Vec3d& p) const {
   const int j = std::clamp(static_cast<int>(std::floor(fj)), 0, last);
   const bool odd = (fi - i) + (fj - j) > 1;
   const std::int64_t mt = grid_.mt();
-  return face.diamond * 2 * mt * mt + 2 * (static_cast<std::int64_t>(i) * mt + j) + (odd ? 1 : 0);
+  return {face.diamond * 2 * mt * mt + 2 * (static_cast<std::int64_t>(i) * mt + j) + (odd ? 1 : 0), face.diamond, i, j,
+          odd};
 }
 
 bool ShellLocator::locate(const Vec3d& p, Location& out) const {
   out.cell = -1;
   if (!std::isfinite(p.x + p.y + p.z)) return false;
-  const std::int64_t t = lateral_triangle(p);
+  const LatticeTriangle lt = lattice_triangle(p);
+  const std::int64_t t = lt.id;
   if (t < 0) return false;
   const auto tri = grid_.triangle(t);
-  const Vec3d u0 = grid_.unit_vector(tri[0]), u1 = grid_.unit_vector(tri[1]), u2 = grid_.unit_vector(tri[2]);
+  // The corners in ShellGrid::triangle's order, straight from the lattice coordinates.
+  const int d = lt.diamond, i = lt.i, j = lt.j;
+  const Vec3d u0 = lt.odd ? lattice_unit_vector(d, i + 1, j) : lattice_unit_vector(d, i, j);
+  const Vec3d u1 = lt.odd ? lattice_unit_vector(d, i + 1, j + 1) : lattice_unit_vector(d, i + 1, j);
+  const Vec3d u2 = lattice_unit_vector(d, i, j + 1);
   const auto dual = dual_basis(u0, u1, u2);
   const double a = dot(p, dual[0]), b = dot(p, dual[1]), c = dot(p, dual[2]);
   const double s = a + b + c;  // the prism radius of p

@@ -37,10 +37,22 @@ class ShellLocator {
   bool locate(const Vec3d& p, Location& out) const;
 
   /// The lateral triangle whose cone contains direction `p` (steps 1 and 2 above); -1 for 0.
-  std::int64_t lateral_triangle(const Vec3d& p) const;
+  std::int64_t lateral_triangle(const Vec3d& p) const { return lattice_triangle(p).id; }
 
  private:
+  /// A lateral triangle by its lattice coordinates: square (i, j) of `diamond`, `odd` half.
+  struct LatticeTriangle {
+    std::int64_t id = -1;
+    int diamond = 0, i = 0, j = 0;
+    bool odd = false;
+  };
+  LatticeTriangle lattice_triangle(const Vec3d& p) const;
+  /// Unit vector of lattice point (a, b) of diamond d, as ShellGrid::unit_vector computes it
+  /// (without the id round trip).
+  Vec3d lattice_unit_vector(int d, int a, int b) const;
+
   ShellGrid grid_;
+  std::array<std::array<Vec3d, 4>, 10> corners_{};  ///< per diamond: top, left, bottom, right
   struct Face {
     Vec3d normal;                 ///< unit, through the face's centre
     std::array<Vec3d, 3> dual;    ///< p . dual[k] = k-th barycentric of p (unnormalized)
