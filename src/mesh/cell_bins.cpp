@@ -111,7 +111,7 @@ CellBins::CellBins(const UnstructuredMesh& mesh)
       cells_[counts[b].fetch_add(1, std::memory_order_relaxed)] = static_cast<std::uint32_t>(c);
     });
   });
-  for_each(IndexRange{0, bins}, [&](std::size_t b) { std::sort(&cells_[begin_[b]], &cells_[0] + begin_[b + 1]); }, 256);
+  for_each(IndexRange{0, bins}, [&](std::size_t b) { std::sort(cells_.data() + begin_[b], cells_.data() + begin_[b + 1]); }, 256);
 }
 
 std::array<int, 3> CellBins::bin_of(const Vec3d& p) const {
