@@ -88,9 +88,12 @@ int main(int argc, char** argv) try {
   using namespace strata;
   const int runs = argc > 1 ? std::atoi(argv[1]) : 5;
   const std::string only = argc > 2 ? argv[2] : "";
-  if (only.empty() || only == "shell") run_case("shell mt=32 nr=64", std::make_shared<const mesh::Mesh>(mesh::generate_shell(32, 64)), "temperature", runs);
+  if (only.empty() || only == "shell")
+    run_case("shell mt=32 nr=64", std::make_shared<const mesh::Mesh>(mesh::generate_shell(32, 64)), "temperature",
+             runs);
   if (only.empty() || only == "uniform") {
-    auto grid = std::make_shared<mesh::Mesh>(mesh::UniformGrid({0, 0, 0}, {1.0 / 100, 1.0 / 100, 1.0 / 100}, {101, 101, 101}));
+    auto grid =
+        std::make_shared<mesh::Mesh>(mesh::UniformGrid({0, 0, 0}, {1.0 / 100, 1.0 / 100, 1.0 / 100}, {101, 101, 101}));
     grid->add_field({"gauss", mesh::Association::Point, mesh::sample_points(*grid, mesh::gauss_field)});
     run_case("uniform 100^3", grid, "gauss", runs);
   }

@@ -17,7 +17,8 @@ std::array<int, 3> bin_dims(const Aabb& box, std::size_t cells) {
   const Vec3d e = box.extent();
   const double longest = std::max({e.x, e.y, e.z, 1e-300});
   // Degenerate (flat) axes get one bin; the others share the count by their lengths.
-  const double rx = std::max(e.x / longest, 1e-3), ry = std::max(e.y / longest, 1e-3), rz = std::max(e.z / longest, 1e-3);
+  const double rx = std::max(e.x / longest, 1e-3), ry = std::max(e.y / longest, 1e-3),
+               rz = std::max(e.z / longest, 1e-3);
   const double scale = std::cbrt(static_cast<double>(std::max<std::size_t>(cells, 1)) / (rx * ry * rz));
   auto axis = [&](double r) { return static_cast<int>(std::clamp(std::round(r * scale), 1.0, 1024.0)); };
   return {axis(rx), axis(ry), axis(rz)};
@@ -111,7 +112,9 @@ CellBins::CellBins(const UnstructuredMesh& mesh)
       cells_[counts[b].fetch_add(1, std::memory_order_relaxed)] = static_cast<std::uint32_t>(c);
     });
   });
-  for_each(IndexRange{0, bins}, [&](std::size_t b) { std::sort(cells_.data() + begin_[b], cells_.data() + begin_[b + 1]); }, 256);
+  for_each(
+      IndexRange{0, bins}, [&](std::size_t b) { std::sort(cells_.data() + begin_[b], cells_.data() + begin_[b + 1]); },
+      256);
 }
 
 std::array<int, 3> CellBins::bin_of(const Vec3d& p) const {

@@ -32,7 +32,8 @@ class CellBins {
                                UnstructuredCells<std::int64_t, float>, UnstructuredCells<std::int64_t, double>>;
   std::array<int, 3> bin_of(const Vec3d& p) const;
   std::size_t flat(int i, int j, int k) const {
-    return static_cast<std::size_t>(i) + static_cast<std::size_t>(dims_[0]) * (j + static_cast<std::size_t>(dims_[1]) * k);
+    return static_cast<std::size_t>(i) +
+           static_cast<std::size_t>(dims_[0]) * (j + static_cast<std::size_t>(dims_[1]) * k);
   }
 
   UnstructuredMesh mesh_;  ///< shares the arrays that sources_ views

@@ -101,12 +101,17 @@ bool parametric_inside(CellShape shape, const Vec3d& pc, double tol) {
   const double r = pc.x, s = pc.y, t = pc.z;
   const double lo = -tol, hi = 1 + tol;
   switch (shape) {
-    case CellShape::Tetra: return r >= lo && s >= lo && t >= lo && r + s + t <= hi;
+    case CellShape::Tetra:
+      return r >= lo && s >= lo && t >= lo && r + s + t <= hi;
     case CellShape::Hexahedron:
-    case CellShape::Pyramid: return r >= lo && r <= hi && s >= lo && s <= hi && t >= lo && t <= hi;
-    case CellShape::Wedge: return r >= lo && s >= lo && r + s <= hi && t >= lo && t <= hi;
-    case CellShape::Octahedron: return std::abs(r) + std::abs(s) + std::abs(t) <= hi;
-    default: return false;
+    case CellShape::Pyramid:
+      return r >= lo && r <= hi && s >= lo && s <= hi && t >= lo && t <= hi;
+    case CellShape::Wedge:
+      return r >= lo && s >= lo && r + s <= hi && t >= lo && t <= hi;
+    case CellShape::Octahedron:
+      return std::abs(r) + std::abs(s) + std::abs(t) <= hi;
+    default:
+      return false;
   }
 }
 
@@ -116,9 +121,13 @@ bool parametric_inverse(CellShape shape, std::span<const Vec3d> points, const Ve
       return tet_coordinates(points[0], points[1], points[2], points[3], p, pc) && parametric_inside(shape, pc, tol);
     case CellShape::Hexahedron:
     case CellShape::Wedge:
-    case CellShape::Pyramid: return newton_inverse(shape, points, p, pc) && parametric_inside(shape, pc, tol);
-    case CellShape::Octahedron: return octahedron_inverse(points, p, pc, tol);
-    default: pc = {}; return false;
+    case CellShape::Pyramid:
+      return newton_inverse(shape, points, p, pc) && parametric_inside(shape, pc, tol);
+    case CellShape::Octahedron:
+      return octahedron_inverse(points, p, pc, tol);
+    default:
+      pc = {};
+      return false;
   }
 }
 

@@ -129,7 +129,8 @@ TEST(PointLocator, ShellAgreesWithBruteForce) {
     Vec3d pc;
     for (std::size_t c = 0; c < grid.cell_count(); ++c) {
       load_cell(grid, c, cell);
-      if (parametric_inverse(cell.shape, cell.coordinates(), p, pc, 1e-9)) holders.push_back(static_cast<std::int64_t>(c));
+      if (parametric_inverse(cell.shape, cell.coordinates(), p, pc, 1e-9))
+        holders.push_back(static_cast<std::int64_t>(c));
     }
     const bool found = locator.locate(p, at);
     EXPECT_EQ(found, !holders.empty()) << "point " << n << " at radius " << length(p);
@@ -167,7 +168,8 @@ TEST(PointLocator, OctahedronIsLinearOnItsTetrahedra) {
   // One octahedron in the ordering of cell_shape.hpp, sheared so it is not symmetric.
   std::vector<double> pts = {1, 0, 0.1, 0, 1, 0, -1, 0, -0.1, 0, -1.2, 0, 0.1, 0, -1, 0, 0.2, 1.1};
   std::vector<std::int32_t> ids = {0, 1, 2, 3, 4, 5};
-  const Mesh m(UnstructuredMesh(DataArray::owned(std::move(pts), 3), CellShape::Octahedron, DataArray::owned(std::move(ids))));
+  const Mesh m(
+      UnstructuredMesh(DataArray::owned(std::move(pts), 3), CellShape::Octahedron, DataArray::owned(std::move(ids))));
   expect_centroids_locate(m);
   EXPECT_GT(expect_linear_exact(m, m.bounds(), 2000), 300u);
 }
@@ -175,7 +177,8 @@ TEST(PointLocator, OctahedronIsLinearOnItsTetrahedra) {
 TEST(PointLocator, RejectsMeshesWithoutVolume) {
   std::vector<float> pts = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   std::vector<std::int32_t> ids = {0, 1, 2};
-  const Mesh m(UnstructuredMesh(DataArray::owned(std::move(pts), 3), CellShape::Triangle, DataArray::owned(std::move(ids))));
+  const Mesh m(
+      UnstructuredMesh(DataArray::owned(std::move(pts), 3), CellShape::Triangle, DataArray::owned(std::move(ids))));
   EXPECT_THROW(PointLocator{m}, Error);
 }
 

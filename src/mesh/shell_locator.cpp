@@ -86,8 +86,14 @@ bool ShellLocator::locate(const Vec3d& p, Location& out) const {
   out.count = 6;
   // The ids ShellGrid::get gives (triangle listed as 0, 2, 1 at each level), from `tri` at hand.
   const std::int64_t stride = nr + 1;
-  out.ids = {tri[0] * stride + layer,     tri[2] * stride + layer,     tri[1] * stride + layer,
-             tri[0] * stride + layer + 1, tri[2] * stride + layer + 1, tri[1] * stride + layer + 1, 0, 0};
+  out.ids = {tri[0] * stride + layer,
+             tri[2] * stride + layer,
+             tri[1] * stride + layer,
+             tri[0] * stride + layer + 1,
+             tri[2] * stride + layer + 1,
+             tri[1] * stride + layer + 1,
+             0,
+             0};
   out.weights = {w0 * (1 - zeta), w2 * (1 - zeta), w1 * (1 - zeta), w0 * zeta, w2 * zeta, w1 * zeta, 0, 0};
   return true;
 }

@@ -54,10 +54,10 @@ class ShellLocator {
   ShellGrid grid_;
   std::array<std::array<Vec3d, 4>, 10> corners_{};  ///< per diamond: top, left, bottom, right
   struct Face {
-    Vec3d normal;                 ///< unit, through the face's centre
-    std::array<Vec3d, 3> dual;    ///< p . dual[k] = k-th barycentric of p (unnormalized)
+    Vec3d normal;               ///< unit, through the face's centre
+    std::array<Vec3d, 3> dual;  ///< p . dual[k] = k-th barycentric of p (unnormalized)
     int diamond = 0;
-    bool lower = false;           ///< the diamond's bottom face (i + j >= mt)
+    bool lower = false;  ///< the diamond's bottom face (i + j >= mt)
   };
   std::array<Face, 20> faces_{};
 };

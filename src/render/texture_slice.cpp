@@ -57,7 +57,9 @@ std::vector<Vec3d> plane_box_polygon(const Vec3d& origin, const Vec3d& normal, c
   const Vec3d n = normalize(normal);
   // Where the plane crosses each of the box's 12 edges (corner a to corner b).
   std::vector<Vec3d> points;
-  auto corner = [&](int c) { return Vec3d{c & 1 ? box.hi.x : box.lo.x, c & 2 ? box.hi.y : box.lo.y, c & 4 ? box.hi.z : box.lo.z}; };
+  auto corner = [&](int c) {
+    return Vec3d{c & 1 ? box.hi.x : box.lo.x, c & 2 ? box.hi.y : box.lo.y, c & 4 ? box.hi.z : box.lo.z};
+  };
   for (int a = 0; a < 8; ++a)
     for (int axis = 0; axis < 3; ++axis) {
       const int b = a | (1 << axis);

@@ -32,7 +32,7 @@ struct FrameTransform;
 /// a point field of `source` (required), and its component, color_map and range apply.
 struct TextureSlice {
   Vec3d origin{0, 0, 0};
-  Vec3d normal{0, 0, 1};  ///< need not be unit length; must not be zero
+  Vec3d normal{0, 0, 1};                     ///< need not be unit length; must not be zero
   std::shared_ptr<const mesh::Mesh> source;  ///< the volume mesh to sample
   /// Optional: a locator already built for `source` (shared between slices); built if null.
   std::shared_ptr<const mesh::PointLocator> locator{};

@@ -10,8 +10,8 @@
 #include "filters/slice.hpp"
 #include "mesh/analytic_fields.hpp"
 #include "mesh/generate.hpp"
-#include "render/renderer.hpp"
 #include "render/render_test_support.hpp"
+#include "render/renderer.hpp"
 
 namespace strata::render {
 namespace {
@@ -202,7 +202,8 @@ TEST(TextureSlice, PlaneBoxPolygon) {
   EXPECT_EQ(plane_box_polygon({0.5, 1, 1.5}, {6, 3, 2}, box).size(), 6u);  // x + y/2 + z/3 = 1.5: a hexagon
   EXPECT_EQ(plane_box_polygon({0.1, 0, 0}, {1, 1, 1}, box).size(), 3u);    // cuts off a corner
   EXPECT_TRUE(plane_box_polygon({0, 0, 5}, {0, 0, 1}, box).empty());
-  for (const Vec3d& p : plane_box_polygon({0.5, 1, 1.5}, {1, 2, 3}, box)) EXPECT_NEAR(dot(p - Vec3d{0.5, 1, 1.5}, Vec3d{1, 2, 3}), 0, 1e-12);
+  for (const Vec3d& p : plane_box_polygon({0.5, 1, 1.5}, {1, 2, 3}, box))
+    EXPECT_NEAR(dot(p - Vec3d{0.5, 1, 1.5}, Vec3d{1, 2, 3}), 0, 1e-12);
 }
 
 TEST(TextureSlice, BadInputIsAnError) {
