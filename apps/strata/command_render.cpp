@@ -1,4 +1,5 @@
-// strata render IN [--boundary] [--contour F=v1,v2]... [--slice o,n]... [--color-by F] ... -o OUT.png
+// strata render IN [--boundary] [--contour F=v1,v2]... [--slice o,n]... [--texture-slice o,n]...
+//               [--color-by F] ... -o OUT.png
 //               [--scalar-bar [--scalar-bar-title T]] [--axes] [--bounding-box]
 // strata render SCENE.json -o OUT.png
 //
@@ -33,7 +34,7 @@ namespace {
 struct RenderCommand {
   std::string input, output, depth_output;
   bool boundary = false, edges = false, wireframe = false, ssaa = false, json = false, parallel = false;
-  std::vector<std::string> contours, slices;
+  std::vector<std::string> contours, slices, texture_slices;
   std::string color_by, colormap = "viridis", range, size = "1280x1024";
   std::string background = "0.32,0.34,0.43", color = "1,1,1", edge_color = "0,0,0", shading = "phong";
   int component = 0, frames = 1;
@@ -142,7 +143,7 @@ render::SceneSpec scene_from_flags(const RenderCommand& o) {
   spec.background = render::parse_color(o.background, "--background");
   spec.ssaa = o.ssaa;
   const render::ObjectSpec base = style(o);
-  const bool any = o.boundary || !o.contours.empty() || !o.slices.empty();
+  const bool any = o.boundary || !o.contours.empty() || !o.slices.empty() || !o.texture_slices.empty();
   if (o.boundary || !any) {
     render::ObjectSpec b = base;
     b.name = o.boundary ? "--boundary" : o.input;
@@ -165,6 +166,17 @@ render::SceneSpec scene_from_flags(const RenderCommand& o) {
     sl.opacity = o.slice_opacity;
     for (const auto& p : o.slices) sl.slices.push_back(parse_plane(p, "--slice"));
     spec.objects.push_back(sl);
+  }
+  if (!o.texture_slices.empty()) {
+    render::ObjectSpec t = base;
+    t.name = "--texture-slice";
+    t.source = render::ObjectSpec::Source::TextureSlice;
+    // Texture slices are opaque surfaces without modes or clipping.
+    t.mode = render::ObjectMode::Surface;
+    t.clip.clear();
+    t.opacity = 1;
+    for (const auto& p : o.texture_slices) t.slices.push_back(parse_plane(p, "--texture-slice"));
+    spec.objects.push_back(t);
   }
 
   render::CameraSpec& c = spec.camera;
@@ -197,7 +209,7 @@ render::SceneSpec scene_from_flags(const RenderCommand& o) {
 
 /// Flags that describe the scene, which a scene file describes instead.
 constexpr const char* kSceneFlags[] = {
-    "--boundary", "--contour", "--slice", "--color-by", "--component", "--colormap", "--range", "--color",
+    "--boundary", "--contour", "--slice", "--texture-slice", "--color-by", "--component", "--colormap", "--range", "--color",
     "--edges", "--wireframe", "--edge-color", "--line-width", "--opacity", "--slice-opacity", "--shading", "--size", "--camera-position",
     "--focal-point", "--view-up", "--view-angle", "--parallel", "--azimuth", "--elevation", "--zoom",
     "--background", "--ssaa", "--shrink", "--element-edges", "--partition", "--clip", "--clip-mode",
@@ -290,6 +302,10 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--boundary", o->boundary, "Draw the boundary surface (the default when nothing else is asked)");
   cmd->add_option("--contour", o->contours, "Isosurfaces FIELD=V1,V2,... (repeat for more fields)")->take_all();
   cmd->add_option("--slice", o->slices, "A slice plane ox,oy,oz,nx,ny,nz (repeat for more)")->take_all();
+  cmd->add_option("--texture-slice", o->texture_slices,
+                  "A texture-mapped slice plane ox,oy,oz,nx,ny,nz, coloured by the --color-by point field (repeat "
+                  "for more)")
+      ->take_all();
   cmd->add_option("--color-by", o->color_by, "Point or cell field to colour the surfaces by");
   cmd->add_option("--component", o->component, "Component of a vector field (-1: magnitude)")->capture_default_str();
   cmd->add_option("--colormap", o->colormap, "viridis, cool-warm, turbo, grayscale, blue-to-red, or a ParaView .json")

@@ -124,11 +124,14 @@ void build_lighting(PreparedDrawable& d) {
 std::size_t Scene::add(Drawable drawable) {
   PreparedDrawable d;
   d.source = std::move(drawable);
+  if (d.source.texture_slice) prepare_texture_slice(d);  // replaces the mesh by the plane's polygon
   const mesh::Mesh& m = d.source.mesh;
   if (!(d.source.line_width >= 1 && d.source.line_width <= 3))
     fail("render: line width {} is not in 1..3 pixels", d.source.line_width);
   if (!(d.source.opacity > 0 && d.source.opacity <= 1))
     fail("render: opacity {} is not in (0, 1] (1 is opaque)", d.source.opacity);
+  // The fragment lists keep no located scalar per fragment.
+  if (d.source.texture_slice && d.source.opacity < 1) fail("render: texture slices are opaque (opacity {})", d.source.opacity);
   d.point_count = m.point_count();
   if (d.point_count >= (1ull << 32) - 1) fail("render: meshes of 2^32 points or more are not supported");
 
@@ -160,7 +163,7 @@ std::size_t Scene::add(Drawable drawable) {
   }
 
   // The colouring scalar, per point or per triangle.
-  if (!d.source.color_by.empty()) {
+  if (!d.source.color_by.empty() && !d.texture) {
     const mesh::Field* f = m.fields().find(d.source.color_by);
     if (!f) fail("color by '{}': no such field (present: {})", d.source.color_by, m.fields().describe());
     if (f->association == mesh::Association::Global)

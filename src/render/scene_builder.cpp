@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 
 #include "core/error.hpp"
 #include "core/timer.hpp"
@@ -12,6 +13,7 @@
 #include "filters/shrink.hpp"
 #include "filters/slice.hpp"
 #include "io/mesh_io.hpp"
+#include "mesh/point_locator.hpp"
 #include "render/annotations.hpp"
 
 namespace strata::render {
@@ -166,6 +168,42 @@ Drawable make_drawable(const mesh::Mesh& input, const ObjectSpec& o, Extracted x
   return d;
 }
 
+/// A volume mesh shared with the texture slices that sample it, and its point locator,
+/// built once per input however many planes use it.
+struct SampledVolume {
+  std::shared_ptr<const mesh::Mesh> mesh;
+  std::shared_ptr<const mesh::PointLocator> locator;
+};
+
+/// One drawable per texture-slice plane of `o`.
+void add_texture_slices(const mesh::Mesh& input, const ObjectSpec& o, const SceneSpec& spec, SampledVolume& volume,
+                        BuiltScene& out) {
+  if (o.color_by.empty()) fail("texture slices need {} with a point field of {}", spec.key("color_by"), o.input);
+  const mesh::Field* f = input.fields().find(o.color_by, mesh::Association::Point);
+  if (!f)
+    fail("{}: '{}' is not a point field of {} (a texture slice interpolates point fields; present: {})",
+         spec.key("color_by"), o.color_by, o.input, input.fields().describe());
+  if (input.dimension() != 3) fail("texture slices: {} has no 3D cells to slice", o.input);
+  if (!o.clip.empty() || o.mode != ObjectMode::Surface || o.opacity < 1)
+    fail("texture slices take no clipping planes, mode or opacity (they are opaque surfaces)");
+  if (!volume.mesh) {
+    Stopwatch clock;
+    volume.mesh = std::make_shared<const mesh::Mesh>(input);  // shares the arrays
+    volume.locator = std::make_shared<const mesh::PointLocator>(*volume.mesh);
+    out.filter_s += clock.seconds();
+  }
+  for (const filters::Plane& plane : o.slices) {
+    Drawable d;
+    d.texture_slice = TextureSlice{plane.origin, plane.normal, volume.mesh, volume.locator};
+    d.color_by = o.color_by;
+    d.component = o.component;
+    d.color_map = ColorMap::from_name_or_file(o.colormap);
+    d.range = o.range ? *o.range : mesh::value_range(f->data, f->data.components() > 1 ? o.component : 0);
+    d.shading = o.shading;
+    out.scene.add(std::move(d));
+  }
+}
+
 }  // namespace
 
 std::string SceneSpec::key(std::string_view name) const {
@@ -238,6 +276,7 @@ BuiltScene build_scene(const SceneSpec& spec) {
   out.options.ssaa = spec.ssaa;
 
   std::map<std::string, mesh::Mesh> inputs;  // each file read once, however many objects use it
+  std::map<std::string, SampledVolume> sampled;
   FilterRun run{out, {}};
   for (const ObjectSpec& o : spec.objects) {
     try {
@@ -250,6 +289,10 @@ BuiltScene build_scene(const SceneSpec& spec) {
       const mesh::Mesh& input = it->second;
       if (o.source == ObjectSpec::Source::Boundary && input.dimension() != 3)
         fail("boundary of {} asked for, but it has no 3D cells", o.input);
+      if (o.source == ObjectSpec::Source::TextureSlice) {
+        add_texture_slices(input, o, spec, sampled[o.input], out);
+        continue;
+      }
       const bool volume = input.dimension() == 3 && (o.source == ObjectSpec::Source::Auto ||
                                                      o.source == ObjectSpec::Source::Boundary);
       Extracted x = volume ? extract_volume(input, o, run) : extract_surface(input, o, run);

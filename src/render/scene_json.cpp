@@ -169,7 +169,12 @@ void read_source(const Node& n, ObjectSpec& o) {
     o.source = ObjectSpec::Source::Slice;
     o.slices = n["slice"].planes();
   }
-  if (sources > 1) n.error("give at most one of \"boundary\", \"contour\" and \"slice\"");
+  if (n.has("texture_slice")) {
+    ++sources;
+    o.source = ObjectSpec::Source::TextureSlice;
+    o.slices = n["texture_slice"].planes();
+  }
+  if (sources > 1) n.error("give at most one of \"boundary\", \"contour\", \"slice\" and \"texture_slice\"");
 }
 
 void read_style(const Node& n, ObjectSpec& o) {
@@ -204,7 +209,7 @@ void read_style(const Node& n, ObjectSpec& o) {
 }
 
 ObjectSpec read_object(const Node& n, const std::string& what, const std::string& base_dir) {
-  n.expect_object({"input", "boundary", "contour", "slice", "clip", "mode", "shrink_factor", "partition_field",
+  n.expect_object({"input", "boundary", "contour", "slice", "texture_slice", "clip", "mode", "shrink_factor", "partition_field",
                    "color_by", "component", "colormap", "range", "color", "edge_color", "line_width", "opacity",
                    "shading"});
   ObjectSpec o;

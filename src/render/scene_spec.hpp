@@ -37,10 +37,12 @@ struct ObjectSpec {
   std::string name;   ///< how messages call it: "objects[2]", "--contour gauss=0.3"
   std::string input;  ///< mesh file (.vtu, .vtp, .vtk, .msh)
   /// What to extract. Auto: a volume mesh gives its boundary, a surface mesh itself.
-  enum class Source : std::uint8_t { Auto, Boundary, Contour, Slice } source = Source::Auto;
+  /// TextureSlice: the planes drawn without geometry, coloured per pixel by the color_by
+  /// point field located in the volume (texture_slice.hpp).
+  enum class Source : std::uint8_t { Auto, Boundary, Contour, Slice, TextureSlice } source = Source::Auto;
   std::string contour_field;            ///< Contour: a point field
   std::vector<double> contour_values;   ///< Contour: isovalues
-  std::vector<filters::Plane> slices;   ///< Slice: planes (unit normals)
+  std::vector<filters::Plane> slices;   ///< Slice, TextureSlice: planes (unit normals)
   /// Clipping planes: the kept side is where every plane's distance is >= 0 (or the
   /// complement with inside_out). For a boundary they clip the volume, so the cut shows its
   /// interior (element mode: whole cells); for other sources they clip the extracted surface.

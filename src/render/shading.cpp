@@ -46,7 +46,7 @@ inline std::uint32_t modulate(std::uint32_t rgba, float diffuse, float specular)
 
 /// The colour of triangle `local` of drawable `fd` at barycentrics b.
 inline std::uint32_t shade_triangle(const FrameDrawable& fd, std::uint32_t local, const float b[3],
-                                    const FrameTransform& frame) {
+                                    const FrameTransform& frame, float slice_value = 0) {
   const PreparedDrawable& d = *fd.prepared;
   const std::uint32_t* tri = d.triangles + 3 * static_cast<std::size_t>(local);
   const std::uint32_t i0 = tri[0], i1 = tri[1], i2 = tri[2];
@@ -55,6 +55,8 @@ inline std::uint32_t shade_triangle(const FrameDrawable& fd, std::uint32_t local
     const float s =
         d.cell_scalars ? d.scalars[local] : b[0] * d.scalars[i0] + b[1] * d.scalars[i1] + b[2] * d.scalars[i2];
     base = d.lut.lookup(s);
+  } else if (fd.slice) {
+    base = d.lut.lookup(slice_value);  // located and interpolated by the rasterizer
   }
   float diffuse, specular;
   const ScreenVertices& sv = *fd.screen;
@@ -98,9 +100,12 @@ inline const FrameDrawable& drawable_of(const std::vector<FrameDrawable>& draws,
   return draws[k];
 }
 
-/// The colour of primitive `id` (not kNoPrimitive) at raster pixel (px, py).
+/// The colour of primitive `id` (not kNoPrimitive) at raster pixel (px, py); `slice_value`
+/// points to the pixel's located scalar, read only when the primitive is a texture slice's
+/// (elsewhere the tile never wrote it).
 inline std::uint32_t shade_primitive(std::uint32_t id, int px, int py, const std::vector<FrameDrawable>& draws,
-                                     const std::vector<ExplicitTriangle>& extra, const FrameTransform& frame) {
+                                     const std::vector<ExplicitTriangle>& extra, const FrameTransform& frame,
+                                     const float* slice_value = nullptr) {
   float b[3];
   if (id & kExplicitBit) {
     const ExplicitTriangle& t = extra[id & ~kExplicitBit];
@@ -109,7 +114,7 @@ inline std::uint32_t shade_primitive(std::uint32_t id, int px, int py, const std
     barycentrics(t.x, t.y, t.inv_w, px, py, piece);
     for (int k = 0; k < 3; ++k) b[k] = piece[0] * t.bary[0][k] + piece[1] * t.bary[1][k] + piece[2] * t.bary[2][k];
     const FrameDrawable& fd = drawable_of(draws, t.source);
-    return shade_triangle(fd, t.source - fd.first_triangle, b, frame);
+    return shade_triangle(fd, t.source - fd.first_triangle, b, frame, fd.slice && slice_value ? *slice_value : 0.0f);
   }
   const FrameDrawable& fd = drawable_of(draws, id);
   const std::uint32_t local = id - fd.first_triangle;
@@ -120,7 +125,7 @@ inline std::uint32_t shade_primitive(std::uint32_t id, int px, int py, const std
   const std::int32_t ys[3] = {v0.y, v1.y, v2.y};
   const float ws[3] = {v0.inv_w, v1.inv_w, v2.inv_w};
   barycentrics(xs, ys, ws, px, py, b);
-  return shade_triangle(fd, local, b, frame);
+  return shade_triangle(fd, local, b, frame, fd.slice && slice_value ? *slice_value : 0.0f);
 }
 
 }  // namespace
@@ -137,7 +142,8 @@ void shade_tile(const TileBuffer& tile, const std::vector<FrameDrawable>& draws,
     for (int x = 0; x < tile.width; ++x) {
       const int i = y * kTileSize + x;
       const std::uint32_t id = tile.id[i];
-      const std::uint32_t rgba = id == kNoPrimitive ? bg : shade_primitive(id, tile.x0 + x, py, draws, extra, frame);
+      const std::uint32_t rgba =
+          id == kNoPrimitive ? bg : shade_primitive(id, tile.x0 + x, py, draws, extra, frame, &tile.slice_value[i]);
       std::memcpy(color_row + 4 * x, &rgba, 4);
       depth_row[x] = tile.depth[i];
     }
