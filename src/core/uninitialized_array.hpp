@@ -2,14 +2,27 @@
 //
 // For large scratch arrays that a parallel pass writes in full before anything reads them:
 // std::vector's value-initialization would zero them first, serially, which for a 100 MB
-// array costs more than the parallel pass that fills it.
+// array costs more than the parallel pass that fills it. Large arrays are also backed by
+// transparent huge pages where the kernel offers them: first-touch page faults on 4 KB
+// pages were a quarter of the boundary filter's time.
 #pragma once
 
 #include <cstddef>
+#include <cstdlib>
 #include <memory>
 #include <type_traits>
 
 namespace strata {
+
+namespace detail {
+/// `bytes` of uninitialized memory aligned for any scalar, from std::malloc or, from 4 MB
+/// on, 2 MB-aligned and advised as huge pages; release with std::free. Throws
+/// std::bad_alloc.
+void* allocate_scratch(std::size_t bytes);
+struct FreeDeleter {
+  void operator()(void* p) const { std::free(p); }
+};
+}  // namespace detail
 
 template <class T>
 class UninitializedArray {
@@ -17,7 +30,10 @@ class UninitializedArray {
 
  public:
   UninitializedArray() = default;
-  explicit UninitializedArray(std::size_t size) : data_(size ? new T[size] : nullptr), size_(size) {}
+  explicit UninitializedArray(std::size_t size)
+      : data_(size ? static_cast<T*>(detail::allocate_scratch(size * sizeof(T))) : nullptr), size_(size) {
+    static_assert(alignof(T) <= alignof(std::max_align_t));
+  }
 
   std::size_t size() const { return size_; }
   T* begin() { return data_.get(); }
@@ -28,7 +44,7 @@ class UninitializedArray {
   const T& operator[](std::size_t i) const { return data_[i]; }
 
  private:
-  std::unique_ptr<T[]> data_;  // new T[n] default-initializes: trivial T stays unwritten
+  std::unique_ptr<T[], detail::FreeDeleter> data_;  // trivial T: no constructor to run
   std::size_t size_ = 0;
 };
 
