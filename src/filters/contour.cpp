@@ -39,7 +39,7 @@ mesh::Mesh contour(const mesh::Mesh& input, const ContourOptions& options, Filte
       r.warnings.push_back(fmt::format("isovalue {} is outside the range [{}, {}] of '{}'", v, lo, hi, field.name));
 
   Stopwatch clock;
-  IsoScalars scalars{&field.data, options.component, {}};
+  IsoScalars scalars{&field.data, options.component, {}, {}};
   IsoOptions iso;
   iso.values = options.values;
   iso.normals = options.normals;

@@ -338,6 +338,29 @@ bool needs_centers(const mesh::Mesh& input) {
   return counts[static_cast<int>(CellShape::Hexahedron)] > 0;
 }
 
+/// The signed distance of every point to `plane`, straight from contiguous Float32 or
+/// Float64 coordinates; false (nothing done) for other point layouts.
+bool plane_distances(const mesh::Mesh& input, const Plane& plane, std::vector<double>& out) {
+  const auto* m = std::get_if<mesh::UnstructuredMesh>(&input.geometry());
+  if (!m) return false;
+  const DataArray& points = m->points();
+  const Vec3d o = plane.origin, n = plane.normal;
+  auto fill = [&](const auto* xyz) {
+    out.resize(points.size());
+    for_each_chunk(IndexRange{0, out.size()}, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const auto* p = xyz + 3 * i;
+        // Same operations and order as Plane::distance, so the result is bit-identical.
+        out[i] = (p[0] - o.x) * n.x + (p[1] - o.y) * n.y + (p[2] - o.z) * n.z;
+      }
+    });
+    return true;
+  };
+  if (points.dtype() == DType::Float32 && points.view<float>().contiguous()) return fill(points.view<float>().data());
+  if (points.dtype() == DType::Float64 && points.view<double>().contiguous()) return fill(points.view<double>().data());
+  return false;
+}
+
 }  // namespace
 
 mesh::Mesh extract_iso_surface(const mesh::Mesh& input, const IsoScalars& scalars, const IsoOptions& options,
@@ -363,6 +386,7 @@ mesh::Mesh extract_iso_surface(const mesh::Mesh& input, const IsoScalars& scalar
                  [&](std::size_t i) { converted[i] = static_cast<double>(view(i, scalars.component)); });
       });
     }
+  } else if (scalars.plane && plane_distances(input, *scalars.plane, converted)) {
   } else {
     converted.resize(input.point_count());
     mesh::visit_cells(input, [&](const auto& source) {

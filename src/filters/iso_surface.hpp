@@ -10,20 +10,25 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "core/data_array.hpp"
+#include "filters/plane.hpp"
 #include "mesh/mesh.hpp"
 
 namespace strata::filters {
 
-/// The scalar whose level sets are extracted: either a point field or a function of
-/// position (evaluated once per point).
+/// The scalar whose level sets are extracted: a point field, the signed distance to a
+/// plane, or a function of position (evaluated once per point).
 struct IsoScalars {
-  const DataArray* field = nullptr;  ///< a point field, or null to use `function`
+  const DataArray* field = nullptr;  ///< a point field, or null to use `plane` or `function`
   int component = 0;
+  /// The plane's signed distance (unit normal): evaluated in a tight loop over the points,
+  /// which a slice spends a fifth of its time on through `function`.
+  std::optional<Plane> plane;
   std::function<double(const Vec3d&)> function;
 };
 

@@ -48,6 +48,7 @@ mesh::Mesh slice(const mesh::Mesh& input, const SliceOptions& options, FilterRep
   for (const Plane& given : options.planes) {
     const Plane plane = given.unit();
     IsoScalars scalars;
+    scalars.plane = plane;
     scalars.function = [plane](const Vec3d& p) { return plane.distance(p); };
     IsoStats stats;
     parts.push_back(extract_iso_surface(input, scalars, iso, &stats));
