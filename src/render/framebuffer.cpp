@@ -114,12 +114,20 @@ void Framebuffer::downsample_2x2_into(Framebuffer& out) const {
 
 void Framebuffer::write_png(const std::string& path) const { io::write_png(path, color_.data(), width_, height_); }
 
-void Framebuffer::write_depth(const std::string& path) const {
+namespace {
+// Writes `bytes` bytes as they are: the raw dumps tests compare.
+void write_raw(const std::string& path, const void* data, std::size_t bytes) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "wb"), std::fclose);
   if (!file) fail("{}: cannot open for writing: {}", path, std::strerror(errno));
-  if (std::fwrite(depth_.data(), sizeof(float), depth_.size(), file.get()) != depth_.size())
-    fail("{}: write failed: {}", path, std::strerror(errno));
+  if (bytes > 0 && std::fwrite(data, 1, bytes, file.get()) != bytes) fail("{}: write failed: {}", path, std::strerror(errno));
   if (std::fclose(file.release()) != 0) fail("{}: write failed: {}", path, std::strerror(errno));
 }
+}  // namespace
+
+void Framebuffer::write_depth(const std::string& path) const {
+  write_raw(path, depth_.data(), depth_.size() * sizeof(float));
+}
+
+void Framebuffer::write_rgba(const std::string& path) const { write_raw(path, color_.data(), color_.size()); }
 
 }  // namespace strata::render

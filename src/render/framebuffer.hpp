@@ -58,6 +58,8 @@ class Framebuffer {
   /// rows top to bottom.
   void write_png(const std::string& path) const;
   void write_depth(const std::string& path) const;
+  /// Writes the colour as raw RGBA8 bytes, rows top to bottom.
+  void write_rgba(const std::string& path) const;
 
  private:
   int width_ = 0, height_ = 0;

@@ -104,20 +104,25 @@ Extracted extract_surface(const mesh::Mesh& input, const ObjectSpec& o, FilterRu
       x.surface = run([&](auto* r) { return filters::slice(input, s, r); });
       break;
     }
-    default: x.surface = input;  // a surface mesh draws itself
+    default:
+      x.surface = input;  // a surface mesh draws itself
   }
   if (!o.clip.empty()) x.surface = run([&](auto* r) { return filters::clip(x.surface, clip_options(o), r); });
-  if (o.mode == ObjectMode::Shrink) x.surface = run([&](auto* r) { return filters::shrink(x.surface, {o.shrink_factor}, r); });
+  if (o.mode == ObjectMode::Shrink)
+    x.surface = run([&](auto* r) { return filters::shrink(x.surface, {o.shrink_factor}, r); });
   if (o.mode == ObjectMode::ElementEdges) x.edges = run([&](auto* r) { return filters::edges(x.surface, {}, r); });
   return x;
 }
 
 DrawMode draw_mode(ObjectMode mode) {
   switch (mode) {
-    case ObjectMode::SurfaceWithEdges: return DrawMode::SurfaceWithEdges;
+    case ObjectMode::SurfaceWithEdges:
+      return DrawMode::SurfaceWithEdges;
     case ObjectMode::Wireframe:
-    case ObjectMode::ElementEdges: return DrawMode::Wireframe;
-    default: return DrawMode::Surface;
+    case ObjectMode::ElementEdges:
+      return DrawMode::Wireframe;
+    default:
+      return DrawMode::Surface;
   }
 }
 
@@ -143,10 +148,12 @@ Drawable make_drawable(const mesh::Mesh& input, const ObjectSpec& o, Extracted x
   d.line_width = o.line_width;
   d.opacity = o.opacity;
   d.shading = o.shading;
+  d.cull_back_faces = o.cull_back_faces;
   // Loaded even when unused, so that a misspelt map is reported, not ignored.
   ColorMap color_map = ColorMap::from_name_or_file(o.colormap);
   if (o.mode == ObjectMode::Partition) {
-    const int count = partition_count(input, o, spec.syntax == SceneSpec::Syntax::Flags ? "--partition" : "partition_field");
+    const int count =
+        partition_count(input, o, spec.syntax == SceneSpec::Syntax::Flags ? "--partition" : "partition_field");
     d.color_by = o.partition_field;
     d.color_map = categorical_map(count);
     d.range = std::make_pair(-0.5, count - 0.5);
@@ -154,7 +161,8 @@ Drawable make_drawable(const mesh::Mesh& input, const ObjectSpec& o, Extracted x
   } else if (!o.color_by.empty()) {
     const mesh::Field* f = input.fields().find(o.color_by);
     if (!f)
-      fail("{}: no field '{}' in {} (present: {})", spec.key("color_by"), o.color_by, o.input, input.fields().describe());
+      fail("{}: no field '{}' in {} (present: {})", spec.key("color_by"), o.color_by, o.input,
+           input.fields().describe());
     d.color_by = o.color_by;
     d.component = o.component;
     d.color_map = std::move(color_map);
@@ -162,7 +170,8 @@ Drawable make_drawable(const mesh::Mesh& input, const ObjectSpec& o, Extracted x
     d.range = o.range ? *o.range : mesh::value_range(f->data, f->data.components() > 1 ? o.component : 0);
   }
   if (!d.color_by.empty() && !d.mesh.fields().find(d.color_by)) {
-    out.warnings.push_back(fmt::format("{}: the surface has no field '{}'; drawn in its solid colour", o.name, d.color_by));
+    out.warnings.push_back(
+        fmt::format("{}: the surface has no field '{}'; drawn in its solid colour", o.name, d.color_by));
     d.color_by.clear();
   }
   return d;
@@ -215,9 +224,9 @@ std::string SceneSpec::key(std::string_view name) const {
 
 ColorMap categorical_map(int count) {
   // ColorBrewer's "Paired" palette: 12 colours that stay distinct side by side.
-  static constexpr unsigned char kPalette[12][3] = {
-      {166, 206, 227}, {31, 120, 180}, {178, 223, 138}, {51, 160, 44},  {251, 154, 153}, {227, 26, 28},
-      {253, 191, 111}, {255, 127, 0},  {202, 178, 214}, {106, 61, 154}, {255, 255, 153}, {177, 89, 40}};
+  static constexpr unsigned char kPalette[12][3] = {{166, 206, 227}, {31, 120, 180}, {178, 223, 138}, {51, 160, 44},
+                                                    {251, 154, 153}, {227, 26, 28},  {253, 191, 111}, {255, 127, 0},
+                                                    {202, 178, 214}, {106, 61, 154}, {255, 255, 153}, {177, 89, 40}};
   if (count < 1) count = 1;
   // Steps: id k covers [k - 0.5, k + 0.5) of the range, i.e. t in [k / count, (k + 1) / count).
   std::vector<ColorPoint> points;
@@ -293,8 +302,8 @@ BuiltScene build_scene(const SceneSpec& spec) {
         add_texture_slices(input, o, spec, sampled[o.input], out);
         continue;
       }
-      const bool volume = input.dimension() == 3 && (o.source == ObjectSpec::Source::Auto ||
-                                                     o.source == ObjectSpec::Source::Boundary);
+      const bool volume =
+          input.dimension() == 3 && (o.source == ObjectSpec::Source::Auto || o.source == ObjectSpec::Source::Boundary);
       Extracted x = volume ? extract_volume(input, o, run) : extract_surface(input, o, run);
       out.scene.add(make_drawable(input, o, std::move(x), spec, out));
     } catch (const Error& e) {
@@ -309,7 +318,8 @@ BuiltScene build_scene(const SceneSpec& spec) {
   if (spec.annotations.scalar_bar) {
     bool coloured = false;
     for (const auto& d : out.scene.drawables()) coloured |= !d.source.color_by.empty();
-    if (!coloured) fail("{}: no surface is coloured by a field (give one a {})", spec.key("scalar_bar"), spec.key("color_by"));
+    if (!coloured)
+      fail("{}: no surface is coloured by a field (give one a {})", spec.key("scalar_bar"), spec.key("color_by"));
   }
   out.camera = place_camera(spec.camera, out.scene.bounds(), spec.width, spec.height);
   return out;

@@ -17,13 +17,20 @@ using nlohmann::json;
 
 const char* type_name(const json& j) {
   switch (j.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    case json::value_t::discarded: return "nothing";
-    default: return "a number";
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return "a boolean";
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::object:
+      return "an object";
+    case json::value_t::discarded:
+      return "nothing";
+    default:
+      return "a number";
   }
 }
 
@@ -143,7 +150,8 @@ void read_clip(const Node& n, ObjectSpec& o) {
   if (!n.has("planes")) n.error("needs \"planes\": [[ox, oy, oz, nx, ny, nz], ...]");
   o.clip = n["planes"].planes();
   if (n.has("mode"))
-    o.clip_mode = n["mode"].choice({"exact", "element"}) == 0 ? filters::ClipOptions::Exact : filters::ClipOptions::Element;
+    o.clip_mode =
+        n["mode"].choice({"exact", "element"}) == 0 ? filters::ClipOptions::Exact : filters::ClipOptions::Element;
   if (n.has("inside_out")) o.clip_inside_out = n["inside_out"].boolean();
 }
 
@@ -179,12 +187,13 @@ void read_source(const Node& n, ObjectSpec& o) {
 
 void read_style(const Node& n, ObjectSpec& o) {
   if (n.has("mode")) {
-    o.mode = static_cast<ObjectMode>(n["mode"].choice(
-        {"surface", "surface_with_edges", "wireframe", "shrink", "element_edges", "partition"}));
+    o.mode = static_cast<ObjectMode>(
+        n["mode"].choice({"surface", "surface_with_edges", "wireframe", "shrink", "element_edges", "partition"}));
   }
   if (n.has("shrink_factor")) {
     o.shrink_factor = n["shrink_factor"].number();
-    if (!(o.shrink_factor > 0 && o.shrink_factor <= 1)) n["shrink_factor"].error("{} is not in (0, 1]", o.shrink_factor);
+    if (!(o.shrink_factor > 0 && o.shrink_factor <= 1))
+      n["shrink_factor"].error("{} is not in (0, 1]", o.shrink_factor);
   }
   if (n.has("partition_field")) o.partition_field = n["partition_field"].string();
   if (n.has("color_by")) o.color_by = n["color_by"].string();
@@ -205,13 +214,14 @@ void read_style(const Node& n, ObjectSpec& o) {
     o.opacity = static_cast<float>(n["opacity"].number());
     if (!(o.opacity > 0 && o.opacity <= 1)) n["opacity"].error("{} is not in (0, 1] (1 is opaque)", o.opacity);
   }
+  if (n.has("cull_back_faces")) o.cull_back_faces = n["cull_back_faces"].boolean();
   if (n.has("shading")) o.shading = n["shading"].choice({"phong", "gouraud"}) == 0 ? Shading::Phong : Shading::Gouraud;
 }
 
 ObjectSpec read_object(const Node& n, const std::string& what, const std::string& base_dir) {
-  n.expect_object({"input", "boundary", "contour", "slice", "texture_slice", "clip", "mode", "shrink_factor", "partition_field",
-                   "color_by", "component", "colormap", "range", "color", "edge_color", "line_width", "opacity",
-                   "shading"});
+  n.expect_object({"input", "boundary", "contour", "slice", "texture_slice", "clip", "mode", "shrink_factor",
+                   "partition_field", "color_by", "component", "colormap", "range", "color", "edge_color", "line_width",
+                   "opacity", "shading", "cull_back_faces"});
   ObjectSpec o;
   o.name = what + ": " + n.path();
   if (!n.has("input")) n.error("needs \"input\": a mesh file");
@@ -235,7 +245,8 @@ void read_camera(const Node& n, CameraSpec& c) {
   if (n.has("view_up")) c.view_up = n["view_up"].vec3();
   if (n.has("view_angle")) {
     c.view_angle = n["view_angle"].number();
-    if (!(*c.view_angle > 0 && *c.view_angle < 180)) n["view_angle"].error("{} is not in (0, 180) degrees", *c.view_angle);
+    if (!(*c.view_angle > 0 && *c.view_angle < 180))
+      n["view_angle"].error("{} is not in (0, 180) degrees", *c.view_angle);
   }
   if (n.has("parallel")) c.parallel = n["parallel"].boolean();
   if (n.has("azimuth")) c.azimuth = n["azimuth"].number();

@@ -40,9 +40,9 @@ struct ObjectSpec {
   /// TextureSlice: the planes drawn without geometry, coloured per pixel by the color_by
   /// point field located in the volume (texture_slice.hpp).
   enum class Source : std::uint8_t { Auto, Boundary, Contour, Slice, TextureSlice } source = Source::Auto;
-  std::string contour_field;            ///< Contour: a point field
-  std::vector<double> contour_values;   ///< Contour: isovalues
-  std::vector<filters::Plane> slices;   ///< Slice, TextureSlice: planes (unit normals)
+  std::string contour_field;           ///< Contour: a point field
+  std::vector<double> contour_values;  ///< Contour: isovalues
+  std::vector<filters::Plane> slices;  ///< Slice, TextureSlice: planes (unit normals)
   /// Clipping planes: the kept side is where every plane's distance is >= 0 (or the
   /// complement with inside_out). For a boundary they clip the volume, so the cut shows its
   /// interior (element mode: whole cells); for other sources they clip the extracted surface.
@@ -51,18 +51,19 @@ struct ObjectSpec {
   bool clip_inside_out = false;
 
   ObjectMode mode = ObjectMode::Surface;
-  double shrink_factor = 0.8;                ///< Shrink: in (0, 1]
+  double shrink_factor = 0.8;                 ///< Shrink: in (0, 1]
   std::string partition_field = "partition";  ///< Partition: a cell field of integer ids
 
-  std::string color_by;  ///< point or cell field; empty: solid colour
-  int component = 0;     ///< of a vector field; -1 for the magnitude
-  std::string colormap = "viridis";  ///< a built-in name or a ParaView .json path
+  std::string color_by;                            ///< point or cell field; empty: solid colour
+  int component = 0;                               ///< of a vector field; -1 for the magnitude
+  std::string colormap = "viridis";                ///< a built-in name or a ParaView .json path
   std::optional<std::pair<double, double>> range;  ///< default: the input field's range
   Rgba8 color{255, 255, 255, 255};
   Rgba8 edge_color{0, 0, 0, 255};
   float line_width = 1;
   float opacity = 1;  ///< in (0, 1]; below 1 the surface is transparent (edges stay opaque)
   Shading shading = Shading::Phong;
+  bool cull_back_faces = false;  ///< skip triangles facing away (closed, outward-wound surfaces)
 };
 
 /// The camera as vtkCamera is driven: explicit position and focal point, or fitted to the

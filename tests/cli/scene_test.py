@@ -84,6 +84,11 @@ class Scene(unittest.TestCase):
         r = run("render", self.box, "--partition", "partition", "-o", work("bad.png"), check=False)
         self.assertEqual(r.returncode, 2)
         self.assertIn("--partition: no cell field 'partition'", r.stderr)
+        raw = work("mode.raw")
+        culled, _ = draw("--cull-back-faces", "--rgba", raw)
+        self.assertEqual(os.path.getsize(raw), 80 * 60 * 4)
+        self.assertEqual(culled["triangles"], surface["triangles"])
+        self.assertLess(culled["binned"], surface["binned"])  # the far side is skipped
         r = run("render", self.box, "--shrink", "1.5", "-o", work("bad.png"), check=False)
         self.assertIn("--shrink", r.stderr)
         r = run("render", self.box, "--shrink", "0.5", "--edges", "-o", work("bad.png"), check=False)
