@@ -32,7 +32,7 @@ namespace strata::cli {
 namespace {
 
 struct RenderCommand {
-  std::string input, output, depth_output;
+  std::string input, output, depth_output, rgba_output;
   bool boundary = false, edges = false, wireframe = false, ssaa = false, json = false, parallel = false;
   std::vector<std::string> contours, slices, texture_slices;
   std::string color_by, colormap = "viridis", range, size = "1280x1024";
@@ -46,7 +46,7 @@ struct RenderCommand {
   bool element_edges = false, clip_inside_out = false;
   std::string partition, clip_mode = "exact";
   std::vector<std::string> clips;
-  bool scalar_bar = false, axes = false, bounding_box = false;
+  bool scalar_bar = false, axes = false, bounding_box = false, cull = false;
   std::string scalar_bar_title;
 };
 
@@ -111,10 +111,10 @@ render::ObjectSpec style(const RenderCommand& o) {
   if (modes > 1) fail("--edges, --wireframe, --shrink, --element-edges and --partition exclude each other");
   if (o.shrink != 0 && !(o.shrink > 0 && o.shrink <= 1)) fail("--shrink: {} is not in (0, 1]", o.shrink);
   using render::ObjectMode;
-  s.mode = o.edges ? ObjectMode::SurfaceWithEdges
-           : o.wireframe ? ObjectMode::Wireframe
-           : o.shrink > 0 ? ObjectMode::Shrink
-           : o.element_edges ? ObjectMode::ElementEdges
+  s.mode = o.edges                ? ObjectMode::SurfaceWithEdges
+           : o.wireframe          ? ObjectMode::Wireframe
+           : o.shrink > 0         ? ObjectMode::Shrink
+           : o.element_edges      ? ObjectMode::ElementEdges
            : !o.partition.empty() ? ObjectMode::Partition
                                   : ObjectMode::Surface;
   if (o.shrink > 0) s.shrink_factor = o.shrink;
@@ -122,6 +122,7 @@ render::ObjectSpec style(const RenderCommand& o) {
   for (const auto& p : o.clips) s.clip.push_back(parse_plane(p, "--clip"));
   s.clip_mode = o.clip_mode == "element" ? filters::ClipOptions::Element : filters::ClipOptions::Exact;
   s.clip_inside_out = o.clip_inside_out;
+  s.cull_back_faces = o.cull;
   return s;
 }
 
@@ -208,12 +209,44 @@ render::SceneSpec scene_from_flags(const RenderCommand& o) {
 }
 
 /// Flags that describe the scene, which a scene file describes instead.
-constexpr const char* kSceneFlags[] = {
-    "--boundary", "--contour", "--slice", "--texture-slice", "--color-by", "--component", "--colormap", "--range", "--color",
-    "--edges", "--wireframe", "--edge-color", "--line-width", "--opacity", "--slice-opacity", "--shading", "--size", "--camera-position",
-    "--focal-point", "--view-up", "--view-angle", "--parallel", "--azimuth", "--elevation", "--zoom",
-    "--background", "--ssaa", "--shrink", "--element-edges", "--partition", "--clip", "--clip-mode",
-    "--clip-inside-out", "--scalar-bar", "--scalar-bar-title", "--axes", "--bounding-box"};
+constexpr const char* kSceneFlags[] = {"--boundary",
+                                       "--contour",
+                                       "--slice",
+                                       "--texture-slice",
+                                       "--color-by",
+                                       "--component",
+                                       "--colormap",
+                                       "--range",
+                                       "--color",
+                                       "--edges",
+                                       "--wireframe",
+                                       "--edge-color",
+                                       "--line-width",
+                                       "--opacity",
+                                       "--slice-opacity",
+                                       "--shading",
+                                       "--size",
+                                       "--camera-position",
+                                       "--focal-point",
+                                       "--view-up",
+                                       "--view-angle",
+                                       "--parallel",
+                                       "--azimuth",
+                                       "--elevation",
+                                       "--zoom",
+                                       "--background",
+                                       "--ssaa",
+                                       "--shrink",
+                                       "--element-edges",
+                                       "--partition",
+                                       "--clip",
+                                       "--clip-mode",
+                                       "--clip-inside-out",
+                                       "--cull-back-faces",
+                                       "--scalar-bar",
+                                       "--scalar-bar-title",
+                                       "--axes",
+                                       "--bounding-box"};
 
 void run(const RenderCommand& o, const CLI::App& cmd) {
   Stopwatch total;
@@ -254,6 +287,7 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
   Stopwatch write_clock;
   if (!o.output.empty()) image->write_png(o.output);
   if (!o.depth_output.empty()) image->write_depth(o.depth_output);
+  if (!o.rgba_output.empty()) image->write_rgba(o.rgba_output);
   const double write_s = write_clock.seconds();
 
   const double total_s = total.seconds();
@@ -320,6 +354,7 @@ void add_render_command(CLI::App& app) {
                   "Opacity of the boundary and isosurfaces, in (0, 1]; below 1 they are transparent")
       ->capture_default_str();
   cmd->add_option("--slice-opacity", o->slice_opacity, "Opacity of the slices, in (0, 1]")->capture_default_str();
+  cmd->add_flag("--cull-back-faces", o->cull, "Skip triangles facing away from the camera (closed surfaces only)");
   cmd->add_option("--shading", o->shading, "phong (per pixel) or gouraud (per vertex)")
       ->check(CLI::IsMember({"phong", "gouraud"}))
       ->capture_default_str();
@@ -335,6 +370,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--background", o->background, "Background colour, #rrggbb or r,g,b in 0..1")->capture_default_str();
   cmd->add_flag("--ssaa", o->ssaa, "2x2 supersampling (edges blend with the background)");
   cmd->add_option("--depth", o->depth_output, "Also write the depth buffer as raw float32, rows top to bottom");
+  cmd->add_option("--rgba", o->rgba_output, "Also write the image as raw RGBA8 bytes, rows top to bottom");
   cmd->add_option("--frames", o->frames, "Render this many frames and report the median after the first")
       ->capture_default_str();
   cmd->add_option("--shrink", o->shrink, "Draw every element shrunk toward its centroid by this factor in (0, 1]");

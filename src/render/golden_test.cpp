@@ -43,8 +43,8 @@ void expect_matches_golden(const Framebuffer& fb, const std::string& name) {
     for (int x = 0; x < fb.width(); ++x) {
       const std::uint8_t* g = &golden.rgba[(static_cast<std::size_t>(y) * fb.width() + x) * 4];
       const Rgba8 got = fb.pixel(x, y);
-      const int diff = std::max({std::abs(g[0] - got.r), std::abs(g[1] - got.g), std::abs(g[2] - got.b),
-                                 std::abs(g[3] - got.a)});
+      const int diff =
+          std::max({std::abs(g[0] - got.r), std::abs(g[1] - got.g), std::abs(g[2] - got.b), std::abs(g[3] - got.a)});
       worst = std::max(worst, diff);
       outliers += diff > kLevelTolerance;
     }
@@ -77,7 +77,8 @@ class GoldenModes : public ::testing::Test {
     box.n = 5;
     mesh::Mesh m = mesh::generate_box(box);
     std::vector<std::int32_t> part(m.cell_count());
-    for (std::size_t c = 0; c < part.size(); ++c) part[c] = static_cast<std::int32_t>((c % 5) / 2 + 3 * (c / 25 % 5 >= 3));
+    for (std::size_t c = 0; c < part.size(); ++c)
+      part[c] = static_cast<std::int32_t>((c % 5) / 2 + 3 * (c / 25 % 5 >= 3));
     m.add_field({"partition", mesh::Association::Cell, DataArray::owned(std::move(part))});
     path_ = (dir_ / "box.vtu").string();
     io::write_mesh(m, path_);

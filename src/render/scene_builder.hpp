@@ -16,7 +16,7 @@ struct BuiltScene {
   Scene scene;
   Camera camera;
   RenderOptions options;
-  Annotations annotations;  ///< to draw over the frame (draw_annotations)
+  Annotations annotations;            ///< to draw over the frame (draw_annotations)
   double read_s = 0, filter_s = 0;    ///< time reading inputs, and inside the filters
   std::vector<std::string> warnings;  ///< e.g. isovalues outside the field's range
 };

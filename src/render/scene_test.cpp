@@ -31,7 +31,7 @@ std::string error_of(const std::string& text) {
 
 TEST(SceneJson, ReadsEveryKey) {
   const SceneSpec s = parse_scene_json(R"({
-    "size": [320, 200], "background": "#102030", "ssaa": true, "scalar_bar": {"title": "T (K)"}, "axes": true,
+    "size": [320, 200], "background": "#102030", "ssaa": true, "scalar_bar": {"title": "T [K]"}, "axes": true,
     "bounding_box": true,
     "camera": {"position": [1, 2, 3], "focal_point": [0, 0, 0], "view_up": [0, 0, 1], "view_angle": 40,
                "parallel": true, "azimuth": 10, "elevation": -5, "zoom": 1.5},
@@ -50,7 +50,7 @@ TEST(SceneJson, ReadsEveryKey) {
   EXPECT_EQ(s.background, (Rgba8{16, 32, 48, 255}));
   EXPECT_TRUE(s.ssaa);
   EXPECT_TRUE(s.annotations.scalar_bar);
-  EXPECT_EQ(s.annotations.scalar_bar_title, "T (K)");
+  EXPECT_EQ(s.annotations.scalar_bar_title, "T [K]");
   EXPECT_TRUE(s.annotations.axes);
   EXPECT_TRUE(s.bounding_box);
   EXPECT_EQ(s.camera.position->z, 3);
@@ -87,7 +87,8 @@ TEST(SceneJson, ErrorsNameTheKeyPath) {
               HasSubstr("scene.json: objects[0].colour: unknown key (known: input,"));
   EXPECT_THAT(error_of(R"({"objects": [{"input": "a", "contour": {"field": "T", "values": [1, "2"]}}]})"),
               HasSubstr("scene.json: objects[0].contour.values[1]: expected a number, got a string"));
-  EXPECT_THAT(error_of(R"({"objects": [{"input": 3}]})"), HasSubstr("objects[0].input: expected a string, got a number"));
+  EXPECT_THAT(error_of(R"({"objects": [{"input": 3}]})"),
+              HasSubstr("objects[0].input: expected a string, got a number"));
   EXPECT_THAT(error_of(R"({"objects": [{"input": "a", "mode": "solid"}]})"),
               HasSubstr("objects[0].mode: 'solid' is not one of surface, surface_with_edges"));
   EXPECT_THAT(error_of(R"({"objects": [{"input": "a", "slice": [[0, 0, 0, 0, 0, 0]]}]})"),
@@ -103,7 +104,8 @@ TEST(SceneJson, ErrorsNameTheKeyPath) {
               HasSubstr("objects[0].opacity: 0 is not in (0, 1]"));
   EXPECT_THAT(error_of(R"({"objects": [{"input": "a"}], "camera": {"position": [1, 2, 3]}})"),
               HasSubstr("camera: \"position\" and \"focal_point\" go together"));
-  EXPECT_THAT(error_of(R"({"objects": [{"input": "a"}], "camera": {"zoom": -1}})"), HasSubstr("camera.zoom: -1 must be positive"));
+  EXPECT_THAT(error_of(R"({"objects": [{"input": "a"}], "camera": {"zoom": -1}})"),
+              HasSubstr("camera.zoom: -1 must be positive"));
   EXPECT_THAT(error_of(R"({"objects": [{"input": "a"}], "size": [0, 10]})"), HasSubstr("size: [0, 10] is not"));
   EXPECT_THAT(error_of(R"({"objects": []})"), HasSubstr("objects: expected at least one object"));
   EXPECT_THAT(error_of(R"({"camera": {}})"), HasSubstr("needs \"objects\""));
@@ -181,8 +183,7 @@ TEST_F(SceneBuild, PartitionModeGivesEachIdItsPaletteColour) {
   EXPECT_EQ(colours.size(), 4u);
 
   o.partition_field = "rank";
-  EXPECT_THAT([&] { build_scene(one(o)); },
-              ThrowsMessage<Error>(HasSubstr("partition_field: no cell field 'rank'")));
+  EXPECT_THAT([&] { build_scene(one(o)); }, ThrowsMessage<Error>(HasSubstr("partition_field: no cell field 'rank'")));
 }
 
 TEST_F(SceneBuild, ClippingPlanesCutTheVolume) {
