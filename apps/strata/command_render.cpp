@@ -208,53 +208,21 @@ render::SceneSpec scene_from_flags(const RenderCommand& o) {
   return spec;
 }
 
-/// Flags that describe the scene, which a scene file describes instead.
-constexpr const char* kSceneFlags[] = {"--boundary",
-                                       "--contour",
-                                       "--slice",
-                                       "--texture-slice",
-                                       "--color-by",
-                                       "--component",
-                                       "--colormap",
-                                       "--range",
-                                       "--color",
-                                       "--edges",
-                                       "--wireframe",
-                                       "--edge-color",
-                                       "--line-width",
-                                       "--opacity",
-                                       "--slice-opacity",
-                                       "--shading",
-                                       "--size",
-                                       "--camera-position",
-                                       "--focal-point",
-                                       "--view-up",
-                                       "--view-angle",
-                                       "--parallel",
-                                       "--azimuth",
-                                       "--elevation",
-                                       "--zoom",
-                                       "--background",
-                                       "--ssaa",
-                                       "--shrink",
-                                       "--element-edges",
-                                       "--partition",
-                                       "--clip",
-                                       "--clip-mode",
-                                       "--clip-inside-out",
-                                       "--cull-back-faces",
-                                       "--scalar-bar",
-                                       "--scalar-bar-title",
-                                       "--axes",
-                                       "--bounding-box"};
+/// With a scene file only these say something the scene does not: where the output goes.
+bool outside_the_scene(const CLI::Option& option) {
+  for (const char* name : {"input", "--output", "--depth", "--rgba", "--frames", "--json", "--help"})
+    if (option.get_name() == name) return true;
+  return false;
+}
 
 void run(const RenderCommand& o, const CLI::App& cmd) {
   Stopwatch total;
   if (o.frames < 1) fail("--frames: {} must be at least 1", o.frames);
   render::SceneSpec spec;
   if (o.input.ends_with(".json")) {
-    for (const char* flag : kSceneFlags)
-      if (cmd.count(flag) > 0) fail("{}: with a scene file, {} belongs in the scene", o.input, flag);
+    for (const CLI::Option* option : cmd.get_options())
+      if (option->count() > 0 && !outside_the_scene(*option))
+        fail("{}: with a scene file, {} belongs in the scene", o.input, option->get_name());
     spec = render::read_scene_json(o.input);
   } else {
     spec = scene_from_flags(o);

@@ -1,27 +1,25 @@
 #include "core/uninitialized_array.hpp"
 
+#include <algorithm>
 #include <new>
 
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
 
-namespace strata::detail {
+namespace strata {
 
 void* allocate_scratch(std::size_t bytes) {
-  constexpr std::size_t kHuge = std::size_t{2} << 20;
-  void* p = nullptr;
-  if (bytes >= 2 * kHuge) {
-    const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
-    p = std::aligned_alloc(kHuge, rounded);
-#if defined(__linux__)
-    if (p) ::madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure is harmless
-#endif
-  } else {
-    p = std::malloc(bytes);
-  }
+  constexpr std::size_t kHugePage = std::size_t{2} << 20;
+  const bool huge = bytes >= 4 * kHugePage;
+  const std::size_t alignment = huge ? kHugePage : 64;
+  const std::size_t rounded = std::max<std::size_t>((bytes + alignment - 1) / alignment * alignment, alignment);
+  void* p = std::aligned_alloc(alignment, rounded);
   if (!p) throw std::bad_alloc();
+#if defined(__linux__)
+  if (huge) ::madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure is harmless
+#endif
   return p;
 }
 
-}  // namespace strata::detail
+}  // namespace strata

@@ -14,15 +14,14 @@
 
 namespace strata {
 
-namespace detail {
-/// `bytes` of uninitialized memory aligned for any scalar, from std::malloc or, from 4 MB
-/// on, 2 MB-aligned and advised as huge pages; release with std::free. Throws
-/// std::bad_alloc.
+/// `bytes` of uninitialized memory, 64-byte aligned and, from 8 MiB on, 2 MiB-aligned and
+/// advised as transparent huge pages; release with std::free. Throws std::bad_alloc. Also
+/// what io's uninitialized DataArrays are made of.
 void* allocate_scratch(std::size_t bytes);
+
 struct FreeDeleter {
   void operator()(void* p) const { std::free(p); }
 };
-}  // namespace detail
 
 template <class T>
 class UninitializedArray {
@@ -31,7 +30,7 @@ class UninitializedArray {
  public:
   UninitializedArray() = default;
   explicit UninitializedArray(std::size_t size)
-      : data_(size ? static_cast<T*>(detail::allocate_scratch(size * sizeof(T))) : nullptr), size_(size) {
+      : data_(size ? static_cast<T*>(allocate_scratch(size * sizeof(T))) : nullptr), size_(size) {
     static_assert(alignof(T) <= alignof(std::max_align_t));
   }
 
@@ -44,7 +43,7 @@ class UninitializedArray {
   const T& operator[](std::size_t i) const { return data_[i]; }
 
  private:
-  std::unique_ptr<T[], detail::FreeDeleter> data_;  // trivial T: no constructor to run
+  std::unique_ptr<T[], FreeDeleter> data_;  // trivial T: no constructor to run
   std::size_t size_ = 0;
 };
 

@@ -1,7 +1,5 @@
 #include "io/array_ops.hpp"
 
-#include <sys/mman.h>
-
 #include <cstdlib>
 #include <cstring>
 #include <limits>
@@ -10,6 +8,7 @@
 #include <utility>
 
 #include "core/parallel.hpp"
+#include "core/uninitialized_array.hpp"
 #include "io/owned_array.hpp"
 
 namespace strata::io {
@@ -17,18 +16,11 @@ namespace {
 
 constexpr std::size_t kCopyGrain = std::size_t{1} << 20;  // bytes per parallel memcpy chunk
 constexpr std::size_t kTupleGrain = 1u << 14;
-constexpr std::size_t kHugePage = std::size_t{2} << 20;
 
-// Uninitialized memory, 64-byte aligned; from 8 MiB on 2 MiB aligned and advised onto
-// huge pages.
+// Uninitialized memory (core's scratch allocation: 64-byte aligned, huge pages when large),
+// shared so that DataArrays can hold it.
 std::shared_ptr<std::byte> allocate_uninitialized(std::size_t bytes) {
-  const bool huge = bytes >= 4 * kHugePage;
-  const std::size_t alignment = huge ? kHugePage : 64;
-  const std::size_t rounded = std::max<std::size_t>((bytes + alignment - 1) / alignment * alignment, alignment);
-  void* memory = std::aligned_alloc(alignment, rounded);
-  if (!memory) throw std::bad_alloc();
-  if (huge) ::madvise(memory, rounded, MADV_HUGEPAGE);  // advice only: failure is harmless
-  return std::shared_ptr<std::byte>(static_cast<std::byte*>(memory), [](std::byte* p) { std::free(p); });
+  return std::shared_ptr<std::byte>(static_cast<std::byte*>(allocate_scratch(bytes)), FreeDeleter{});
 }
 
 // static_cast, except that a floating value that an integer type cannot hold (NaN, out of

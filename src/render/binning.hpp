@@ -27,6 +27,14 @@ struct FrameDrawable {
   const TextureSliceFrame* slice = nullptr;  ///< texture slices: the frame's pixel -> value map
 };
 
+/// The index of the drawable that scene triangle `id` belongs to (draws are in id order;
+/// a linear walk, as frames hold a handful of drawables).
+inline std::size_t drawable_index(const std::vector<FrameDrawable>& draws, std::uint32_t id) {
+  std::size_t k = 0;
+  while (k + 1 < draws.size() && id >= draws[k + 1].first_triangle) ++k;
+  return k;
+}
+
 struct TileGrid {
   int width = 0, height = 0, tiles_x = 0, tiles_y = 0;
   TileGrid() = default;

@@ -92,13 +92,6 @@ inline void draw_triangle(std::int64_t x0, std::int64_t y0, std::int64_t x1, std
   }
 }
 
-/// The texture slice owning scene triangle `id`, if it belongs to one.
-inline const TextureSliceFrame* slice_of(const std::vector<FrameDrawable>& draws, std::uint32_t id) {
-  for (const FrameDrawable& fd : draws)
-    if (id >= fd.first_triangle && id < fd.first_triangle + fd.prepared->triangle_count) return fd.slice;
-  return nullptr;
-}
-
 template <bool kHook>
 void rasterize_bin(const std::uint32_t* begin, const std::uint32_t* end, const Binner& bins,
                    const std::vector<FrameDrawable>& draws, const RasterSettings& settings, TileBuffer& tile) {
@@ -112,7 +105,7 @@ void rasterize_bin(const std::uint32_t* begin, const std::uint32_t* end, const B
     const std::uint32_t id = *p;
     if (id & kExplicitBit) {
       const ExplicitTriangle& t = extra[id & ~kExplicitBit];
-      const TextureSliceFrame* slice = t.kind == ExplicitKind::ClippedTriangle ? slice_of(draws, t.source) : nullptr;
+      const TextureSliceFrame* slice = t.kind == ExplicitKind::ClippedTriangle ? draws[drawable_index(draws, t.source)].slice : nullptr;
       if (slice)
         draw_triangle<kHook, true>(t.x[0], t.y[0], t.x[1], t.y[1], t.x[2], t.y[2], t.z[0], t.z[1], t.z[2], id,
                                    t.polygon_offset, settings, tile, slice);

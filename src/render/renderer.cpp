@@ -36,8 +36,10 @@ const Framebuffer& Renderer::render(const Scene& scene, const Camera& camera, co
   Stopwatch clock;
   const auto& drawables = scene.drawables();
   if (screen_.size() < drawables.size()) screen_.resize(drawables.size());
-  std::vector<FrameDrawable> draws(drawables.size());
-  std::vector<TextureSliceFrame> slices(drawables.size());
+  std::vector<FrameDrawable>& draws = draws_;  // kept, so that a frame allocates nothing
+  draws.assign(drawables.size(), FrameDrawable{});
+  std::vector<TextureSliceFrame>& slices = slices_;
+  if (slices.size() < drawables.size()) slices.resize(drawables.size());
   std::uint32_t first = 0;
   bool any_lines = false;
   for (std::size_t k = 0; k < drawables.size(); ++k) {
@@ -59,7 +61,7 @@ const Framebuffer& Renderer::render(const Scene& scene, const Camera& camera, co
   // Binning; transparent surfaces into bins of their own.
   clock.restart();
   const TileGrid grid(width, height);
-  std::vector<FrameDrawable> see_through;
+  std::vector<FrameDrawable>& see_through = see_through_;
   const bool transparent = split_transparent(draws, see_through);
   binner_.build(draws, frame, grid);
   if (transparent) {

@@ -65,6 +65,8 @@ class Renderer {
  private:
   Framebuffer raster_, resolved_;
   std::vector<ScreenVertices> screen_;
+  std::vector<FrameDrawable> draws_, see_through_;  ///< the frame's drawables, opaque and transparent
+  std::vector<TextureSliceFrame> slices_;           ///< per drawable, for texture slices
   Binner binner_;
   std::shared_ptr<TransparentPass> transparent_;  ///< made by the first frame that needs it
 };

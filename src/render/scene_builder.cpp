@@ -193,21 +193,23 @@ void add_texture_slices(const mesh::Mesh& input, const ObjectSpec& o, const Scen
     fail("{}: '{}' is not a point field of {} (a texture slice interpolates point fields; present: {})",
          spec.key("color_by"), o.color_by, o.input, input.fields().describe());
   if (input.dimension() != 3) fail("texture slices: {} has no 3D cells to slice", o.input);
-  if (!o.clip.empty() || o.mode != ObjectMode::Surface || o.opacity < 1)
-    fail("texture slices take no clipping planes, mode or opacity (they are opaque surfaces)");
+  // (Scene::add refuses an opacity below 1.)
+  if (!o.clip.empty() || o.mode != ObjectMode::Surface) fail("texture slices take no clipping planes or mode");
   if (!volume.mesh) {
     Stopwatch clock;
     volume.mesh = std::make_shared<const mesh::Mesh>(input);  // shares the arrays
     volume.locator = std::make_shared<const mesh::PointLocator>(*volume.mesh);
     out.filter_s += clock.seconds();
   }
+  const ColorMap color_map = ColorMap::from_name_or_file(o.colormap);
+  const auto range = o.range ? *o.range : mesh::value_range(f->data, f->data.components() > 1 ? o.component : 0);
   for (const filters::Plane& plane : o.slices) {
     Drawable d;
     d.texture_slice = TextureSlice{plane.origin, plane.normal, volume.mesh, volume.locator};
     d.color_by = o.color_by;
     d.component = o.component;
-    d.color_map = ColorMap::from_name_or_file(o.colormap);
-    d.range = o.range ? *o.range : mesh::value_range(f->data, f->data.components() > 1 ? o.component : 0);
+    d.color_map = color_map;
+    d.range = range;
     d.shading = o.shading;
     out.scene.add(std::move(d));
   }

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "filters/measure.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/generate.hpp"
 #include "mesh/topology.hpp"
@@ -195,8 +196,11 @@ TEST_F(SceneBuild, ClippingPlanesCutTheVolume) {
   // The kept half: the bounds stop at the plane (exactly, the cut is exact) ...
   EXPECT_NEAR(cut.scene.bounds().lo.x, 0.45, 1e-6);
   EXPECT_NEAR(cut.scene.bounds().hi.x, 1.0, 1e-6);
-  // ... and the cap on the plane is part of the surface.
+  // ... and the cap on the plane is part of the surface: the box x in [0.45, 1] of the unit
+  // cube has four 0.55 x 1 sides and two unit squares.
   EXPECT_GT(cut.scene.triangle_count(), full.scene.triangle_count() / 3);
+  EXPECT_NEAR(filters::surface_area(cut.scene.drawables()[0].source.mesh), 4 * 0.55 + 2, 1e-4);
+  EXPECT_NEAR(filters::surface_area(full.scene.drawables()[0].source.mesh), 6, 1e-4);
   half.clip_mode = filters::ClipOptions::Element;
   const BuiltScene cells = build_scene(one(half));
   // Whole cells whose centroid is kept: some of the layer between 1/3 and 1/2 stick out.

@@ -95,9 +95,7 @@ inline std::uint32_t shade_triangle(const FrameDrawable& fd, std::uint32_t local
 }
 
 inline const FrameDrawable& drawable_of(const std::vector<FrameDrawable>& draws, std::uint32_t id) {
-  std::size_t k = 0;
-  while (k + 1 < draws.size() && id >= draws[k + 1].first_triangle) ++k;
-  return draws[k];
+  return draws[drawable_index(draws, id)];
 }
 
 /// The colour of primitive `id` (not kNoPrimitive) at raster pixel (px, py); `slice_value`

@@ -5,32 +5,12 @@
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
+#include "render/field_values.hpp"
 #include "render/geometry_stage.hpp"
 #include "render/scene.hpp"
 
 namespace strata::render {
 namespace {
-
-/// The field's values as Float32: component `component`, or the magnitude for -1.
-std::vector<float> point_values(const mesh::Field& field, int component) {
-  const int nc = field.data.components();
-  if (component >= nc || component < -1)
-    fail("texture slice: component {} of '{}' does not exist (the field has {})", component, field.name, nc);
-  if (nc == 1) component = 0;
-  std::vector<float> out(field.data.size());
-  field.data.visit([&](auto view) {
-    for_each(IndexRange{0, view.size()}, [&](std::size_t i) {
-      if (component >= 0) {
-        out[i] = static_cast<float>(view(i, component));
-        return;
-      }
-      double sum = 0;
-      for (int c = 0; c < nc; ++c) sum += static_cast<double>(view(i, c)) * static_cast<double>(view(i, c));
-      out[i] = static_cast<float>(std::sqrt(sum));
-    });
-  });
-  return out;
-}
 
 /// The polygon as a Float32/Int32 triangle fan (the form Scene::add uses in place).
 mesh::Mesh fan(const std::vector<Vec3d>& polygon) {
@@ -113,14 +93,8 @@ void prepare_texture_slice(PreparedDrawable& d) {
   data->normal = normalize(slice.normal);
   data->source = slice.source;
   data->locator = slice.locator ? slice.locator : std::make_shared<const mesh::PointLocator>(m);
-  data->values = point_values(*f, s.component);
-  double lo = INFINITY, hi = -INFINITY;
-  if (s.range) {
-    std::tie(lo, hi) = *s.range;
-  } else {
-    for (float v : data->values)
-      if (std::isfinite(v)) lo = std::min(lo, static_cast<double>(v)), hi = std::max(hi, static_cast<double>(v));
-  }
+  data->values = field_values(*f, s.component);
+  const auto [lo, hi] = s.range ? *s.range : finite_range(data->values.data(), data->values.size());
   d.lut = ColorLut(s.color_map, lo, hi);
   s.mesh = fan(plane_box_polygon(data->origin, data->normal, data->locator->bounds()));
   d.texture = std::move(data);

@@ -31,12 +31,6 @@ inline bool before(const Shaded& a, const Shaded& b) {
   return a.rgba < b.rgba;
 }
 
-inline std::uint32_t drawable_index(const std::vector<FrameDrawable>& draws, std::uint32_t triangle) {
-  std::uint32_t k = 0;
-  while (k + 1 < draws.size() && triangle >= draws[k + 1].first_triangle) ++k;
-  return k;
-}
-
 /// Front-to-back "over" of n shaded fragments onto the opaque colour `under` (RGBA8 bytes).
 void composite(const Shaded* s, int n, const std::vector<FrameDrawable>& draws, std::uint8_t* under) {
   float acc[3] = {0, 0, 0};
@@ -150,7 +144,7 @@ void TransparentPass::composite_tile(int tile, const TileGrid& grid, const std::
       if (n == 0) continue;
       const Fragment* f = kb.fragments(i);
       for (int j = 0; j < n; ++j) {
-        shaded[j] = {f[j].depth, drawable_index(draws, f[j].triangle),
+        shaded[j] = {f[j].depth, static_cast<std::uint32_t>(drawable_index(draws, f[j].triangle)),
                      shade_fragment(f[j].primitive, x0 + x, y0 + y, draws, binner_, frame)};
         // Already in depth order: this only reorders fragments tied in depth.
         for (int k = j; k > 0 && before(shaded[k], shaded[k - 1]); --k) std::swap(shaded[k], shaded[k - 1]);

@@ -81,6 +81,7 @@ class Scene(unittest.TestCase):
         self.assertLess(clipped_px, full)
         _, element_px = draw("--clip", "0.5,0.5,0.5,1,0,0", "--clip-mode", "element", "--clip-inside-out")
         self.assertGreater(element_px, 0)
+        self.assertLess(element_px, full)  # the other half, whole cells
         r = run("render", self.box, "--partition", "partition", "-o", work("bad.png"), check=False)
         self.assertEqual(r.returncode, 2)
         self.assertIn("--partition: no cell field 'partition'", r.stderr)
