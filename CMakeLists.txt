@@ -17,7 +17,7 @@ include(cmake/warnings.cmake)
 
 # The library: one folder per layer (see DESIGN.md); sources are found by name so that
 # a new file needs no CMake edit. Unit tests (*_test.cpp) sit beside their sources.
-set(STRATA_LAYERS core mesh io filters render ${STRATA_EXTRA_LAYERS})
+set(STRATA_LAYERS core mesh io filters render parallel ${STRATA_EXTRA_LAYERS})
 list(REMOVE_DUPLICATES STRATA_LAYERS)
 set(STRATA_SOURCES)
 set(STRATA_TEST_SOURCES)
@@ -39,6 +39,11 @@ target_include_directories(strata_cli_includes INTERFACE ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(strata PUBLIC TBB::tbb fmt::fmt PRIVATE strata_warnings ZLIB::ZLIB PNG::PNG pugixml::pugixml
                       nlohmann_json::nlohmann_json)
 target_link_libraries(strata PRIVATE Freetype::Freetype)  # render/font: annotation text
+# parallel/: MPI is public (communicator.hpp includes mpi.h); the partitioners are private.
+target_link_libraries(strata PUBLIC MPI::MPI_C PRIVATE ${METIS_LIBRARY} ${PTSCOTCH_LIBRARY} ${PTSCOTCHERR_LIBRARY}
+                      ${SCOTCH_LIBRARY} ${SCOTCHERR_LIBRARY})
+target_include_directories(strata PRIVATE ${METIS_INCLUDE_DIR} ${PTSCOTCH_INCLUDE_DIR})
+target_compile_definitions(strata PUBLIC OMPI_SKIP_MPICXX=1)  # the C API only; no MPI C++ bindings
 target_compile_definitions(strata PUBLIC STRATA_VERSION="${PROJECT_VERSION}")
 
 file(GLOB STRATA_CLI_SOURCES CONFIGURE_DEPENDS apps/strata/*.cpp)

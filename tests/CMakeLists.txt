@@ -6,11 +6,30 @@ foreach(layer IN LISTS STRATA_LAYERS)
     continue()
   endif()
   add_executable(strata_${layer}_test ${STRATA_TEST_SOURCES_${layer}})
-  target_link_libraries(strata_${layer}_test PRIVATE strata strata_warnings GTest::gtest_main)
+  if(layer STREQUAL "parallel")  # its own main: MPI under mpiexec, one rank without
+    target_sources(strata_parallel_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mpi_gtest_main.cpp)
+    target_link_libraries(strata_${layer}_test PRIVATE strata strata_warnings GTest::gtest)
+  else()
+    target_link_libraries(strata_${layer}_test PRIVATE strata strata_warnings GTest::gtest_main)
+  endif()
   target_compile_definitions(strata_${layer}_test PRIVATE STRATA_CLI="$<TARGET_FILE:strata_cli>")
   target_compile_definitions(strata_${layer}_test PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(strata_${layer}_test DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${layer})
 endforeach()
+
+# The parallel layer's tests again under mpiexec, at 2 to 5 ranks on however few cores
+# (oversubscribed); Open MPI refuses root without the two variables. mpiexec's own timeout
+# bounds a hang, which then fails the test instead of stalling CI.
+set(STRATA_MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+    ASAN_OPTIONS=detect_leaks=0)
+if(TARGET strata_parallel_test)
+  foreach(ranks 2 3 4 5)
+    add_test(NAME parallel_mpi_${ranks}
+             COMMAND ${MPIEXEC_PROGRAM} -n ${ranks} --oversubscribe --timeout 600 $<TARGET_FILE:strata_parallel_test>)
+    set_tests_properties(parallel_mpi_${ranks} PROPERTIES ENVIRONMENT "${STRATA_MPI_ENV}" LABELS "parallel;mpi"
+                         PROCESSORS 2)
+  endforeach()
+endif()
 
 # Tests that cross processes or check strata against its peers (VTK, Gmsh).
 add_subdirectory(interop)

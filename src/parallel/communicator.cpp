@@ -1,0 +1,192 @@
+#include "parallel/communicator.hpp"
+
+#include <climits>
+#include <cstdlib>
+
+namespace strata::parallel {
+namespace {
+
+bool g_active = false;
+
+int checked_count(std::size_t bytes, const char* what) {
+  if (bytes > static_cast<std::size_t>(INT_MAX)) fail("{}: message of {} bytes exceeds MPI's 2 GiB count", what, bytes);
+  return static_cast<int>(bytes);
+}
+
+MPI_Op mpi_op(ReduceOp op) {
+  switch (op) {
+    case ReduceOp::Sum:
+      return MPI_SUM;
+    case ReduceOp::Min:
+      return MPI_MIN;
+    default:
+      return MPI_MAX;
+  }
+}
+
+}  // namespace
+
+bool MpiSession::launched_by_mpiexec() {
+  return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMIX_RANK") != nullptr ||
+         std::getenv("PMI_RANK") != nullptr;
+}
+
+MpiSession::MpiSession(int* argc, char*** argv) {
+  if (g_active || !launched_by_mpiexec()) return;
+  int provided = 0;
+  MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided);
+  g_active = true;
+}
+
+MpiSession::~MpiSession() {
+  if (!g_active) return;
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (!finalized) MPI_Finalize();
+  g_active = false;
+}
+
+bool MpiSession::active() { return g_active; }
+
+RemoteError::RemoteError(int origin, std::string message) : Error(std::move(message)), origin_(origin) {}
+
+Communicator Communicator::world() {
+  if (!g_active) return Communicator(MPI_COMM_NULL, 0, 1);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  return Communicator(MPI_COMM_WORLD, rank, size);
+}
+
+Communicator Communicator::self() { return Communicator(g_active ? MPI_COMM_SELF : MPI_COMM_NULL, 0, 1); }
+
+void Communicator::barrier() const {
+  if (size_ > 1) MPI_Barrier(comm_);
+}
+
+void Communicator::allreduce(std::span<double> values, ReduceOp op) const {
+  if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, mpi_op(op), comm_);
+}
+
+void Communicator::allreduce(std::span<std::int64_t> values, ReduceOp op) const {
+  if (size_ > 1)
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_INT64_T, mpi_op(op), comm_);
+}
+
+double Communicator::sum(double v) const {
+  allreduce(std::span<double>(&v, 1), ReduceOp::Sum);
+  return v;
+}
+double Communicator::min(double v) const {
+  allreduce(std::span<double>(&v, 1), ReduceOp::Min);
+  return v;
+}
+double Communicator::max(double v) const {
+  allreduce(std::span<double>(&v, 1), ReduceOp::Max);
+  return v;
+}
+std::int64_t Communicator::sum(std::int64_t v) const {
+  allreduce(std::span<std::int64_t>(&v, 1), ReduceOp::Sum);
+  return v;
+}
+std::int64_t Communicator::max(std::int64_t v) const {
+  allreduce(std::span<std::int64_t>(&v, 1), ReduceOp::Max);
+  return v;
+}
+
+void Communicator::broadcast(std::vector<std::byte>& bytes, int root) const {
+  if (size_ == 1) return;
+  std::int64_t n = static_cast<std::int64_t>(bytes.size());
+  MPI_Bcast(&n, 1, MPI_INT64_T, root, comm_);
+  bytes.resize(static_cast<std::size_t>(n));
+  MPI_Bcast(bytes.data(), checked_count(bytes.size(), "broadcast"), MPI_BYTE, root, comm_);
+}
+
+std::vector<std::vector<std::byte>> Communicator::gather(std::span<const std::byte> bytes, int root) const {
+  std::vector<std::vector<std::byte>> out;
+  if (size_ == 1) {
+    out.emplace_back(bytes.begin(), bytes.end());
+    return out;
+  }
+  const int n = checked_count(bytes.size(), "gather");
+  std::vector<int> counts(rank_ == root ? size_ : 0), offsets;
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, root, comm_);
+  std::vector<std::byte> all;
+  if (rank_ == root) {
+    std::size_t total = 0;
+    for (int c : counts) {
+      offsets.push_back(checked_count(total, "gather"));
+      total += static_cast<std::size_t>(c);
+    }
+    all.resize(total);
+  }
+  MPI_Gatherv(bytes.data(), n, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE, root, comm_);
+  if (rank_ == root)
+    for (int r = 0; r < size_; ++r) out.emplace_back(all.begin() + offsets[r], all.begin() + offsets[r] + counts[r]);
+  return out;
+}
+
+std::vector<std::vector<std::byte>> Communicator::alltoall(const std::vector<std::vector<std::byte>>& out) const {
+  if (static_cast<int>(out.size()) != size_) fail("alltoall: {} buffers for {} ranks", out.size(), size_);
+  if (size_ == 1) return out;
+  std::vector<int> send_counts(size_), send_offsets(size_), recv_counts(size_), recv_offsets(size_);
+  std::size_t total = 0;
+  for (int r = 0; r < size_; ++r) {
+    send_counts[r] = checked_count(out[r].size(), "alltoall");
+    send_offsets[r] = checked_count(total, "alltoall");
+    total += out[r].size();
+  }
+  std::vector<std::byte> send(total);
+  for (int r = 0; r < size_; ++r)
+    if (!out[r].empty()) std::memcpy(send.data() + send_offsets[r], out[r].data(), out[r].size());
+  MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, comm_);
+  std::size_t received = 0;
+  for (int r = 0; r < size_; ++r) {
+    recv_offsets[r] = checked_count(received, "alltoall");
+    received += static_cast<std::size_t>(recv_counts[r]);
+  }
+  std::vector<std::byte> recv(received);
+  MPI_Alltoallv(send.data(), send_counts.data(), send_offsets.data(), MPI_BYTE, recv.data(), recv_counts.data(),
+                recv_offsets.data(), MPI_BYTE, comm_);
+  std::vector<std::vector<std::byte>> in(size_);
+  for (int r = 0; r < size_; ++r)
+    in[r].assign(recv.begin() + recv_offsets[r], recv.begin() + recv_offsets[r] + recv_counts[r]);
+  return in;
+}
+
+void Communicator::send(int to, int tag, std::span<const std::byte> bytes) const {
+  if (size_ == 1) fail("send: a job of one rank has no one to send to");
+  MPI_Send(bytes.data(), checked_count(bytes.size(), "send"), MPI_BYTE, to, tag, comm_);
+}
+
+std::vector<std::byte> Communicator::receive(int from, int tag) const {
+  if (size_ == 1) fail("receive: a job of one rank has no one to receive from");
+  MPI_Status status;
+  MPI_Probe(from, tag, comm_, &status);
+  int count = 0;
+  MPI_Get_count(&status, MPI_BYTE, &count);
+  std::vector<std::byte> bytes(static_cast<std::size_t>(count));
+  MPI_Recv(bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, tag, comm_, MPI_STATUS_IGNORE);
+  return bytes;
+}
+
+void Communicator::agree(const std::string& local_error) const {
+  if (size_ == 1) {
+    if (!local_error.empty()) throw RemoteError(0, local_error);
+    return;
+  }
+  // The lowest failing rank, or size_ when none failed.
+  int origin = local_error.empty() ? size_ : rank_;
+  MPI_Allreduce(MPI_IN_PLACE, &origin, 1, MPI_INT, MPI_MIN, comm_);
+  if (origin == size_) return;
+  std::vector<std::byte> message;
+  if (rank_ == origin) {
+    const auto* p = reinterpret_cast<const std::byte*>(local_error.data());
+    message.assign(p, p + local_error.size());
+  }
+  broadcast(message, origin);
+  throw RemoteError(origin, fmt::format("rank {}: {}", origin,
+                                        std::string(reinterpret_cast<const char*>(message.data()), message.size())));
+}
+
+}  // namespace strata::parallel

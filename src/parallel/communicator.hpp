@@ -1,0 +1,142 @@
+// Communicator: the thin MPI wrapper every parallel stage talks through.
+//
+// A process launched by mpiexec initialises MPI once (MpiSession) and its world communicator
+// spans the job; a process started on its own runs as a job of one rank without touching MPI
+// at all (MPI's singleton start costs 0.6 s, more than many whole commands), through the
+// same calls: collectives return their input and a message to oneself is a copy. So the one
+// code path serves 1 rank and P ranks.
+//
+// Faults. A stage that may fail on some ranks only (a missing piece, a field absent on one
+// rank, an exception inside a filter) runs inside `collectively`: every rank catches its own
+// error, then all ranks agree on whether anyone failed. If one did, every rank throws
+// RemoteError carrying the lowest failing rank's message, so all of them exit non-zero with
+// it instead of leaving the healthy ranks blocked in the next message (which is how pvbatch
+// hangs). The stages between agreements are pure message passing whose sizes every rank knows.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <exception>
+#include <span>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include <mpi.h>
+
+#include "core/error.hpp"
+
+namespace strata::parallel {
+
+/// MPI for the whole process: initialised (with thread support "funneled") when the process
+/// was launched by mpiexec, otherwise nothing. Finalised by the destructor. One per process.
+class MpiSession {
+ public:
+  MpiSession(int* argc, char*** argv);
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  /// Whether MPI was initialised (launched by mpiexec).
+  static bool active();
+  /// Whether this process looks launched by mpiexec (Open MPI's or PMIx's environment).
+  static bool launched_by_mpiexec();
+};
+
+/// An error that happened on another rank (or on this one), agreed by all ranks.
+class RemoteError : public Error {
+ public:
+  RemoteError(int origin, std::string message);
+  int origin() const { return origin_; }  ///< the lowest rank that failed
+
+ private:
+  int origin_;
+};
+
+enum class ReduceOp { Sum, Min, Max };
+
+class Communicator {
+ public:
+  /// The job's ranks (MPI_COMM_WORLD), or a job of one when MPI is not active.
+  static Communicator world();
+  /// A job of one rank, even under mpiexec (MPI_COMM_SELF), e.g. for serial reference runs.
+  static Communicator self();
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool is_root() const { return rank_ == 0; }
+  /// Null when MPI is not active.
+  MPI_Comm handle() const { return comm_; }
+
+  void barrier() const;
+
+  /// In-place reductions over all ranks.
+  void allreduce(std::span<double> values, ReduceOp op) const;
+  void allreduce(std::span<std::int64_t> values, ReduceOp op) const;
+  double sum(double v) const;
+  double min(double v) const;
+  double max(double v) const;
+  std::int64_t sum(std::int64_t v) const;
+  std::int64_t max(std::int64_t v) const;
+
+  /// Root's bytes to every rank (resized on the others).
+  void broadcast(std::vector<std::byte>& bytes, int root = 0) const;
+  /// Every rank's bytes, on the root (empty elsewhere), in rank order.
+  std::vector<std::vector<std::byte>> gather(std::span<const std::byte> bytes, int root = 0) const;
+  /// out[r] goes to rank r; returns what each rank sent to this one, indexed by source.
+  std::vector<std::vector<std::byte>> alltoall(const std::vector<std::vector<std::byte>>& out) const;
+
+  /// Point to point, for the compositing and sort-middle stages (which post their own
+  /// non-blocking messages through handle()). Tags below 1000 are the wrapper's own.
+  void send(int to, int tag, std::span<const std::byte> bytes) const;
+  std::vector<std::byte> receive(int from, int tag) const;
+
+  /// Fault agreement (see the file comment): `local_error` empty when this rank is fine.
+  /// Returns normally when every rank is fine; otherwise throws RemoteError on every rank.
+  void agree(const std::string& local_error) const;
+
+ private:
+  Communicator(MPI_Comm comm, int rank, int size) : comm_(comm), rank_(rank), size_(size) {}
+  MPI_Comm comm_ = MPI_COMM_NULL;
+  int rank_ = 0, size_ = 1;
+};
+
+/// Runs `stage` on this rank and agrees on the outcome (see Communicator::agree): an
+/// exception on any rank is rethrown on all of them as RemoteError.
+template <class Stage>
+auto collectively(const Communicator& comm, Stage&& stage) -> decltype(stage()) {
+  using Result = decltype(stage());
+  std::string error;
+  if constexpr (std::is_void_v<Result>) {
+    try {
+      stage();
+    } catch (const std::exception& e) {
+      error = e.what();
+      if (error.empty()) error = "unknown error";
+    }
+    comm.agree(error);
+  } else {
+    Result result{};
+    try {
+      result = stage();
+    } catch (const std::exception& e) {
+      error = e.what();
+      if (error.empty()) error = "unknown error";
+    }
+    comm.agree(error);
+    return result;
+  }
+}
+
+/// Plain-data vectors as bytes and back, for messages.
+template <class T>
+std::span<const std::byte> as_bytes_of(const std::vector<T>& v) {
+  return std::as_bytes(std::span<const T>(v));
+}
+template <class T>
+std::vector<T> from_bytes(std::span<const std::byte> bytes) {
+  std::vector<T> v(bytes.size() / sizeof(T));
+  if (!v.empty()) std::memcpy(v.data(), bytes.data(), v.size() * sizeof(T));
+  return v;
+}
+
+}  // namespace strata::parallel
