@@ -6,6 +6,7 @@
 
 #include "io/gmsh_reader.hpp"
 #include "io/legacy_vtk_reader.hpp"
+#include "io/pvtu.hpp"
 #include "io/vtp_writer.hpp"
 #include "io/vtu_reader.hpp"
 
@@ -23,17 +24,23 @@ std::string extension(const std::string& path) {
 mesh::Mesh read_mesh(const std::string& path) {
   const std::string ext = extension(path);
   if (ext == ".vtu") return read_vtu(path);
+  if (ext == ".pvtu") return read_pvtu(path);
   if (ext == ".vtp") return read_vtp(path);
   if (ext == ".vtk") return read_legacy_vtk(path);
   if (ext == ".msh") return read_gmsh(path);
-  fail("{}: unknown mesh format '{}' (strata reads .vtu, .vtp, .vtk and .msh)", path, ext);
+  fail("{}: unknown mesh format '{}' (strata reads .vtu, .pvtu, .vtp, .vtk and .msh)", path, ext);
 }
 
 void write_mesh(const mesh::Mesh& mesh, const std::string& path, const VtuWriteOptions& options) {
   const std::string ext = extension(path);
   if (ext == ".vtu") return write_vtu(mesh, path, options);
   if (ext == ".vtp") return write_vtp(mesh, path, options);
-  fail("{}: unknown output format '{}' (strata writes .vtu and .vtp)", path, ext);
+  if (ext == ".pvtu") {
+    // One process, one piece; under MPI each rank calls write_pvtu_piece itself.
+    write_pvtu_piece(mesh, path, 0, options);
+    return write_pvtu_index(path, {pvtu_piece_path(path, 0)}, mesh);
+  }
+  fail("{}: unknown output format '{}' (strata writes .vtu, .pvtu and .vtp)", path, ext);
 }
 
 }  // namespace strata::io

@@ -1,6 +1,6 @@
 // Reading and writing meshes by file name: the format follows the extension.
-//   read:  .vtu (VTK XML), .vtk (legacy VTK), .msh (Gmsh 4.1)
-//   write: .vtu (any mesh), .vtp (surfaces, lines and points)
+//   read:  .vtu (VTK XML), .pvtu (its pieces merged), .vtk (legacy VTK), .msh (Gmsh 4.1)
+//   write: .vtu (any mesh), .pvtu (one piece), .vtp (surfaces, lines and points)
 #pragma once
 
 #include <string>

@@ -140,6 +140,13 @@ VtkCells export_cells(const mesh::Mesh& mesh) {
   return out;
 }
 
+DType exported_points_dtype(const mesh::Mesh& mesh) {
+  // Unstructured meshes keep their points; implicit grids are materialized as Float64.
+  if (const auto* unstructured = std::get_if<mesh::UnstructuredMesh>(&mesh.geometry()))
+    return unstructured->points().dtype();
+  return DType::Float64;
+}
+
 DataArray in_vtk_cell_order(const DataArray& data, std::span<const std::size_t> source_cells) {
   return source_cells.empty() ? data : gather_tuples(data, source_cells);
 }

@@ -29,6 +29,9 @@ struct VtkCells {
 
 VtkCells export_cells(const mesh::Mesh& mesh);
 
+/// The element type export_cells gives the points, without exporting anything.
+DType exported_points_dtype(const mesh::Mesh& mesh);
+
 /// A cell field's values in VTK cell order: `data` itself when source_cells is empty.
 DataArray in_vtk_cell_order(const DataArray& data, std::span<const std::size_t> source_cells);
 

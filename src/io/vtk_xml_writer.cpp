@@ -77,6 +77,14 @@ void VtkXmlWriter::open(std::string_view element, Attributes attributes) {
   open_.emplace_back(element);
 }
 
+void VtkXmlWriter::leaf(std::string_view element, Attributes attributes) {
+  indent();
+  xml_ += '<';
+  xml_ += element;
+  for (const auto& [name, value] : attributes) append_attribute(name, value, xml_);
+  xml_ += "/>\n";
+}
+
 void VtkXmlWriter::close() {
   const std::string element = std::move(open_.back());
   open_.pop_back();

@@ -28,6 +28,8 @@ class VtkXmlWriter {
 
   void open(std::string_view element, Attributes attributes = {});
   void close();
+  /// An element without content: <`element` .../>.
+  void leaf(std::string_view element, Attributes attributes);
   /// A <DataArray Name="`name`">; field data arrays also say their NumberOfTuples.
   void data_array(std::string_view name, const DataArray& data, bool number_of_tuples = false);
 

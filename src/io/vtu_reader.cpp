@@ -351,12 +351,15 @@ mesh::Mesh read_xml_mesh(std::shared_ptr<const FileBuffer> buffer, std::string_v
   for (pugi::xml_node element : document.dataset().children("Piece")) pieces.push_back((parser.*read_piece)(element));
   if (pieces.empty()) document.error(document.dataset(), "no <Piece> element");
   mesh::Mesh mesh = merge_pieces(std::move(pieces));
-  for (auto& field : parser.fields(document.dataset().child("FieldData"), Association::Global, std::nullopt))
-    mesh.add_field(std::move(field));
+  for (auto& field : read_field_data(document)) mesh.add_field(std::move(field));
   return mesh;
 }
 
 }  // namespace
+
+std::vector<mesh::Field> read_field_data(const VtkXmlDocument& document) {
+  return VtuParser(document).fields(document.dataset().child("FieldData"), Association::Global, std::nullopt);
+}
 
 mesh::Mesh read_vtu(const std::string& path) { return read_vtu_buffer(FileBuffer::read(path)); }
 

@@ -9,11 +9,14 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "io/file_buffer.hpp"
 #include "mesh/mesh.hpp"
 
 namespace strata::io {
+
+class VtkXmlDocument;
 
 /// Reads the .vtu file at `path`.
 mesh::Mesh read_vtu(const std::string& path);
@@ -28,5 +31,9 @@ mesh::Mesh read_vtu_buffer(std::shared_ptr<const FileBuffer> buffer);
 /// repeated on each part).
 mesh::Mesh read_vtp(const std::string& path);
 mesh::Mesh read_vtp_buffer(std::shared_ptr<const FileBuffer> buffer);
+
+/// The arrays of the dataset element's <FieldData>, as global fields (none when it has
+/// none): for other VTK XML files that carry FieldData, such as a .pvtu.
+std::vector<mesh::Field> read_field_data(const VtkXmlDocument& document);
 
 }  // namespace strata::io
