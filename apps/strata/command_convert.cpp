@@ -1,25 +1,60 @@
 // strata convert IN OUT: between the mesh formats strata reads and writes.
 #include "apps/strata/commands.hpp"
 #include "apps/strata/write_options.hpp"
+#include "filters/cell_subset.hpp"
 #include "io/mesh_io.hpp"
+#include "io/pvtu.hpp"
 
 namespace strata::cli {
 namespace {
 
 struct ConvertOptions {
   std::string input, output;
+  int pieces = 1;
   WriteOptions write;
 };
+
+// The cells cut into `count` runs of consecutive cells, as equal as they can be (more pieces
+// than cells gives empty ones). A plain split for tests and quick looks, not a partition:
+// `strata partition` makes a real decomposition.
+std::vector<mesh::Mesh> split_cells(const mesh::Mesh& m, int count) {
+  const std::size_t n = m.cell_count(), k = static_cast<std::size_t>(count);
+  std::vector<mesh::Mesh> pieces;
+  std::vector<std::uint8_t> keep(n);
+  for (std::size_t i = 0; i < k; ++i) {
+    std::fill(keep.begin(), keep.end(), std::uint8_t{0});
+    std::fill(keep.begin() + static_cast<std::ptrdiff_t>(n * i / k),
+              keep.begin() + static_cast<std::ptrdiff_t>(n * (i + 1) / k), std::uint8_t{1});
+    mesh::Mesh piece = filters::extract_cells(m, keep);
+    for (const auto& field : m.fields().all())
+      if (field.association == mesh::Association::Global) piece.add_field(field);
+    pieces.push_back(std::move(piece));
+  }
+  return pieces;
+}
+
+void convert(const ConvertOptions& o) {
+  const bool pvtu = o.output.ends_with(".pvtu");
+  if (o.pieces != 1 && !pvtu) fail("--pieces {}: only a .pvtu output has pieces, not {}", o.pieces, o.output);
+  const mesh::Mesh input = io::read_mesh(o.input);
+  if (o.pieces == 1) return io::write_mesh(input, o.output, o.write.resolve());
+  io::write_pvtu(split_cells(input, o.pieces), o.output, o.write.resolve());
+}
 
 }  // namespace
 
 void add_convert_command(CLI::App& app) {
   auto o = std::make_shared<ConvertOptions>();
-  CLI::App* cmd = app.add_subcommand("convert", "Convert a mesh between formats (.vtu/.vtk/.msh to .vtu/.vtp)");
-  cmd->add_option("input", o->input, "Input mesh (.vtu, .vtk, .msh)")->required();
-  cmd->add_option("output", o->output, "Output mesh (.vtu, .vtp)")->required();
+  CLI::App* cmd =
+      app.add_subcommand("convert", "Convert a mesh between formats (.vtu/.pvtu/.vtk/.msh to .vtu/.pvtu/.vtp)");
+  cmd->add_option("input", o->input, "Input mesh (.vtu, .pvtu, .vtp, .vtk, .msh)")->required();
+  cmd->add_option("output", o->output, "Output mesh (.vtu, .pvtu, .vtp)")->required();
+  cmd->add_option("--pieces", o->pieces,
+                  "Pieces of a .pvtu output: runs of consecutive cells (points as Float32); 1 keeps the mesh as it is")
+      ->check(CLI::Range(1, 1 << 20))
+      ->capture_default_str();
   add_write_options(cmd, o->write);
-  cmd->callback([o] { io::write_mesh(io::read_mesh(o->input), o->output, o->write.resolve()); });
+  cmd->callback([o] { convert(*o); });
 }
 
 }  // namespace strata::cli

@@ -3,6 +3,12 @@ add_test(NAME interop_vtu COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/v
                                   --strata $<TARGET_FILE:strata_cli> --workdir ${CMAKE_CURRENT_BINARY_DIR}/vtu)
 set_tests_properties(interop_vtu PROPERTIES LABELS interop TIMEOUT 600)
 
+# Parallel .pvtu files: VTK's vtkXMLPUnstructuredGridWriter pieces read by strata, and the
+# pieces `strata convert --pieces` writes read by vtkXMLPUnstructuredGridReader.
+add_test(NAME interop_pvtu COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/pvtu_interop.py
+                                   --strata $<TARGET_FILE:strata_cli> --workdir ${CMAKE_CURRENT_BINARY_DIR}/pvtu)
+set_tests_properties(interop_pvtu PROPERTIES LABELS interop TIMEOUT 600)
+
 # Legacy .vtk files written by VTK's vtkUnstructuredGridWriter, and Gmsh's own .msh files.
 add_test(NAME interop_legacy_vtk COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/legacy_vtk_interop.py
                                          --strata $<TARGET_FILE:strata_cli>)
