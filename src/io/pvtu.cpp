@@ -66,10 +66,10 @@ const mesh::Field& declared_field(const PvtuIndex& index, std::size_t piece, con
                            m.fields().empty() ? std::string("no fields") : m.fields().describe()));
   const std::string_view type = dtype_name(field->data.dtype());
   if (type != declared.type || field->data.components() != declared.components)
-    piece_fail(index, piece,
-               fmt::format("{} array '{}' is {} x {} but the .pvtu declares {} x {}",
-                           mesh::association_name(association), declared.name, type, field->data.components(),
-                           declared.type, declared.components));
+    piece_fail(
+        index, piece,
+        fmt::format("{} array '{}' is {} x {} but the .pvtu declares {} x {}", mesh::association_name(association),
+                    declared.name, type, field->data.components(), declared.type, declared.components));
   return *field;
 }
 
@@ -103,14 +103,16 @@ bool same_declarations(const std::vector<PvtuArray>& a, const std::vector<PvtuAr
 std::string describe(const std::vector<PvtuArray>& arrays) {
   if (arrays.empty()) return "none";
   std::string out;
-  for (const auto& a : arrays) out += fmt::format("{}{} ({} x {})", out.empty() ? "" : ", ", a.name, a.type, a.components);
+  for (const auto& a : arrays)
+    out += fmt::format("{}{} ({} x {})", out.empty() ? "" : ", ", a.name, a.type, a.components);
   return out;
 }
 
 void write_declarations(VtkXmlWriter& writer, std::string_view section, const std::vector<PvtuArray>& arrays) {
   writer.open(section);
   for (const auto& a : arrays)
-    writer.leaf("PDataArray", {{"type", a.type}, {"Name", a.name}, {"NumberOfComponents", std::to_string(a.components)}});
+    writer.leaf("PDataArray",
+                {{"type", a.type}, {"Name", a.name}, {"NumberOfComponents", std::to_string(a.components)}});
   writer.close();
 }
 
@@ -220,8 +222,7 @@ std::string pvtu_piece_path(const std::string& pvtu_path, int piece) {
   return (path.parent_path() / stem / fmt::format("{}_{}.vtu", stem, piece)).string();
 }
 
-void write_pvtu_piece(const mesh::Mesh& mesh, const std::string& pvtu_path, int piece,
-                      const VtuWriteOptions& options) {
+void write_pvtu_piece(const mesh::Mesh& mesh, const std::string& pvtu_path, int piece, const VtuWriteOptions& options) {
   const std::string file = pvtu_piece_path(pvtu_path, piece);
   // Every rank may create the folder at once; one that exists already is no error.
   std::error_code ec;

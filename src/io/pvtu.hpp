@@ -30,18 +30,18 @@ struct PvtuArray {
 };
 
 struct PvtuPiece {
-  std::string source;   ///< the Source attribute as the .pvtu has it
-  std::string path;     ///< source resolved against the .pvtu's folder (absolute sources kept)
-  SourceLocation where; ///< the <Piece> element in the .pvtu
+  std::string source;    ///< the Source attribute as the .pvtu has it
+  std::string path;      ///< source resolved against the .pvtu's folder (absolute sources kept)
+  SourceLocation where;  ///< the <Piece> element in the .pvtu
 };
 
 struct PvtuIndex {
-  std::string path;                      ///< the .pvtu file
-  std::string points_type;               ///< type of the <PPoints> array; empty when undeclared
-  std::vector<PvtuArray> point_arrays;   ///< <PPointData>
-  std::vector<PvtuArray> cell_arrays;    ///< <PCellData>
-  std::vector<PvtuPiece> pieces;         ///< in file order (piece i is the i-th <Piece>)
-  std::vector<mesh::Field> field_data;   ///< the .pvtu's own <FieldData> (VTK writes it there too)
+  std::string path;                     ///< the .pvtu file
+  std::string points_type;              ///< type of the <PPoints> array; empty when undeclared
+  std::vector<PvtuArray> point_arrays;  ///< <PPointData>
+  std::vector<PvtuArray> cell_arrays;   ///< <PCellData>
+  std::vector<PvtuPiece> pieces;        ///< in file order (piece i is the i-th <Piece>)
+  std::vector<mesh::Field> field_data;  ///< the .pvtu's own <FieldData> (VTK writes it there too)
 };
 
 /// Parses the .pvtu at `path` (the pieces are not opened). Throws strata::Error for bad XML,

@@ -139,7 +139,8 @@ TEST(Pvtu, RoundTripOfThreePiecesWithAnEmptyOne) {
   for (const auto& field : pieces[0].fields().all()) expect_values_from(merged, field, 0);
   for (const auto& field : pieces[1].fields().all()) {
     if (field.association == Association::Global) continue;
-    const std::size_t first = field.association == Association::Point ? pieces[0].point_count() : pieces[0].cell_count();
+    const std::size_t first =
+        field.association == Association::Point ? pieces[0].point_count() : pieces[0].cell_count();
     expect_values_from(merged, field, first);
   }
   // The points of the second piece follow the first's, and its cells use them.
@@ -181,7 +182,9 @@ TEST(Pvtu, IndexListsPiecesRelativeToItsFolder) {
 
 TEST(Pvtu, ErrorBadXml) {
   const fs::path path = test_folder() / "bad.pvtu";
-  write_text(path, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\">\n<PUnstructuredGrid>\n<Piece Source=\"a.vtu\">\n</VTKFile>\n");
+  write_text(path,
+             "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\">\n<PUnstructuredGrid>\n<Piece "
+             "Source=\"a.vtu\">\n</VTKFile>\n");
   expect_error([&] { read_pvtu_index(path.string()); }, {"bad.pvtu:", "XML parse error"});
 }
 
@@ -231,15 +234,17 @@ TEST(Pvtu, ErrorPieceArrayOfAnotherType) {
   write_text(folder / "typed.pvtu",
              pvtu_text("<Piece Source=\"p0.vtu\"/>\n", "<PDataArray type=\"Float64\" Name=\"gauss\"/>\n"));
   const PvtuIndex index = read_pvtu_index((folder / "typed.pvtu").string());
-  expect_error([&] { read_pvtu_piece(index, 0); },
-               {"typed.pvtu:", "piece 0 (p0.vtu): point array 'gauss' is Float32 x 1 but the .pvtu declares Float64 x 1"});
+  expect_error(
+      [&] { read_pvtu_piece(index, 0); },
+      {"typed.pvtu:", "piece 0 (p0.vtu): point array 'gauss' is Float32 x 1 but the .pvtu declares Float64 x 1"});
 }
 
 TEST(Pvtu, ErrorPieceLacksADeclaredArray) {
   const fs::path folder = test_folder();
   write_vtu(mesh::generate_box({.n = 2}), (folder / "p0.vtu").string());
-  write_text(folder / "lacks.pvtu", pvtu_text("<Piece Source=\"p0.vtu\"/>\n",
-                                              "<PDataArray type=\"Float32\" Name=\"pressure\" NumberOfComponents=\"3\"/>\n"));
+  write_text(folder / "lacks.pvtu",
+             pvtu_text("<Piece Source=\"p0.vtu\"/>\n",
+                       "<PDataArray type=\"Float32\" Name=\"pressure\" NumberOfComponents=\"3\"/>\n"));
   expect_error([&] { read_pvtu((folder / "lacks.pvtu").string()); },
                {"lacks.pvtu:", "piece 0 (p0.vtu): has no point array 'pressure' (the .pvtu declares Float32 x 3"});
 }

@@ -244,7 +244,6 @@ MeshPiece VtuParser::piece(pugi::xml_node element) const {
   return piece;
 }
 
-
 // PolyData's cell sections in VTK's order, which is also the order of its cell data.
 constexpr std::array<const char*, 4> kPolySections = {"Verts", "Lines", "Polys", "Strips"};
 
