@@ -1,4 +1,8 @@
 // strata convert IN OUT: between the mesh formats strata reads and writes.
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
 #include "apps/strata/commands.hpp"
 #include "apps/strata/write_options.hpp"
 #include "filters/cell_subset.hpp"
@@ -34,7 +38,9 @@ std::vector<mesh::Mesh> split_cells(const mesh::Mesh& m, int count) {
 }
 
 void convert(const ConvertOptions& o) {
-  const bool pvtu = o.output.ends_with(".pvtu");
+  std::string ext = std::filesystem::path(o.output).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const bool pvtu = ext == ".pvtu";
   if (o.pieces != 1 && !pvtu) fail("--pieces {}: only a .pvtu output has pieces, not {}", o.pieces, o.output);
   const mesh::Mesh input = io::read_mesh(o.input);
   if (o.pieces == 1) return io::write_mesh(input, o.output, o.write.resolve());
