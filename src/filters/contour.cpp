@@ -43,6 +43,7 @@ mesh::Mesh contour(const mesh::Mesh& input, const ContourOptions& options, Filte
   IsoOptions iso;
   iso.values = options.values;
   iso.normals = options.normals;
+  iso.seam_keys = options.seam_keys;
   iso.carry = select_point_fields(input, options.carry);
   if (std::find(iso.carry.begin(), iso.carry.end(), &field) == iso.carry.end())
     iso.carry.insert(iso.carry.begin(), &field);

@@ -17,6 +17,7 @@ struct ContourOptions {
   std::vector<double> values;        ///< isovalues
   std::vector<std::string> carry;    ///< more point fields to interpolate; {"*"} for all
   bool normals = true;               ///< "Normals" from the field gradient (towards increasing value)
+  bool seam_keys = false;            ///< see IsoOptions::seam_keys (distributed runs)
 };
 
 /// Triangles (Float32 points, Int32 ids, shared vertices) carrying the contoured field, the

@@ -322,6 +322,18 @@ mesh::Mesh assemble(const Source& source, ScalarArray<S> scalars, const IsoOptio
     for (std::size_t i = 0; i < tris.size(); ++i)
       for (int j = 0; j < 3; ++j) sum[conn(3 * i + j)] += Vec3d(tris[i].gradient);
     std::vector<float> normals(3 * nv);
+    if (options.seam_keys) {
+      std::vector<double> sums(3 * nv);
+      std::vector<std::int64_t> ends(3 * nv);
+      for_each(IndexRange{0, nv}, [&](std::size_t v) {
+        for (int c = 0; c < 3; ++c) sums[3 * v + c] = sum[v][c];
+        ends[3 * v] = keys[v].a;
+        ends[3 * v + 1] = keys[v].b;
+        ends[3 * v + 2] = keys[v].value;
+      });
+      out.add_field({"NormalSums", mesh::Association::Point, DataArray::owned(std::move(sums), 3)});
+      out.add_field({"EdgeEnds", mesh::Association::Point, DataArray::owned(std::move(ends), 3)});
+    }
     for_each(IndexRange{0, nv}, [&](std::size_t v) {
       const Vec3d n = normalize(sum[v]);
       normals[3 * v] = static_cast<float>(n.x);

@@ -37,6 +37,10 @@ struct IsoOptions {
   /// Point fields to interpolate onto the surface (copied to Float32, same components).
   std::vector<const mesh::Field*> carry;
   bool normals = true;                  ///< per-vertex normals, pointing to increasing scalar
+  /// Also "EdgeEnds" (Int64 x 3: the edge's two input point ids, the value's index) and
+  /// "NormalSums" (Float64 x 3: the normals before normalising), so that a distributed run
+  /// can finish the normals of vertices on partition seams exactly (parallel/seam_normals).
+  bool seam_keys = false;
   std::span<const std::uint32_t> cells; ///< only these cells (an index's answer); empty = all
   bool use_cell_list = false;
 };

@@ -42,7 +42,7 @@ void gather_cell_fields(const mesh::Mesh& input, const std::vector<std::uint32_t
       output.add_field({f.name, mesh::Association::Cell, gather_tuples(f.data, ids)});
 }
 
-void add_vertex_normals(mesh::Mesh& surface) {
+std::vector<Vec3d> vertex_normal_sums(const mesh::Mesh& surface) {
   const auto& m = std::get<mesh::UnstructuredMesh>(surface.geometry());
   std::vector<Vec3d> sum(m.point_count());
   mesh::visit_cells(surface, [&](const auto& source) {
@@ -55,6 +55,11 @@ void add_vertex_normals(mesh::Mesh& surface) {
       for (int k = 0; k < 3; ++k) sum[static_cast<std::size_t>(ids.ids[k])] += n;
     }
   });
+  return sum;
+}
+
+void add_vertex_normals(mesh::Mesh& surface) {
+  const std::vector<Vec3d> sum = vertex_normal_sums(surface);
   std::vector<float> normals(3 * sum.size());
   for_each(IndexRange{0, sum.size()}, [&](std::size_t v) {
     const Vec3d n = normalize(sum[v]);

@@ -41,6 +41,9 @@ void gather_cell_fields(const mesh::Mesh& input, const std::vector<std::uint32_t
 /// Copies tuples `ids` of any array into a new owned array of the same type.
 DataArray gather_tuples(const DataArray& array, std::span<const std::int64_t> ids);
 
+/// Per vertex, the sum of its triangles' normals weighted by area (not normalised).
+std::vector<Vec3d> vertex_normal_sums(const mesh::Mesh& surface);
+
 /// Area-weighted vertex normals of a triangle mesh, as the Float32 point field "Normals".
 void add_vertex_normals(mesh::Mesh& surface);
 

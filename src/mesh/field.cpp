@@ -1,5 +1,6 @@
 #include "mesh/field.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -61,6 +62,14 @@ const Field* FieldSet::find(std::string_view name, Association association) cons
   for (const auto& field : fields_)
     if (field.name == name && field.association == association) return &field;
   return nullptr;
+}
+
+bool FieldSet::remove(std::string_view name, Association association) {
+  const auto it = std::find_if(fields_.begin(), fields_.end(),
+                               [&](const Field& f) { return f.name == name && f.association == association; });
+  if (it == fields_.end()) return false;
+  fields_.erase(it);
+  return true;
 }
 
 const Field* FieldSet::find(std::string_view name) const {

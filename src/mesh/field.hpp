@@ -37,6 +37,8 @@ class FieldSet {
   const Field* find(std::string_view name) const;
   /// Like find, but throws strata::Error listing the fields present.
   const Field& get(std::string_view name) const;
+  /// Removes the field of that name and association; false when there is none.
+  bool remove(std::string_view name, Association association);
   const std::vector<Field>& all() const { return fields_; }
   bool empty() const { return fields_.empty(); }
   std::size_t size() const { return fields_.size(); }
