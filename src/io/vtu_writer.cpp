@@ -8,11 +8,26 @@ namespace {
 
 using mesh::Association;
 
+/// The global fields, plus — for a shell written cell for cell in its own order — the
+/// structure its explicit wedges lose, as FieldData "ShellGrid" (mt, nr, r_inner, r_outer):
+/// what lets a shell read back from the file be partitioned by its diamonds and radial
+/// slabs (parallel/partition.hpp).
+mesh::FieldSet field_data(const mesh::Mesh& mesh, const VtkCells& cells) {
+  mesh::FieldSet out;
+  for (const auto& field : mesh.fields().all())
+    if (field.association == Association::Global) out.add(field);
+  if (const auto* shell = std::get_if<mesh::ShellGrid>(&mesh.geometry()); shell && cells.source_cells.empty())
+    out.add({"ShellGrid", Association::Global,
+             DataArray::owned(std::vector<double>{static_cast<double>(shell->mt()), static_cast<double>(shell->nr()),
+                                                  shell->r_inner(), shell->r_outer()})});
+  return out;
+}
+
 VtkXmlWriter build_vtu(const mesh::Mesh& mesh, const VtuWriteOptions& options) {
   const VtkCells cells = export_cells(mesh);
   VtkXmlWriter writer("UnstructuredGrid", options);
   writer.open("UnstructuredGrid");
-  write_field_data(writer, mesh.fields());
+  write_field_data(writer, field_data(mesh, cells));
   writer.open("Piece", {{"NumberOfPoints", std::to_string(mesh.point_count())},
                         {"NumberOfCells", std::to_string(cells.cell_count())}});
   writer.open("PointData");
