@@ -45,7 +45,10 @@ void draw_annotations(Framebuffer& image, const Scene& scene, const Camera& came
 }
 
 std::size_t add_bounding_box(Scene& scene, Rgba8 color, float line_width) {
-  const Aabb b = scene.bounds();
+  return add_bounding_box(scene, scene.bounds(), color, line_width);
+}
+
+std::size_t add_bounding_box(Scene& scene, const Aabb& b, Rgba8 color, float line_width) {
   if (b.empty()) return scene.drawables().size();
   std::vector<float> points;
   for (int k = 0; k < 8; ++k) {

@@ -35,5 +35,8 @@ void draw_annotations(Framebuffer& image, const Scene& scene, const Camera& came
 /// pixels (depth-tested like any edge); returns its index. An empty scene gets nothing
 /// (returns scene.drawables().size()). The bounds, and so a fitted camera, do not change.
 std::size_t add_bounding_box(Scene& scene, Rgba8 color = {255, 255, 255, 255}, float line_width = 1);
+/// The same for the box `bounds` (a distributed scene's, over every rank).
+std::size_t add_bounding_box(Scene& scene, const Aabb& bounds, Rgba8 color = {255, 255, 255, 255},
+                             float line_width = 1);
 
 }  // namespace strata::render

@@ -10,6 +10,13 @@
 #include "render/transparency.hpp"
 
 namespace strata::render {
+namespace {
+
+bool owned_row(const std::vector<std::uint8_t>& rows, int row) {
+  return static_cast<std::size_t>(row) < rows.size() && rows[static_cast<std::size_t>(row)] != 0;
+}
+
+}  // namespace
 
 Camera fit_camera(const Scene& scene, int width, int height, Camera camera) {
   if (width < 1 || height < 1) fail("image size {}x{} is empty", width, height);
@@ -55,6 +62,7 @@ const Framebuffer& Renderer::render(const Scene& scene, const Camera& camera, co
     if (fd.draw_surface) transform_vertices(d, frame, screen_[k]);
     if (d.texture) fd.slice = &(slices[k] = TextureSliceFrame(*d.texture, frame));
   }
+  if (options.polygon_offset) any_lines = *options.polygon_offset;
   frame.polygon_offset = any_lines;
   s.transform_s = clock.seconds();
 
@@ -79,6 +87,7 @@ const Framebuffer& Renderer::render(const Scene& scene, const Camera& camera, co
   tbb::parallel_for(tbb::blocked_range<int>(0, grid.count(), 1), [&](const tbb::blocked_range<int>& range) {
     TileBuffer& buffer = buffers.local();
     for (int t = range.begin(); t < range.end(); ++t) {
+      if (!options.tile_rows.empty() && !owned_row(options.tile_rows, t / grid.tiles_x)) continue;
       rasterize_tile(t, grid, binner_, draws, settings, buffer);
       shade_tile(buffer, draws, binner_, frame, options.background, target);
       if (transparent) transparent_->composite_tile(t, grid, see_through, settings, buffer, frame, target);
@@ -86,7 +95,7 @@ const Framebuffer& Renderer::render(const Scene& scene, const Camera& camera, co
   });
   s.raster_s = clock.seconds();
 
-  if (options.ssaa) {
+  if (options.ssaa && options.resolve_ssaa) {
     clock.restart();
     target.downsample_2x2_into(resolved_);
     s.resolve_s = clock.seconds();
@@ -107,7 +116,7 @@ const Framebuffer& Renderer::render(const Scene& scene, const Camera& camera, co
   }
   s.seconds = frame_clock.seconds();
   if (stats) *stats = s;
-  return options.ssaa ? resolved_ : target;
+  return options.ssaa && options.resolve_ssaa ? resolved_ : target;
 }
 
 }  // namespace strata::render

@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "render/binning.hpp"
@@ -34,6 +35,16 @@ struct RenderOptions {
   /// Transparent fragments kept per pixel (per sample with ssaa), 1 to 64; a pixel with more
   /// keeps its nearest ones (transparency.hpp). Each thread holds 4096 (12 K + 1) bytes.
   int transparent_layers = 8;
+  /// For distributed frames (parallel/), which must rasterize alike on every rank:
+  /// whether surfaces are pushed behind coincident lines (default: when this scene draws
+  /// lines; a rank's scene may have none while another's has some) ...
+  std::optional<bool> polygon_offset{};
+  /// ... whether supersampled frames are resolved (false: the frame stays at twice the size,
+  /// to be composited before it is resolved) ...
+  bool resolve_ssaa = true;
+  /// ... and, when not empty, which rows of 64x64 tiles to draw (one flag per tile row; the
+  /// other rows are left undefined): a sort-middle band owner's rows.
+  std::vector<std::uint8_t> tile_rows{};
 };
 
 struct RenderStats {

@@ -22,7 +22,17 @@ namespace {
 /// Runs the filters and accumulates their time and warnings.
 struct FilterRun {
   BuiltScene& out;
+  const SceneContext& context;
   filters::FilterReport report;
+  std::string path;  ///< the input being filtered
+
+  /// Hands a boundary or contour surface to the context (distributed runs) to finish it.
+  void finish(mesh::Mesh& surface, SurfaceOrigin origin) const {
+    if (!context.finish_surface) return;
+    Stopwatch clock;
+    context.finish_surface(surface, origin, path);
+    out.filter_s += clock.seconds();
+  }
 
   template <class F>
   mesh::Mesh operator()(F&& filter) {
@@ -48,6 +58,13 @@ struct Extracted {
   std::optional<mesh::Mesh> edges;
 };
 
+/// The range over every rank (one rank: the range itself).
+std::pair<double, double> global_range(const SceneContext& context, std::pair<double, double> range) {
+  if (!context.min_max) return range;
+  context.min_max(std::span<double>(&range.first, 1), std::span<double>(&range.second, 1));
+  return range;
+}
+
 std::vector<std::string> carried(const mesh::Mesh& input, const ObjectSpec& o) {
   if (!o.color_by.empty() && input.fields().find(o.color_by, mesh::Association::Point)) return {o.color_by};
   return {};
@@ -65,6 +82,7 @@ Extracted extract_volume(const mesh::Mesh& input, const ObjectSpec& o, FilterRun
       x.surface = run([&](auto* r) { return filters::shrink(cells, {o.shrink_factor}, r); });
     } else {
       x.surface = run([&](auto* r) { return filters::boundary(cells, {}, r); });
+      run.finish(x.surface, SurfaceOrigin::Boundary);
       x.edges = run([&](auto* r) { return filters::edges(cells, {EdgesOptions::All}, r); });
     }
     return x;
@@ -80,6 +98,7 @@ Extracted extract_volume(const mesh::Mesh& input, const ObjectSpec& o, FilterRun
     return x;
   }
   x.surface = run([&](auto* r) { return filters::boundary(input, {}, r); });
+  run.finish(x.surface, SurfaceOrigin::Boundary);
   if (o.mode == ObjectMode::SurfaceWithEdges || o.mode == ObjectMode::Wireframe)
     x.edges = run([&](auto* r) { return filters::edges(input, {EdgesOptions::Boundary}, r); });
   return x;
@@ -94,7 +113,9 @@ Extracted extract_surface(const mesh::Mesh& input, const ObjectSpec& o, FilterRu
       c.field = o.contour_field;
       c.values = o.contour_values;
       c.carry = carried(input, o);
+      c.seam_keys = static_cast<bool>(run.context.finish_surface);
       x.surface = run([&](auto* r) { return filters::contour(input, c, r); });
+      run.finish(x.surface, SurfaceOrigin::Contour);
       break;
     }
     case ObjectSpec::Source::Slice: {
@@ -127,18 +148,22 @@ DrawMode draw_mode(ObjectMode mode) {
 }
 
 /// The largest integer id of a partition field, checked to be a cell field of integers.
-int partition_count(const mesh::Mesh& input, const ObjectSpec& o, const std::string& key) {
+int partition_count(const mesh::Mesh& input, const ObjectSpec& o, const std::string& key,
+                    const SceneContext& context) {
   const mesh::Field* f = input.fields().find(o.partition_field);
   if (!f || f->association != mesh::Association::Cell)
     fail("{}: no cell field '{}' in {} (present: {})", key, o.partition_field, o.input, input.fields().describe());
   const auto [lo, hi] = mesh::value_range(f->data, 0);
   if (f->data.size() > 0 && (lo < 0 || hi > 1e6 || std::floor(lo) != lo || std::floor(hi) != hi))
     fail("{}: cell field '{}' holds {}..{}, not ids 0..1e6", key, o.partition_field, lo, hi);
-  return f->data.size() > 0 ? static_cast<int>(hi) + 1 : 1;
+  // Every rank needs the same palette: the largest id anywhere.
+  const auto [all_lo, all_hi] = global_range(context, f->data.size() > 0 ? std::make_pair(lo, hi) : std::make_pair(0.0, 0.0));
+  (void)all_lo;
+  return static_cast<int>(all_hi) + 1;
 }
 
 Drawable make_drawable(const mesh::Mesh& input, const ObjectSpec& o, Extracted x, const SceneSpec& spec,
-                       BuiltScene& out) {
+                       BuiltScene& out, const SceneContext& context) {
   Drawable d;
   d.mesh = std::move(x.surface);
   d.edges = std::move(x.edges);
@@ -152,8 +177,8 @@ Drawable make_drawable(const mesh::Mesh& input, const ObjectSpec& o, Extracted x
   // Loaded even when unused, so that a misspelt map is reported, not ignored.
   ColorMap color_map = ColorMap::from_name_or_file(o.colormap);
   if (o.mode == ObjectMode::Partition) {
-    const int count =
-        partition_count(input, o, spec.syntax == SceneSpec::Syntax::Flags ? "--partition" : "partition_field");
+    const int count = partition_count(input, o, spec.syntax == SceneSpec::Syntax::Flags ? "--partition" : "partition_field",
+                                      context);
     d.color_by = o.partition_field;
     d.color_map = categorical_map(count);
     d.range = std::make_pair(-0.5, count - 0.5);
@@ -167,9 +192,12 @@ Drawable make_drawable(const mesh::Mesh& input, const ObjectSpec& o, Extracted x
     d.component = o.component;
     d.color_map = std::move(color_map);
     // One range for all of an input's surfaces: the input field's, as ParaView shows it.
-    d.range = o.range ? *o.range : mesh::value_range(f->data, f->data.components() > 1 ? o.component : 0);
+    d.range = o.range ? *o.range
+                      : global_range(context, mesh::value_range(f->data, f->data.components() > 1 ? o.component : 0));
   }
-  if (!d.color_by.empty() && !d.mesh.fields().find(d.color_by)) {
+  // (An empty surface may lack the field; it draws nothing, and keeps its colouring so that
+  // every rank's drawable is the same.)
+  if (!d.color_by.empty() && d.mesh.point_count() > 0 && !d.mesh.fields().find(d.color_by)) {
     out.warnings.push_back(
         fmt::format("{}: the surface has no field '{}'; drawn in its solid colour", o.name, d.color_by));
     d.color_by.clear();
@@ -186,7 +214,7 @@ struct SampledVolume {
 
 /// One drawable per texture-slice plane of `o`.
 void add_texture_slices(const mesh::Mesh& input, const ObjectSpec& o, const SceneSpec& spec, SampledVolume& volume,
-                        BuiltScene& out) {
+                        BuiltScene& out, const SceneContext& context) {
   if (o.color_by.empty()) fail("texture slices need {} with a point field of {}", spec.key("color_by"), o.input);
   const mesh::Field* f = input.fields().find(o.color_by, mesh::Association::Point);
   if (!f)
@@ -202,7 +230,8 @@ void add_texture_slices(const mesh::Mesh& input, const ObjectSpec& o, const Scen
     out.filter_s += clock.seconds();
   }
   const ColorMap color_map = ColorMap::from_name_or_file(o.colormap);
-  const auto range = o.range ? *o.range : mesh::value_range(f->data, f->data.components() > 1 ? o.component : 0);
+  const auto range =
+      o.range ? *o.range : global_range(context, mesh::value_range(f->data, f->data.components() > 1 ? o.component : 0));
   for (const filters::Plane& plane : o.slices) {
     Drawable d;
     d.texture_slice = TextureSlice{plane.origin, plane.normal, volume.mesh, volume.locator};
@@ -277,7 +306,7 @@ Camera place_camera(const CameraSpec& spec, const Aabb& bounds, int width, int h
   return camera;
 }
 
-BuiltScene build_scene(const SceneSpec& spec) {
+BuiltScene build_scene(const SceneSpec& spec, const SceneContext& context) {
   BuiltScene out;
   if (spec.width < 1 || spec.height < 1 || spec.width > 16384 || spec.height > 16384)
     fail("image size {}x{} is not within 1x1 .. 16384x16384", spec.width, spec.height);
@@ -288,34 +317,45 @@ BuiltScene build_scene(const SceneSpec& spec) {
 
   std::map<std::string, mesh::Mesh> inputs;  // each file read once, however many objects use it
   std::map<std::string, SampledVolume> sampled;
-  FilterRun run{out, {}};
+  FilterRun run{out, context, {}, {}};
   for (const ObjectSpec& o : spec.objects) {
     try {
       auto it = inputs.find(o.input);
       if (it == inputs.end()) {
         Stopwatch clock;
-        it = inputs.emplace(o.input, io::read_mesh(o.input)).first;
+        it = inputs.emplace(o.input, context.read_input ? context.read_input(o.input) : io::read_mesh(o.input)).first;
         out.read_s += clock.seconds();
       }
       const mesh::Mesh& input = it->second;
+      run.path = o.input;
       if (o.source == ObjectSpec::Source::Boundary && input.dimension() != 3)
         fail("boundary of {} asked for, but it has no 3D cells", o.input);
       if (o.source == ObjectSpec::Source::TextureSlice) {
-        add_texture_slices(input, o, spec, sampled[o.input], out);
+        add_texture_slices(input, o, spec, sampled[o.input], out, context);
         continue;
       }
       const bool volume =
           input.dimension() == 3 && (o.source == ObjectSpec::Source::Auto || o.source == ObjectSpec::Source::Boundary);
       Extracted x = volume ? extract_volume(input, o, run) : extract_surface(input, o, run);
-      out.scene.add(make_drawable(input, o, std::move(x), spec, out));
+      out.scene.add(make_drawable(input, o, std::move(x), spec, out, context));
     } catch (const Error& e) {
       if (o.name.empty()) throw;
       throw Error(fmt::format("{}: {}", o.name, e.what()));
     }
   }
-  if (out.scene.triangle_count() == 0 && spec.objects.size() > 0)
+  // Bounds over every rank: the camera and the clipping range frame the whole scene.
+  Aabb bounds = out.scene.bounds();
+  if (context.min_max) {
+    double lo[3] = {bounds.lo.x, bounds.lo.y, bounds.lo.z}, hi[3] = {bounds.hi.x, bounds.hi.y, bounds.hi.z};
+    context.min_max(lo, hi);
+    bounds.lo = {lo[0], lo[1], lo[2]};
+    bounds.hi = {hi[0], hi[1], hi[2]};
+  }
+  double triangles = static_cast<double>(out.scene.triangle_count()), most = triangles;
+  if (context.min_max) context.min_max(std::span<double>(&triangles, 1), std::span<double>(&most, 1));
+  if (most == 0 && spec.objects.size() > 0)
     out.warnings.push_back("nothing to draw (the surfaces are empty); the image is the background");
-  if (spec.bounding_box) add_bounding_box(out.scene);
+  if (spec.bounding_box) add_bounding_box(out.scene, bounds);
   out.annotations = spec.annotations;
   if (spec.annotations.scalar_bar) {
     bool coloured = false;
@@ -323,7 +363,7 @@ BuiltScene build_scene(const SceneSpec& spec) {
     if (!coloured)
       fail("{}: no surface is coloured by a field (give one a {})", spec.key("scalar_bar"), spec.key("color_by"));
   }
-  out.camera = place_camera(spec.camera, out.scene.bounds(), spec.width, spec.height);
+  out.camera = place_camera(spec.camera, bounds, spec.width, spec.height);
   return out;
 }
 

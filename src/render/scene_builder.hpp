@@ -2,6 +2,8 @@
 // prepared, the camera placed — ready for Renderer::render.
 #pragma once
 
+#include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -21,9 +23,31 @@ struct BuiltScene {
   std::vector<std::string> warnings;  ///< e.g. isovalues outside the field's range
 };
 
+/// Where a surface came from, for SceneContext::finish_surface.
+enum class SurfaceOrigin { Boundary, Contour };
+
+/// How build_scene reaches its inputs and the other ranks of a distributed scene. The
+/// defaults read each file whole and see no other rank; parallel/ supplies a context whose
+/// inputs are this rank's cells and whose reductions span the job (render knows no MPI).
+struct SceneContext {
+  /// This rank's part of input `path` (read once per path); default: io::read_mesh.
+  std::function<mesh::Mesh(const std::string& path)> read_input{};
+  /// In place: lo[i] becomes the minimum of lo[i] over the ranks, hi[i] the maximum. Field
+  /// ranges, partition ids and the scene bounds go through it, so that every rank colours
+  /// and frames alike. Default: nothing (one rank).
+  std::function<void(std::span<double> lo, std::span<double> hi)> min_max{};
+  /// Set: contours are extracted with seam keys (filters::ContourOptions::seam_keys) and every
+  /// boundary or contour surface of input `path` passes through this before it is clipped,
+  /// shrunk or drawn — to finish its normals across partition seams.
+  std::function<void(mesh::Mesh& surface, SurfaceOrigin origin, const std::string& path)> finish_surface{};
+  /// Set: per cell of input `path`, the faces (bit f: the shape's face f) shared with cells on
+  /// other ranks, which the boundary must not show (filters::BoundaryOptions::interior_faces).
+  std::function<std::span<const std::uint8_t>(const std::string& path)> interior_faces{};
+};
+
 /// Throws strata::Error for unreadable inputs, missing fields (the message lists those
 /// present) or an impossible camera; an object's errors start with its ObjectSpec::name.
-BuiltScene build_scene(const SceneSpec& spec);
+BuiltScene build_scene(const SceneSpec& spec, const SceneContext& context = {});
 
 /// The camera of `spec` for a scene with these bounds (see CameraSpec).
 Camera place_camera(const CameraSpec& spec, const Aabb& bounds, int width, int height);

@@ -267,6 +267,31 @@ void read_scalar_bar(const Node& n, Annotations& a) {
   a.scalar_bar = true;
   if (n.has("title")) a.scalar_bar_title = n["title"].string();
 }
+/// "parallel": {"mode", "composite", "radix_k", "partition", "weights"}; the names are
+/// checked here, so that a typo fails before any rank reads anything.
+void read_parallel(const Node& n, ParallelSpec& p) {
+  n.expect_object({"mode", "composite", "radix_k", "partition", "weights"});
+  auto one_of = [&](const char* key, std::initializer_list<const char*> names) {
+    if (!n.has(key)) return std::string();
+    const Node v = n[key];
+    const std::string s = v.string();
+    for (const char* name : names)
+      if (s == name) return s;
+    v.error("'{}' is not one of {}", s, fmt::join(names, ", "));
+  };
+  p.mode = one_of("mode", {"auto", "sort-last", "sort-middle"});
+  if (p.mode == "auto") p.mode.clear();
+  p.composite = one_of("composite", {"auto", "direct-send", "binary-swap", "radix-k"});
+  if (p.composite == "auto") p.composite.clear();
+  if (n.has("radix_k")) {
+    p.radix_k = n["radix_k"].integer();
+    if (p.radix_k < 2 || p.radix_k > 64) n["radix_k"].error("{} is not in 2..64", p.radix_k);
+  }
+  p.partition = one_of("partition", {"auto", "metis", "shell", "blocks"});
+  if (p.partition == "auto") p.partition.clear();
+  if (n.has("weights")) p.weights = n["weights"].string();
+}
+
 
 }  // namespace
 
@@ -280,7 +305,7 @@ SceneSpec parse_scene_json(std::string_view text, const std::string& what, const
   }
   const Node root(doc, "", what);
   if (!doc.is_object()) fail("{}: expected a JSON object at the top, got {}", what, type_name(doc));
-  root.expect_object({"objects", "camera", "size", "background", "ssaa", "scalar_bar", "axes", "bounding_box"});
+  root.expect_object({"objects", "camera", "size", "background", "ssaa", "scalar_bar", "axes", "bounding_box", "parallel"});
   SceneSpec spec;
   if (!root.has("objects")) fail("{}: needs \"objects\": the list of things to draw", what);
   const Node objects = root["objects"];
@@ -301,6 +326,7 @@ SceneSpec parse_scene_json(std::string_view text, const std::string& what, const
   if (root.has("scalar_bar")) read_scalar_bar(root["scalar_bar"], spec.annotations);
   if (root.has("axes")) spec.annotations.axes = root["axes"].boolean();
   if (root.has("bounding_box")) spec.bounding_box = root["bounding_box"].boolean();
+  if (root.has("parallel")) read_parallel(root["parallel"], spec.parallel);
   return spec;
 }
 

@@ -75,6 +75,16 @@ struct CameraSpec {
   double azimuth = 0, elevation = 0, zoom = 1;
 };
 
+/// How a distributed frame is put together (parallel/: partition, cost_model, composite),
+/// as names, so that render knows nothing of MPI. Empty: chosen per frame by the cost model.
+struct ParallelSpec {
+  std::string mode;       ///< "", "sort-last" or "sort-middle"
+  std::string composite;  ///< "", "direct-send", "binary-swap" or "radix-k"
+  int radix_k = 4;
+  std::string partition;  ///< "", "metis", "shell" or "blocks" (inputs read by rank 0)
+  std::string weights;    ///< a cell field of partition weights (cell cost), or ""
+};
+
 struct SceneSpec {
   /// Which front end wrote it, so that messages name its keys ("color_by" or "--color-by").
   enum class Syntax : std::uint8_t { Json, Flags } syntax = Syntax::Json;
@@ -88,6 +98,7 @@ struct SceneSpec {
   bool ssaa = false;
   Annotations annotations;    ///< scalar bar and axes triad (overlays)
   bool bounding_box = false;  ///< the drawn bounds' edges, as depth-tested white lines
+  ParallelSpec parallel;
 };
 
 }  // namespace strata::render
