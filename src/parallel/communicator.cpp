@@ -154,6 +154,31 @@ std::vector<std::vector<std::byte>> Communicator::alltoall(const std::vector<std
   return in;
 }
 
+std::vector<std::vector<std::byte>> Communicator::exchange(const std::vector<std::vector<std::byte>>& out,
+                                                           int tag) const {
+  if (static_cast<int>(out.size()) != size_) fail("exchange: {} buffers for {} ranks", out.size(), size_);
+  if (size_ == 1) return out;
+  std::vector<std::int64_t> send_sizes(size_), recv_sizes(size_);
+  for (int r = 0; r < size_; ++r) send_sizes[r] = static_cast<std::int64_t>(out[r].size());
+  MPI_Alltoall(send_sizes.data(), 1, MPI_INT64_T, recv_sizes.data(), 1, MPI_INT64_T, comm_);
+  std::vector<std::vector<std::byte>> in(size_);
+  std::vector<MPI_Request> requests;
+  for (int r = 0; r < size_; ++r) {
+    if (r == rank_ || recv_sizes[r] == 0) continue;
+    in[r].resize(static_cast<std::size_t>(recv_sizes[r]));
+    requests.emplace_back();
+    MPI_Irecv(in[r].data(), checked_count(in[r].size(), "exchange"), MPI_BYTE, r, tag, comm_, &requests.back());
+  }
+  for (int r = 0; r < size_; ++r) {
+    if (r == rank_ || out[r].empty()) continue;
+    requests.emplace_back();
+    MPI_Isend(out[r].data(), checked_count(out[r].size(), "exchange"), MPI_BYTE, r, tag, comm_, &requests.back());
+  }
+  in[rank_] = out[rank_];
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+  return in;
+}
+
 void Communicator::send(int to, int tag, std::span<const std::byte> bytes) const {
   if (size_ == 1) fail("send: a job of one rank has no one to send to");
   MPI_Send(bytes.data(), checked_count(bytes.size(), "send"), MPI_BYTE, to, tag, comm_);

@@ -85,6 +85,11 @@ class Communicator {
   /// out[r] goes to rank r; returns what each rank sent to this one, indexed by source.
   std::vector<std::vector<std::byte>> alltoall(const std::vector<std::vector<std::byte>>& out) const;
 
+  /// The same as alltoall, as batched non-blocking messages: one MPI_Isend per non-empty
+  /// buffer (after an exchange of sizes), so that ranks with nothing for each other send
+  /// nothing. For sparse, large traffic (sort-middle's primitives).
+  std::vector<std::vector<std::byte>> exchange(const std::vector<std::vector<std::byte>>& out, int tag = 11) const;
+
   /// Point to point, for the compositing and sort-middle stages (which post their own
   /// non-blocking messages through handle()). Tags below 1000 are the wrapper's own.
   void send(int to, int tag, std::span<const std::byte> bytes) const;
@@ -101,7 +106,10 @@ class Communicator {
 };
 
 /// Runs `stage` on this rank and agrees on the outcome (see Communicator::agree): an
-/// exception on any rank is rethrown on all of them as RemoteError.
+/// exception on any rank is rethrown on all of them as RemoteError. A stage that talks to
+/// other ranks must call agree("") before each of its collective steps, so that a rank that
+/// failed earlier in the stage meets the others there (and a RemoteError thrown by such an
+/// agreement passes through here as it is, agreed already).
 template <class Stage>
 auto collectively(const Communicator& comm, Stage&& stage) -> decltype(stage()) {
   using Result = decltype(stage());
@@ -109,6 +117,8 @@ auto collectively(const Communicator& comm, Stage&& stage) -> decltype(stage()) 
   if constexpr (std::is_void_v<Result>) {
     try {
       stage();
+    } catch (const RemoteError&) {
+      throw;  // agreed already, inside the stage: every rank throws it
     } catch (const std::exception& e) {
       error = e.what();
       if (error.empty()) error = "unknown error";
@@ -118,6 +128,8 @@ auto collectively(const Communicator& comm, Stage&& stage) -> decltype(stage()) 
     Result result{};
     try {
       result = stage();
+    } catch (const RemoteError&) {
+      throw;
     } catch (const std::exception& e) {
       error = e.what();
       if (error.empty()) error = "unknown error";
