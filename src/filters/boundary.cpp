@@ -1,5 +1,6 @@
 #include "filters/boundary.hpp"
 
+#include "core/error.hpp"
 #include "core/timer.hpp"
 #include "filters/surface_output.hpp"
 #include "mesh/topology.hpp"
@@ -9,7 +10,13 @@ namespace strata::filters {
 mesh::Mesh boundary(const mesh::Mesh& input, const BoundaryOptions& options, FilterReport* report,
                     std::span<const std::uint8_t> keep) {
   Stopwatch clock;
-  const std::vector<mesh::CellFace> faces = mesh::exposed_faces(input, keep);
+  std::vector<mesh::CellFace> faces = mesh::exposed_faces(input, keep);
+  if (!options.interior_faces.empty()) {
+    const auto interior = options.interior_faces;
+    if (interior.size() != input.cell_count())
+      fail("boundary: interior-face mask of {} entries for {} cells", interior.size(), input.cell_count());
+    std::erase_if(faces, [interior](const mesh::CellFace& f) { return (interior[f.cell] >> f.local) & 1u; });
+  }
   const bool lines = input.dimension() == 2;
   PointGather points(input.point_count());
   std::vector<std::int32_t> connectivity;

@@ -11,6 +11,11 @@ namespace strata::filters {
 
 struct BoundaryOptions {
   bool normals = true;  ///< per-vertex "Normals" (area-weighted, outward)
+  /// Faces to treat as interior although no other cell of this mesh has them: bit f of
+  /// entry c for face f (of the cell's shape table) of cell c. A rank's piece of a
+  /// distributed mesh passes its partition-interface faces here, so that the union of the
+  /// ranks' boundaries is the true boundary. Empty (the default): no mask, no extra work.
+  std::span<const std::uint8_t> interior_faces = {};
 };
 
 /// The boundary of the whole mesh, or of the cells with keep[c] != 0. Quadrilateral faces

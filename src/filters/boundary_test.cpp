@@ -67,6 +67,26 @@ TEST(Boundary, OfSelectedCellsAndCellFieldsFollow) {
   EXPECT_EQ(hi, 2);
 }
 
+TEST(Boundary, InteriorFaceMaskHidesMarkedFaces) {
+  mesh::BoxOptions o;
+  o.shape = mesh::BoxShape::Hex;
+  o.n = 3;
+  const Mesh box = mesh::generate_box(o);
+  // Every face of every cell marked interior: nothing is left.
+  std::vector<std::uint8_t> all(box.cell_count(), 0x3f);
+  BoundaryOptions options;
+  options.interior_faces = all;
+  EXPECT_EQ(boundary(box, options).cell_count(), 0u);
+  // Only cell 0's faces marked: its three outer faces (six triangles) vanish.
+  std::vector<std::uint8_t> first(box.cell_count(), 0);
+  first[0] = 0x3f;
+  options.interior_faces = first;
+  EXPECT_EQ(boundary(box, options).cell_count(), boundary(box).cell_count() - 6);
+  std::vector<std::uint8_t> short_mask(2, 0);
+  options.interior_faces = short_mask;
+  EXPECT_THROW(boundary(box, options), Error);
+}
+
 TEST(Boundary, SurfaceMeshGivesItsBoundaryEdges) {
   const std::vector<float> xyz = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
   const std::vector<std::int32_t> conn = {0, 1, 2, 0, 2, 3};
