@@ -1,0 +1,167 @@
+#include "parallel/partition.hpp"
+
+#include <metis.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+#include "core/timer.hpp"
+#include "mesh/topology.hpp"
+#include "parallel/shell_partition.hpp"
+
+namespace strata::parallel {
+namespace {
+
+// Faces between cells of different parts, over the dual graph's rows (each face is seen
+// from both of its cells).
+std::int64_t graph_edge_cut(const mesh::DualGraph& graph, std::span<const std::int32_t> part) {
+  std::int64_t cut = 0;
+  for (std::size_t c = 0; c + 1 < graph.offsets.size(); ++c)
+    for (std::uint32_t k = graph.offsets[c]; k < graph.offsets[c + 1]; ++k) cut += part[c] != part[graph.neighbors[k]];
+  return cut / 2;
+}
+
+// Integer vertex weights for METIS: scaled so that the heaviest cell weighs 1000 (or less
+// where the total would overflow idx_t), and rounded up so that no cell with a positive
+// cost weighs nothing.
+std::vector<idx_t> integer_weights(std::span<const double> weights) {
+  const double heaviest = weights.empty() ? 0 : *std::max_element(weights.begin(), weights.end());
+  if (!(heaviest > 0)) return {};  // all zero: every cell counts the same
+  const double limit = static_cast<double>(std::numeric_limits<idx_t>::max()) / 2 / static_cast<double>(weights.size());
+  const double scale = std::min(1000.0, std::max(1.0, std::floor(limit))) / heaviest;
+  std::vector<idx_t> out(weights.size());
+  for (std::size_t c = 0; c < weights.size(); ++c) out[c] = static_cast<idx_t>(std::ceil(weights[c] * scale));
+  return out;
+}
+
+Partition metis_partition(const mesh::Mesh& mesh, int parts, std::span<const double> weights, int seed) {
+  Partition result;
+  result.method = "metis";
+  result.parts = parts;
+  const std::size_t n = mesh.cell_count();
+  result.part.assign(n, 0);
+  if (parts == 1 || n == 0) return result;
+  if (static_cast<std::size_t>(parts) >= n) {
+    // One cell per part and the rest empty: METIS refuses more parts than vertices.
+    for (std::size_t c = 0; c < n; ++c) result.part[c] = static_cast<std::int32_t>(c);
+  } else {
+    const mesh::DualGraph graph = mesh::dual_graph(mesh::unique_faces(mesh), n);
+    std::vector<idx_t> xadj(graph.offsets.begin(), graph.offsets.end());
+    std::vector<idx_t> adjncy(graph.neighbors.begin(), graph.neighbors.end());
+    std::vector<idx_t> vwgt = integer_weights(weights);
+    idx_t nvtxs = static_cast<idx_t>(n), ncon = 1, nparts = parts, objval = 0;
+    idx_t options[METIS_NOPTIONS];
+    METIS_SetDefaultOptions(options);
+    options[METIS_OPTION_UFACTOR] = 50;  // 1.05: the imbalance target
+    options[METIS_OPTION_SEED] = seed;
+    options[METIS_OPTION_NUMBERING] = 0;
+    std::vector<idx_t> part(n);
+    const int status =
+        METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.empty() ? nullptr : vwgt.data(), nullptr,
+                            nullptr, &nparts, nullptr, nullptr, options, &objval, part.data());
+    if (status != METIS_OK)
+      fail("partition: METIS_PartGraphKway failed (status {}) for {} parts of {} cells", status, parts, n);
+    for (std::size_t c = 0; c < n; ++c) result.part[c] = static_cast<std::int32_t>(part[c]);
+    result.edge_cut = graph_edge_cut(graph, result.part);
+    return result;
+  }
+  if (n > 1) result.edge_cut = graph_edge_cut(mesh::dual_graph(mesh::unique_faces(mesh), n), result.part);
+  return result;
+}
+
+Partition block_partition(const mesh::Mesh& mesh, int parts) {
+  Partition result;
+  result.method = "blocks";
+  result.parts = parts;
+  const std::size_t n = mesh.cell_count();
+  result.part.resize(n);
+  for (std::size_t c = 0; c < n; ++c)
+    result.part[c] = static_cast<std::int32_t>(static_cast<double>(c) * parts / static_cast<double>(n));
+  if (parts > 1 && n > 1) result.edge_cut = graph_edge_cut(mesh::dual_graph(mesh::unique_faces(mesh), n), result.part);
+  return result;
+}
+
+}  // namespace
+
+PartitionMethod partition_method_from_name(std::string_view name) {
+  if (name == "auto") return PartitionMethod::Auto;
+  if (name == "metis") return PartitionMethod::Metis;
+  if (name == "shell") return PartitionMethod::Shell;
+  if (name == "blocks") return PartitionMethod::Blocks;
+  fail("partition: unknown method '{}' (auto, metis, shell or blocks)", name);
+}
+
+std::string_view partition_method_name(PartitionMethod method) {
+  switch (method) {
+    case PartitionMethod::Auto:
+      return "auto";
+    case PartitionMethod::Metis:
+      return "metis";
+    case PartitionMethod::Shell:
+      return "shell";
+    case PartitionMethod::Blocks:
+      return "blocks";
+  }
+  return "?";
+}
+
+std::vector<double> cell_weights(const mesh::Mesh& mesh, const std::string& weight_field) {
+  if (weight_field.empty()) return {};
+  const mesh::Field* field = mesh.fields().find(weight_field, mesh::Association::Cell);
+  if (!field) {
+    if (mesh.fields().find(weight_field))
+      fail("partition: weight field '{}' is not a cell field (weights are per cell)", weight_field);
+    fail("partition: no cell field '{}' for the weights (fields: {})", weight_field,
+         mesh.fields().empty() ? std::string("none") : mesh.fields().describe());
+  }
+  if (field->data.components() != 1)
+    fail("partition: weight field '{}' has {} components (need 1)", weight_field, field->data.components());
+  std::vector<double> weights = field->data.to_vector<double>();
+  for (std::size_t c = 0; c < weights.size(); ++c)
+    if (!(weights[c] >= 0) || !std::isfinite(weights[c]))
+      fail("partition: weight field '{}' is {} at cell {} (weights must be finite and >= 0)", weight_field, weights[c],
+           c);
+  return weights;
+}
+
+double partition_imbalance(std::span<const std::int32_t> part, std::span<const double> weights, int parts) {
+  std::vector<double> load(static_cast<std::size_t>(parts), 0);
+  double total = 0;
+  for (std::size_t c = 0; c < part.size(); ++c) {
+    const double w = weights.empty() ? 1.0 : weights[c];
+    load[static_cast<std::size_t>(part[c])] += w;
+    total += w;
+  }
+  if (!(total > 0)) return 1;
+  return *std::max_element(load.begin(), load.end()) / (total / parts);
+}
+
+Partition partition_mesh(const mesh::Mesh& mesh, const PartitionOptions& options) {
+  if (options.parts < 1) fail("partition: {} parts (need at least 1)", options.parts);
+  const std::vector<double> weights = cell_weights(mesh, options.weight_field);
+  const auto* shell = std::get_if<mesh::ShellGrid>(&mesh.geometry());
+  PartitionMethod method = options.method;
+  if (method == PartitionMethod::Auto) method = shell ? PartitionMethod::Shell : PartitionMethod::Metis;
+  if (method == PartitionMethod::Shell && !shell)
+    fail("partition: the shell method needs a shell grid, not an {} mesh", mesh.kind_name());
+  Stopwatch clock;
+  Partition result;
+  switch (method) {
+    case PartitionMethod::Shell:
+      result = partition_shell(*shell, options.parts);
+      break;
+    case PartitionMethod::Blocks:
+      result = block_partition(mesh, options.parts);
+      break;
+    default:
+      result = metis_partition(mesh, options.parts, weights, options.seed);
+      break;
+  }
+  result.seconds = clock.seconds();
+  result.imbalance = partition_imbalance(result.part, weights, result.parts);
+  return result;
+}
+
+}  // namespace strata::parallel
