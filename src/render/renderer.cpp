@@ -25,6 +25,7 @@ const Framebuffer& Renderer::render(const Scene& scene, const Camera& camera, co
     fail("image size {}x{} is not within 1x1 .. {}x{}", options.width, options.height, 16384 / scale, 16384 / scale);
   if (options.transparent_layers < 1 || options.transparent_layers > kMaxTransparentLayers)
     fail("transparent layers {} is not in 1..{}", options.transparent_layers, kMaxTransparentLayers);
+  if (options.transparent_out && options.ssaa) fail("transparent fragments are handed back without supersampling only");
   const int width = options.width * scale, height = options.height * scale;
   Framebuffer& target = raster_;
   target.resize(width, height);
@@ -66,7 +67,7 @@ const Framebuffer& Renderer::render(const Scene& scene, const Camera& camera, co
   binner_.build(draws, frame, grid);
   if (transparent) {
     if (!transparent_) transparent_ = std::make_shared<TransparentPass>();
-    transparent_->begin_frame(see_through, frame, grid, options.transparent_layers);
+    transparent_->begin_frame(see_through, frame, grid, options.transparent_layers, options.transparent_out != nullptr);
   }
   s.bin_s = clock.seconds();
 
@@ -84,6 +85,14 @@ const Framebuffer& Renderer::render(const Scene& scene, const Camera& camera, co
       if (transparent) transparent_->composite_tile(t, grid, see_through, settings, buffer, frame, target);
     }
   });
+  if (TransparentFragments* out = options.transparent_out) {
+    if (transparent) {
+      transparent_->collect(grid, *out);
+    } else {  // none this frame; the opacities still, which the other ranks' fragments use
+      *out = TransparentFragments{width, height, {}, {}, std::vector<float>(drawables.size())};
+      for (std::size_t k = 0; k < drawables.size(); ++k) out->opacity[k] = drawables[k].source.opacity;
+    }
+  }
   s.raster_s = clock.seconds();
 
   if (options.ssaa) {

@@ -23,6 +23,9 @@
 
 namespace strata::render {
 
+class TransparentPass;
+struct TransparentFragments;
+
 struct RenderOptions {
   int width = 1280, height = 1024;
   Rgba8 background{82, 87, 110, 255};  ///< ParaView's default (0.32, 0.34, 0.43)
@@ -34,6 +37,10 @@ struct RenderOptions {
   /// Transparent fragments kept per pixel (per sample with ssaa), 1 to 64; a pixel with more
   /// keeps its nearest ones (transparency.hpp). Each thread holds 4096 (12 K + 1) bytes.
   int transparent_layers = 8;
+  /// Set: the transparent surfaces' fragments are handed back here (shaded, per pixel,
+  /// transparency.hpp) instead of composited, and the image holds the opaque surfaces only;
+  /// for compositing across ranks (parallel/transparent_composite.hpp). Needs ssaa off.
+  TransparentFragments* transparent_out = nullptr;
 };
 
 struct RenderStats {
@@ -52,7 +59,6 @@ struct RenderStats {
 /// 30 degrees) fitted to the scene's bounds, as vtkRenderer::ResetCamera does.
 Camera fit_camera(const Scene& scene, int width, int height, Camera camera = {});
 
-class TransparentPass;
 
 class Renderer {
  public:

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 
 #include "render/shading.hpp"
 
@@ -16,27 +17,13 @@ inline bool nearer(const Fragment& a, const Fragment& b) {
   return a.depth < b.depth || (a.depth == b.depth && a.triangle < b.triangle);
 }
 
-/// A fragment after shading, in compositing order.
-struct Shaded {
-  float depth;
-  std::uint32_t drawable;
-  std::uint32_t rgba;
-};
+}  // namespace
 
-/// Compositing order: depth, then drawable, then colour. Fragments equal in all three are
-/// interchangeable, so the result does not depend on which triangle came first.
-inline bool before(const Shaded& a, const Shaded& b) {
-  if (a.depth != b.depth) return a.depth < b.depth;
-  if (a.drawable != b.drawable) return a.drawable < b.drawable;
-  return a.rgba < b.rgba;
-}
-
-/// Front-to-back "over" of n shaded fragments onto the opaque colour `under` (RGBA8 bytes).
-void composite(const Shaded* s, int n, const std::vector<FrameDrawable>& draws, std::uint8_t* under) {
+void composite_fragments(const ShadedFragment* s, int n, const float* opacity, std::uint8_t* under) {
   float acc[3] = {0, 0, 0};
   float t = 1;  // transmittance of the layers so far
   for (int j = 0; j < n; ++j) {
-    const float a = draws[s[j].drawable].prepared->source.opacity;
+    const float a = opacity[s[j].drawable];
     for (int c = 0; c < 3; ++c) acc[c] += t * a * static_cast<float>((s[j].rgba >> (8 * c)) & 0xffu);
     t *= 1 - a;
   }
@@ -46,8 +33,6 @@ void composite(const Shaded* s, int n, const std::vector<FrameDrawable>& draws, 
   }
   under[3] = 255;
 }
-
-}  // namespace
 
 KBuffer::KBuffer(int layers)
     : layers_(layers),
@@ -84,8 +69,14 @@ std::size_t KBuffer::bytes(int layers) {
 struct TransparentPass::PerThread {
   KBuffer fragments{1};
   TileBuffer scratch;  // the opaque rasterizer's own depth test, unused here
-  std::vector<Shaded> shaded;
+  std::vector<ShadedFragment> shaded;
   std::size_t kept = 0, dropped = 0;
+};
+
+struct TransparentPass::Captured {
+  std::vector<std::uint32_t> pixel;  ///< image pixel index, ascending
+  std::vector<std::uint8_t> count;   ///< its fragments
+  std::vector<ShadedFragment> fragments;
 };
 
 struct TransparentPass::Threads {
@@ -102,9 +93,20 @@ TransparentPass::PerThread& TransparentPass::local() {
 }
 
 void TransparentPass::begin_frame(const std::vector<FrameDrawable>& draws, const FrameTransform& frame,
-                                  const TileGrid& grid, int layers) {
+                                  const TileGrid& grid, int layers, bool capture) {
   layers_ = layers;
   binner_.build(draws, frame, grid);
+  opacity_.resize(draws.size());
+  for (std::size_t k = 0; k < draws.size(); ++k) opacity_[k] = draws[k].prepared->source.opacity;
+  capture_ = capture;
+  if (capture) {
+    captured_.resize(static_cast<std::size_t>(grid.count()));
+    for (Captured& c : captured_) {
+      c.pixel.clear();
+      c.count.clear();
+      c.fragments.clear();
+    }
+  }
   for (PerThread& p : threads_->local) p.kept = p.dropped = 0;
 }
 
@@ -133,7 +135,8 @@ void TransparentPass::composite_tile(int tile, const TileGrid& grid, const std::
   settings.hook = &keep;
   rasterize_tile(tile, grid, binner_, draws, settings, p.scratch);
 
-  std::vector<Shaded>& shaded = p.shaded;
+  std::vector<ShadedFragment>& shaded = p.shaded;
+  Captured* captured = capture_ ? &captured_[static_cast<std::size_t>(tile)] : nullptr;
   shaded.resize(static_cast<std::size_t>(kb.layers()));
   const int width = target.width();
   for (int y = 0; y < opaque.height; ++y) {
@@ -147,13 +150,45 @@ void TransparentPass::composite_tile(int tile, const TileGrid& grid, const std::
         shaded[j] = {f[j].depth, static_cast<std::uint32_t>(drawable_index(draws, f[j].triangle)),
                      shade_fragment(f[j].primitive, x0 + x, y0 + y, draws, binner_, frame)};
         // Already in depth order: this only reorders fragments tied in depth.
-        for (int k = j; k > 0 && before(shaded[k], shaded[k - 1]); --k) std::swap(shaded[k], shaded[k - 1]);
+        for (int k = j; k > 0 && composites_before(shaded[k], shaded[k - 1]); --k) std::swap(shaded[k], shaded[k - 1]);
       }
-      composite(shaded.data(), n, draws, row + 4 * x);
+      if (captured) {
+        captured->pixel.push_back(static_cast<std::uint32_t>(static_cast<std::size_t>(y0 + y) * width + x0 + x));
+        captured->count.push_back(static_cast<std::uint8_t>(n));
+        captured->fragments.insert(captured->fragments.end(), shaded.begin(), shaded.begin() + n);
+      } else {
+        composite_fragments(shaded.data(), n, opacity_.data(), row + 4 * x);
+      }
       p.kept += static_cast<std::size_t>(n);
     }
   }
   p.dropped += kb.dropped() - dropped_before;
+}
+
+void TransparentPass::collect(const TileGrid& grid, TransparentFragments& out) const {
+  out.width = grid.width;
+  out.height = grid.height;
+  out.opacity = opacity_;
+  out.fragments.clear();
+  out.offsets.clear();
+  std::size_t total = 0;
+  for (const Captured& c : captured_) total += c.fragments.size();
+  if (!capture_ || total == 0) return;
+  // Counts, then their running sum; tiles own disjoint pixels, so each copies on its own.
+  const std::size_t pixels = static_cast<std::size_t>(grid.width) * static_cast<std::size_t>(grid.height);
+  out.offsets.assign(pixels + 1, 0);
+  for (const Captured& c : captured_)
+    for (std::size_t k = 0; k < c.pixel.size(); ++k) out.offsets[c.pixel[k] + 1] = c.count[k];
+  for (std::size_t i = 0; i < pixels; ++i) out.offsets[i + 1] += out.offsets[i];
+  out.fragments.resize(total);
+  tbb::parallel_for(std::size_t{0}, captured_.size(), [&](std::size_t t) {
+    const Captured& c = captured_[t];
+    const ShadedFragment* from = c.fragments.data();
+    for (std::size_t k = 0; k < c.pixel.size(); ++k) {
+      std::copy(from, from + c.count[k], out.fragments.begin() + out.offsets[c.pixel[k]]);
+      from += c.count[k];
+    }
+  });
 }
 
 std::size_t TransparentPass::kept() const {

@@ -68,6 +68,41 @@ class KBuffer {
 
 inline constexpr int kMaxTransparentLayers = 64;
 
+/// A transparent fragment after shading: what is composited, here and across ranks.
+struct ShadedFragment {
+  float depth;
+  std::uint32_t drawable;  ///< index in the scene (its opacity)
+  std::uint32_t rgba;      ///< shaded colour, packed as Rgba8::packed
+};
+
+/// Compositing order: depth, then drawable, then colour. Fragments equal in all three are
+/// interchangeable, so the result does not depend on which triangle came first.
+inline bool composites_before(const ShadedFragment& a, const ShadedFragment& b) {
+  if (a.depth != b.depth) return a.depth < b.depth;
+  if (a.drawable != b.drawable) return a.drawable < b.drawable;
+  return a.rgba < b.rgba;
+}
+
+/// Front-to-back "over" of n shaded fragments (in composites_before order) onto the opaque
+/// colour `under` (RGBA8 bytes), drawable d having opacity[d]. The one compositing function
+/// of the serial renderer and of the parallel compositor, so their results are bit-equal.
+void composite_fragments(const ShadedFragment* s, int n, const float* opacity, std::uint8_t* under);
+
+/// A frame's transparent fragments handed back instead of composited
+/// (RenderOptions::transparent_out): per pixel (rows top to bottom) the kept fragments,
+/// shaded and in composites_before order, in compressed rows: pixel i's are
+/// fragments[offsets[i] .. offsets[i + 1]).
+struct TransparentFragments {
+  int width = 0, height = 0;
+  std::vector<std::uint32_t> offsets;  ///< width * height + 1 (empty when no pixel has any)
+  std::vector<ShadedFragment> fragments;
+  std::vector<float> opacity;  ///< per drawable of the scene
+  std::size_t count(std::size_t pixel) const {
+    return offsets.empty() ? 0 : offsets[pixel + 1] - offsets[pixel];
+  }
+  const ShadedFragment* at(std::size_t pixel) const { return fragments.data() + (offsets.empty() ? 0 : offsets[pixel]); }
+};
+
 /// Splits a frame's drawables: `transparent` gets the surfaces whose opacity is below 1
 /// (and no lines), which `draws` then no longer draws. False when there are none.
 bool split_transparent(std::vector<FrameDrawable>& draws, std::vector<FrameDrawable>& transparent);
@@ -80,13 +115,17 @@ class TransparentPass {
   ~TransparentPass();
   /// Frame setup: bins the transparent drawables' surfaces (those with draw_surface set in
   /// `draws`) and makes sure the k-buffers have `layers` slots; counters are reset.
+  /// With `capture`, composite_tile keeps the shaded fragments (for collect) instead of
+  /// compositing them.
   void begin_frame(const std::vector<FrameDrawable>& draws, const FrameTransform& frame, const TileGrid& grid,
-                   int layers);
+                   int layers, bool capture = false);
   /// Composites tile `tile`'s transparent fragments over the opaque colour already in
   /// `target`, whose opaque depth is `opaque`'s. Called from the tile loop (any thread).
   void composite_tile(int tile, const TileGrid& grid, const std::vector<FrameDrawable>& draws,
                       const RasterSettings& opaque_settings, const TileBuffer& opaque, const FrameTransform& frame,
                       Framebuffer& target);
+  /// The captured fragments of the frame (begin_frame with capture) as per-pixel lists.
+  void collect(const TileGrid& grid, TransparentFragments& out) const;
   const Binner& binner() const { return binner_; }
   /// Fragments kept and dropped (overflow) over the frame, summed over threads.
   std::size_t kept() const;
@@ -97,6 +136,10 @@ class TransparentPass {
   PerThread& local();
   Binner binner_;
   int layers_ = 0;
+  std::vector<float> opacity_;  ///< per drawable
+  bool capture_ = false;
+  struct Captured;  ///< per tile: its pixels' fragments
+  std::vector<Captured> captured_;
   struct Threads;
   std::unique_ptr<Threads> threads_;
 };
