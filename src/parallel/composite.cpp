@@ -1,0 +1,163 @@
+#include "parallel/composite.hpp"
+
+#include <array>
+
+#include "core/error.hpp"
+#include "core/timer.hpp"
+#include "parallel/composite_schedule.hpp"
+#include "parallel/rle.hpp"
+
+namespace strata::parallel {
+namespace {
+
+constexpr int kTagBase = 1000;  // + round; the gather uses + the round count
+
+/// Message buffers kept from frame to frame (growing only), so that a steady stream of
+/// frames does not fault in fresh pages for every message.
+struct Buffers {
+  std::vector<std::vector<std::byte>> slots;
+  std::byte* get(std::size_t slot, std::size_t bytes) {
+    if (slots.size() <= slot) slots.resize(slot + 1);
+    if (slots[slot].size() < bytes) slots[slot].resize(bytes);
+    return slots[slot].data();
+  }
+};
+Buffers& send_buffers() {
+  thread_local Buffers b;
+  return b;
+}
+Buffers& recv_buffers() {
+  thread_local Buffers b;
+  return b;
+}
+
+/// Every rank's active rectangle (an allgather of 4 ints each).
+std::vector<PixelRect> allgather_rects(const Communicator& comm, const PixelRect& mine) {
+  std::vector<PixelRect> all(static_cast<std::size_t>(comm.size()));
+  if (comm.size() == 1) {
+    all[0] = mine;
+    return all;
+  }
+  static_assert(sizeof(PixelRect) == 4 * sizeof(int));
+  MPI_Allgather(&mine, 4, MPI_INT, all.data(), 4, MPI_INT, comm.handle());
+  return all;
+}
+
+/// One exchange: rank `me` receives rect_in[k] from from[k] and sends rect_out[k] to to[k]
+/// (only non-empty rectangles travel), merging as messages arrive.
+struct Exchange {
+  std::vector<int> from, to;
+  std::vector<PixelRect> rect_in, rect_out;
+};
+
+void run_exchange(const Communicator& comm, const Exchange& x, int tag, render::Framebuffer& image, bool rle,
+                  Decode mode, CompositeStats& s) {
+  std::vector<MPI_Request> recv(x.from.size()), send(x.to.size());
+  Buffers& rb = recv_buffers();
+  Buffers& sb = send_buffers();
+  // Every receive first, so that no send waits for its receiver to get there.
+  for (std::size_t k = 0; k < x.from.size(); ++k) {
+    const std::size_t cap = max_encoded_bytes(x.rect_in[k], rle);
+    MPI_Irecv(rb.get(k, cap), static_cast<int>(cap), MPI_BYTE, x.from[k], tag, comm.handle(), &recv[k]);
+  }
+  for (std::size_t k = 0; k < x.to.size(); ++k) {
+    std::byte* out = sb.get(k, max_encoded_bytes(x.rect_out[k], rle));
+    const std::size_t n = encode_rect(image, x.rect_out[k], rle, out);
+    MPI_Isend(out, static_cast<int>(n), MPI_BYTE, x.to[k], tag, comm.handle(), &send[k]);
+    s.bytes_sent += n;
+    ++s.messages;
+  }
+  // Merge in arrival order: the merge rule makes the order irrelevant.
+  for (std::size_t done = 0; done < recv.size(); ++done) {
+    int k = 0;
+    MPI_Status status;
+    MPI_Waitany(static_cast<int>(recv.size()), recv.data(), &k, &status);
+    int bytes = 0;
+    MPI_Get_count(&status, MPI_BYTE, &bytes);
+    decode_into({rb.slots[static_cast<std::size_t>(k)].data(), static_cast<std::size_t>(bytes)}, image, mode);
+  }
+  MPI_Waitall(static_cast<int>(send.size()), send.data(), MPI_STATUSES_IGNORE);
+}
+
+}  // namespace
+
+const char* to_string(CompositeStrategy strategy) {
+  switch (strategy) {
+    case CompositeStrategy::DirectSend: return "direct-send";
+    case CompositeStrategy::BinarySwap: return "binary-swap";
+    case CompositeStrategy::RadixK: return "radix-k";
+  }
+  return "?";
+}
+
+std::vector<PixelRect> composite_regions(int ranks, int width, int height, const CompositeOptions& options) {
+  const auto rounds = detail::schedule(ranks, width, height, options);
+  if (rounds.empty()) return {PixelRect{0, 0, width, height}};
+  return rounds.back().keep;
+}
+
+PixelRect composite(const Communicator& comm, render::Framebuffer& image, const CompositeOptions& options,
+                    CompositeStats* stats) {
+  Stopwatch clock;
+  CompositeStats s;
+  const int p = comm.size(), me = comm.rank();
+  const auto rounds = detail::schedule(p, image.width(), image.height(), options);
+  const auto active = detail::active_after_rounds(rounds, allgather_rects(comm, active_rect(image)));
+  s.rounds = static_cast<int>(rounds.size());
+
+  for (std::size_t i = 0; i < rounds.size(); ++i) {
+    const detail::Round& round = rounds[i];
+    const std::vector<PixelRect>& act = active[i];
+    Exchange x;
+    for (int from : round.recvs[me]) {
+      const PixelRect r = intersect(act[static_cast<std::size_t>(from)], round.keep[me]);
+      if (r.empty()) continue;
+      x.from.push_back(from);
+      x.rect_in.push_back(r);
+    }
+    for (int to : round.sends[me]) {
+      const PixelRect r = intersect(act[me], round.keep[static_cast<std::size_t>(to)]);
+      if (r.empty()) {
+        ++s.skipped;
+        continue;
+      }
+      x.to.push_back(to);
+      x.rect_out.push_back(r);
+    }
+    run_exchange(comm, x, kTagBase + static_cast<int>(i), image, options.rle, Decode::Merge, s);
+  }
+
+  const PixelRect whole_image = whole(image);
+  PixelRect region = rounds.empty() ? whole_image : rounds.back().keep[me];
+  if (options.gather && p > 1) {
+    // Every finished region to rank 0. Rank 0's pixels outside its own region are a merge
+    // of some ranks' pixels, never nearer than the final ones, so merging each region in
+    // gives the final image (and its inactive pixels are the background there already).
+    Stopwatch gather_clock;
+    const std::vector<PixelRect>& act = active.back();
+    const std::vector<PixelRect>& regions = rounds.back().keep;
+    Exchange x;
+    if (me == 0) {
+      for (int r = 1; r < p; ++r) {
+        const PixelRect rect = intersect(act[static_cast<std::size_t>(r)], regions[static_cast<std::size_t>(r)]);
+        if (rect.empty()) continue;
+        x.from.push_back(r);
+        x.rect_in.push_back(rect);
+      }
+    } else {
+      const PixelRect rect = intersect(act[me], region);
+      if (!rect.empty()) {
+        x.to.push_back(0);
+        x.rect_out.push_back(rect);
+      }
+    }
+    run_exchange(comm, x, kTagBase + static_cast<int>(rounds.size()), image, options.rle, Decode::Merge, s);
+    region = me == 0 ? whole_image : PixelRect{};
+    s.gather_s = gather_clock.seconds();
+  }
+  s.seconds = clock.seconds();
+  if (stats) *stats = s;
+  return region;
+}
+
+}  // namespace strata::parallel
