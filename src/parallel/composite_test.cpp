@@ -11,6 +11,7 @@
 #include "mesh/generate.hpp"
 #include "parallel/composite_schedule.hpp"
 #include "parallel/rle.hpp"
+#include "parallel/transparent_composite.hpp"
 #include "render/render_test_support.hpp"
 #include "render/renderer.hpp"
 
@@ -214,11 +215,14 @@ Shapes shapes(bool transparent) {
     s.colors = {{230, 80, 60, 255}, {60, 200, 90, 255}, {70, 90, 230, 255}, {200, 200, 200, 255}};
     s.opacity = {1, 1, 1, 1};
   } else {
+    // An opaque core inside two spheres and the cube, all three at opacity 0.4 (up to six
+    // layers a pixel, within the default K = 8), and an opaque sphere outside in front of part.
     s.meshes = {render::testing::uv_sphere(0.2, 20, 28, {0.5, 0.5, 0.5}),
                 render::testing::uv_sphere(0.32, 24, 32, {0.5, 0.5, 0.5}),
-                render::testing::uv_sphere(0.45, 28, 36, {0.5, 0.5, 0.5}), std::move(cube)};
-    s.colors = {{230, 80, 60, 255}, {60, 200, 90, 255}, {70, 90, 230, 255}, {200, 200, 200, 255}};
-    s.opacity = {1, 0.4f, 0.4f, 1};
+                render::testing::uv_sphere(0.45, 28, 36, {0.5, 0.5, 0.5}), std::move(cube),
+                render::testing::uv_sphere(0.25, 20, 28, {1.2, 0.9, 1.0})};
+    s.colors = {{230, 80, 60, 255}, {60, 200, 90, 255}, {70, 90, 230, 255}, {200, 200, 200, 255}, {220, 200, 40, 255}};
+    s.opacity = {1, 0.4f, 0.4f, 0.4f, 1};
   }
   return s;
 }
@@ -258,6 +262,62 @@ TEST(Composite, SplitRenderEqualsTheOneRankRender) {
     composite(comm, image, o);
     if (comm.is_root()) {
       EXPECT_EQ(differences(image, want, whole(image)), 0u) << p << " ranks, " << describe(o);
+    }
+  }
+}
+
+/// The largest difference of any colour channel between a and b, and the pixels that differ.
+std::pair<int, std::size_t> color_difference(const Framebuffer& a, const Framebuffer& b) {
+  int most = 0;
+  std::size_t pixels = 0;
+  for (std::size_t i = 0; i < a.pixel_count(); ++i) {
+    int d = 0;
+    for (int c = 0; c < 4; ++c) d = std::max(d, std::abs(int(a.color()[4 * i + c]) - int(b.color()[4 * i + c])));
+    most = std::max(most, d);
+    pixels += d > 0;
+  }
+  return {most, pixels};
+}
+
+/// Transparent nested surfaces split by triangles: equal to the one-rank render while no pixel
+/// holds more than K fragments (K = 8: exact). With K = 3, below the six layers, both keep the
+/// K nearest; measured exact too at 1-5 ranks (no ties in depth here), asserted within the
+/// bound of what the dropped layers can change.
+TEST(Composite, TransparentSplitRenderEqualsTheOneRankRender) {
+  const auto comm = Communicator::world();
+  const int p = comm.size(), w = 160, h = 120;
+  const Shapes s = shapes(true);
+  const render::Camera camera = camera_for(s, w, h);
+  for (int layers : {8, 3}) {
+    render::RenderOptions ro{.width = w, .height = h};
+    ro.transparent_layers = layers;
+    render::RenderStats serial_stats;
+    const Framebuffer want = render::Renderer().render(scene_of(s, 0, 1), camera, ro, &serial_stats);
+    ASSERT_GT(serial_stats.transparent_fragments, 5000u);
+    render::TransparentFragments fragments;
+    ro.transparent_out = &fragments;
+    const Framebuffer mine = render::Renderer().render(scene_of(s, comm.rank(), p), camera, ro);
+    for (const CompositeOptions& o : all_options()) {
+      if (!o.gather) continue;
+      Framebuffer image = mine;
+      CompositeStats stats;
+      composite_transparent(comm, image, fragments, o, layers, &stats);
+      const std::size_t dropped = static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(stats.fragments_dropped)));
+      if (!comm.is_root()) continue;
+      const auto [most, pixels] = color_difference(image, want);
+      const std::string what = fmt::format("K={}, {} ranks, {}: {} pixels differ, by up to {}", layers, p, describe(o),
+                                           pixels, most);
+      if (layers == 8) {
+        EXPECT_EQ(serial_stats.transparent_dropped, 0u);
+        EXPECT_EQ(dropped, 0u);
+        EXPECT_EQ(pixels, 0u) << what;
+      } else {
+        // Overflow: the same K nearest layers unless tied in depth; anything dropped lies
+        // behind K layers of opacity 0.4, so it moves a pixel by at most 0.6^3 of full scale.
+        EXPECT_GT(serial_stats.transparent_dropped, 0u);
+        EXPECT_LE(most, 56) << what;
+        if (o.strategy == CompositeStrategy::BinarySwap && o.rle) std::printf("[ measured ] %s\n", what.c_str());
+      }
     }
   }
 }
