@@ -24,6 +24,9 @@
 
 namespace strata::render {
 
+class TransparentPass;
+struct TransparentFragments;
+
 struct RenderOptions {
   int width = 1280, height = 1024;
   Rgba8 background{82, 87, 110, 255};  ///< ParaView's default (0.32, 0.34, 0.43)
@@ -45,6 +48,11 @@ struct RenderOptions {
   /// ... and, when not empty, which rows of 64x64 tiles to draw (one flag per tile row; the
   /// other rows are left undefined): a sort-middle band owner's rows.
   std::vector<std::uint8_t> tile_rows{};
+  /// Set: the transparent surfaces' fragments are handed back here (shaded, per pixel,
+  /// transparency.hpp) instead of composited, and the image holds the opaque surfaces only;
+  /// for compositing across ranks (parallel/transparent_composite.hpp). With ssaa, needs
+  /// resolve_ssaa off (fragments are per raster sample).
+  TransparentFragments* transparent_out = nullptr;
 };
 
 struct RenderStats {
@@ -63,7 +71,6 @@ struct RenderStats {
 /// 30 degrees) fitted to the scene's bounds, as vtkRenderer::ResetCamera does.
 Camera fit_camera(const Scene& scene, int width, int height, Camera camera = {});
 
-class TransparentPass;
 
 class Renderer {
  public:
