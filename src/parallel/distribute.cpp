@@ -29,8 +29,10 @@ void check_partition(const mesh::Mesh& global, const Partition& partition) {
 
 }  // namespace
 
-std::vector<LocalPiece> extract_pieces(const mesh::Mesh& global, const Partition& partition) {
-  check_partition(global, partition);
+namespace {
+
+// The pieces of every part, or of part `only` alone (the others left empty).
+std::vector<LocalPiece> build_pieces(const mesh::Mesh& global, const Partition& partition, int only) {
   const std::size_t ncells = global.cell_count(), npoints = global.point_count();
   const auto parts = static_cast<std::size_t>(partition.parts);
   const auto& part = partition.part;
@@ -53,7 +55,7 @@ std::vector<LocalPiece> extract_pieces(const mesh::Mesh& global, const Partition
   mesh::visit_cells(global, [&](const auto& s) {
     mesh::CellIds ids;
     for (std::size_t c = 0; c < ncells; ++c) {
-      cells[static_cast<std::size_t>(part[c])].push_back(static_cast<std::int64_t>(c));
+      if (only < 0 || part[c] == only) cells[static_cast<std::size_t>(part[c])].push_back(static_cast<std::int64_t>(c));
       s.get(c, ids);
       for (int k = 0; k < ids.count; ++k) {
         auto& first = first_part[static_cast<std::size_t>(ids.ids[k])];
@@ -67,6 +69,7 @@ std::vector<LocalPiece> extract_pieces(const mesh::Mesh& global, const Partition
   std::vector<LocalPiece> pieces(parts);
   std::vector<std::int32_t> local(npoints, -1);  // global point -> local, reset after each part
   for (std::size_t q = 0; q < parts; ++q) {
+    if (only >= 0 && q != static_cast<std::size_t>(only)) continue;
     LocalPiece& piece = pieces[q];
     piece.global_cells = std::move(cells[q]);
     // The piece's points, ascending.
@@ -99,10 +102,17 @@ std::vector<LocalPiece> extract_pieces(const mesh::Mesh& global, const Partition
   return pieces;
 }
 
+}  // namespace
+
+std::vector<LocalPiece> extract_pieces(const mesh::Mesh& global, const Partition& partition) {
+  check_partition(global, partition);
+  return build_pieces(global, partition, -1);
+}
+
 LocalPiece extract_piece(const mesh::Mesh& global, const Partition& partition, int part) {
   check_partition(global, partition);
   if (part < 0 || part >= partition.parts) fail("distribute: part {} of a partition into {}", part, partition.parts);
-  auto pieces = extract_pieces(global, partition);
+  auto pieces = build_pieces(global, partition, part);
   return std::move(pieces[static_cast<std::size_t>(part)]);
 }
 

@@ -370,5 +370,49 @@ TEST(Distribute, ScotchRepartitionAndMigrate) {
   }
 }
 
+// Ranks without cells take part in adoption, PT-Scotch and migration.
+TEST(Distribute, EmptyRanksAdoptRepartitionAndMigrate) {
+  const auto comm = Communicator::world();
+  mesh::BoxOptions o;
+  o.shape = mesh::BoxShape::Hex;
+  o.n = 2;  // 8 cells, all on rank 0 to start with
+  const Mesh global = mesh::generate_box(o);
+  Partition all_on_root;
+  all_on_root.parts = comm.size();
+  all_on_root.part.assign(global.cell_count(), 0);
+  const LocalPiece start = extract_piece(global, all_on_root, comm.rank());
+  const LocalPiece adopted = adopt_local_cells(comm, start.mesh);
+  EXPECT_EQ(comm.sum(static_cast<std::int64_t>(adopted.mesh.cell_count())), 8);
+  const Partition scotch = partition_distributed(comm, adopted, opts(comm.size()));
+  EXPECT_EQ(scotch.part.size(), adopted.mesh.cell_count());
+  const LocalPiece moved = migrate(comm, adopted, scotch);
+  EXPECT_EQ(comm.sum(static_cast<std::int64_t>(moved.mesh.cell_count())), 8);
+  EXPECT_NE(moved.mesh.fields().find("gauss"), nullptr);
+  filters::BoundaryOptions bo;
+  bo.interior_faces = moved.interface_faces;
+  EXPECT_EQ(comm.sum(static_cast<std::int64_t>(filters::boundary(moved.mesh, bo).cell_count())),
+            static_cast<std::int64_t>(filters::boundary(global).cell_count()));
+}
+
+// A weight field missing on one (non-root) rank fails the parallel partition on every rank.
+TEST(Distribute, ScotchErrorOnOneRankReachesAll) {
+  const auto comm = Communicator::world();
+  const Mesh global = tet_box();
+  const Partition blocks = partition_mesh(global, opts(comm.size(), PartitionMethod::Blocks));
+  LocalPiece piece = extract_piece(global, blocks, comm.rank());
+  const int faulty = comm.size() - 1;
+  if (comm.rank() != faulty) {
+    piece.mesh.add_field(
+        {"cost", mesh::Association::Cell, DataArray::owned(std::vector<double>(piece.mesh.cell_count(), 1.0))});
+  }
+  try {
+    partition_distributed(comm, piece, opts(comm.size(), PartitionMethod::Auto, "cost"));
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no cell field 'cost' for the weights"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(comm.sum(std::int64_t{1}), comm.size());
+}
+
 }  // namespace
 }  // namespace strata::parallel
