@@ -298,10 +298,16 @@ TEST(Composite, TransparentSplitRenderEqualsTheOneRankRender) {
     ro.transparent_out = &fragments;
     const Framebuffer mine = render::Renderer().render(scene_of(s, comm.rank(), p), camera, ro);
     for (const CompositeOptions& o : all_options()) {
-      if (!o.gather) continue;
       Framebuffer image = mine;
       CompositeStats stats;
-      composite_transparent(comm, image, fragments, o, layers, &stats);
+      const PixelRect region = composite_transparent(comm, image, fragments, o, layers, &stats);
+      if (!o.gather) {  // each rank's finished band
+        std::size_t bad = 0;
+        for (int y = region.y0; y < region.y1; ++y)
+          for (int x = region.x0; x < region.x1; ++x) bad += !(image.pixel(x, y) == want.pixel(x, y));
+        EXPECT_EQ(bad, 0u) << "K=" << layers << ", " << p << " ranks, " << describe(o) << ", rank " << comm.rank();
+        continue;
+      }
       const std::size_t dropped = static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(stats.fragments_dropped)));
       if (!comm.is_root()) continue;
       const auto [most, pixels] = color_difference(image, want);
