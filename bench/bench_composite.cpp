@@ -159,15 +159,16 @@ int main(int argc, char** argv) {
           }
         }
         const double final_active =
-            static_cast<double>(std::count_if(image.depth(), image.depth() + image.pixel_count(),
-                                              [](float d) { return d < 1.0f; })) /
+            static_cast<double>(
+                std::count_if(image.depth(), image.depth() + image.pixel_count(), [](float d) { return d < 1.0f; })) /
             static_cast<double>(image.pixel_count());
         const auto bytes = comm.sum(static_cast<std::int64_t>(stats.bytes_sent));
         const auto messages = comm.sum(static_cast<std::int64_t>(stats.messages));
         if (!comm.is_root()) continue;
         nlohmann::json j;
         j["bench"] = "composite";
-        j["strategy"] = std::string(parallel::to_string(o.strategy)) + (o.strategy == CompositeStrategy::RadixK ? "-4" : "");
+        j["strategy"] =
+            std::string(parallel::to_string(o.strategy)) + (o.strategy == CompositeStrategy::RadixK ? "-4" : "");
         j["rle"] = o.rle;
         j["ranks"] = p;
         j["transparent"] = transparent;

@@ -83,9 +83,12 @@ void run_exchange(const Communicator& comm, const Exchange& x, int tag, render::
 
 const char* to_string(CompositeStrategy strategy) {
   switch (strategy) {
-    case CompositeStrategy::DirectSend: return "direct-send";
-    case CompositeStrategy::BinarySwap: return "binary-swap";
-    case CompositeStrategy::RadixK: return "radix-k";
+    case CompositeStrategy::DirectSend:
+      return "direct-send";
+    case CompositeStrategy::BinarySwap:
+      return "binary-swap";
+    case CompositeStrategy::RadixK:
+      return "radix-k";
   }
   return "?";
 }

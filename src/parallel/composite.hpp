@@ -45,13 +45,13 @@ const char* to_string(CompositeStrategy strategy);
 
 struct CompositeOptions {
   CompositeStrategy strategy = CompositeStrategy::BinarySwap;
-  int radix_k = 4;      ///< radix-k group size (rounds factor the rank count, IceT-style), >= 2
-  bool rle = true;      ///< run-length encode inactive pixels
-  bool gather = true;   ///< final image on rank 0; false: each rank keeps its finished region
+  int radix_k = 4;     ///< radix-k group size (rounds factor the rank count, IceT-style), >= 2
+  bool rle = true;     ///< run-length encode inactive pixels
+  bool gather = true;  ///< final image on rank 0; false: each rank keeps its finished region
 };
 
 struct CompositeStats {
-  double seconds = 0, gather_s = 0;  ///< the whole composite, and its gather to rank 0
+  double seconds = 0, gather_s = 0;          ///< the whole composite, and its gather to rank 0
   std::size_t bytes_sent = 0, messages = 0;  ///< by this rank, gather included
   int rounds = 0;                            ///< exchange rounds, the gather not counted
   /// Messages this rank did not send because its active rectangle and the receiver's part

@@ -123,7 +123,8 @@ std::vector<std::vector<PixelRect>> active_after_rounds(const std::vector<Round>
     for (std::size_t t = 0; t < before.size(); ++t) {
       // What it keeps of its own, grown by what it receives (each sender's rectangle in t's part).
       after[t] = intersect(before[t], round.keep[t]);
-      for (int s : round.recvs[t]) after[t] = bounding(after[t], intersect(before[static_cast<std::size_t>(s)], round.keep[t]));
+      for (int s : round.recvs[t])
+        after[t] = bounding(after[t], intersect(before[static_cast<std::size_t>(s)], round.keep[t]));
     }
     out.push_back(std::move(after));
   }

@@ -308,11 +308,12 @@ TEST(Composite, TransparentSplitRenderEqualsTheOneRankRender) {
         EXPECT_EQ(bad, 0u) << "K=" << layers << ", " << p << " ranks, " << describe(o) << ", rank " << comm.rank();
         continue;
       }
-      const std::size_t dropped = static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(stats.fragments_dropped)));
+      const std::size_t dropped =
+          static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(stats.fragments_dropped)));
       if (!comm.is_root()) continue;
       const auto [most, pixels] = color_difference(image, want);
-      const std::string what = fmt::format("K={}, {} ranks, {}: {} pixels differ, by up to {}", layers, p, describe(o),
-                                           pixels, most);
+      const std::string what =
+          fmt::format("K={}, {} ranks, {}: {} pixels differ, by up to {}", layers, p, describe(o), pixels, most);
       if (layers == 8) {
         EXPECT_EQ(serial_stats.transparent_dropped, 0u);
         EXPECT_EQ(dropped, 0u);

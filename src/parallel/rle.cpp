@@ -64,7 +64,8 @@ void decode_body(const std::byte* in, const std::byte* end, const MessageHeader&
   const PixelRect& r = h.rect;
   const std::size_t area = r.area();
   if (!h.rle) {
-    if (static_cast<std::size_t>(end - in) != 8 * area || h.pixels != area) fail("composite: raw message of the wrong size");
+    if (static_cast<std::size_t>(end - in) != 8 * area || h.pixels != area)
+      fail("composite: raw message of the wrong size");
     apply<mode>(in, area, 0, r, image);
     return;
   }

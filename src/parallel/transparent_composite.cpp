@@ -80,7 +80,8 @@ void for_each_pixel(std::span<const std::byte> message, Visit&& visit) {
     std::uint32_t pixel, count;
     std::memcpy(&pixel, pairs, 4);
     std::memcpy(&count, pairs + 4, 4);
-    if (static_cast<std::size_t>(end - body) < sizeof(ShadedFragment) * count) fail("composite: fragment message too short");
+    if (static_cast<std::size_t>(end - body) < sizeof(ShadedFragment) * count)
+      fail("composite: fragment message too short");
     visit(pixel, count, body);
     body += sizeof(ShadedFragment) * count;
   }
@@ -105,7 +106,8 @@ void exchange(const Communicator& comm, Scratch& s) {
     s.recv_offsets[static_cast<std::size_t>(r)] = static_cast<int>(total);
     total += static_cast<std::size_t>(s.recv_counts[static_cast<std::size_t>(r)]);
   }
-  if (total > static_cast<std::size_t>(std::numeric_limits<int>::max())) fail("composite: {} bytes of fragments", total);
+  if (total > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    fail("composite: {} bytes of fragments", total);
   s.recv.resize(total);
   MPI_Alltoallv(s.send.data(), s.send_counts.data(), s.send_offsets.data(), MPI_BYTE, s.recv.data(),
                 s.recv_counts.data(), s.recv_offsets.data(), MPI_BYTE, comm.handle());
@@ -119,9 +121,8 @@ PixelRect composite_transparent(const Communicator& comm, render::Framebuffer& i
   Stopwatch clock;
   const int p = comm.size(), me = comm.rank(), w = image.width();
   if (layers < 1) fail("composite: {} transparent layers", layers);
-  if (!fragments.offsets.empty() &&
-      (fragments.width != image.width() || fragments.height != image.height() ||
-       fragments.offsets.size() != image.pixel_count() + 1))
+  if (!fragments.offsets.empty() && (fragments.width != image.width() || fragments.height != image.height() ||
+                                     fragments.offsets.size() != image.pixel_count() + 1))
     fail("composite: fragments of a {}x{} image for a {}x{} one", fragments.width, fragments.height, image.width(),
          image.height());
   Scratch& sc = scratch();
@@ -140,7 +141,8 @@ PixelRect composite_transparent(const Communicator& comm, render::Framebuffer& i
   for (int o = 0; o < p; ++o) {
     const std::size_t before = sc.send.size();
     const std::size_t n = append_fragments(fragments, regions[static_cast<std::size_t>(o)], w, sc.send);
-    if (sc.send.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) fail("composite: too many fragments");
+    if (sc.send.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+      fail("composite: too many fragments");
     sc.send_offsets[static_cast<std::size_t>(o)] = static_cast<int>(before);
     sc.send_counts[static_cast<std::size_t>(o)] = static_cast<int>(sc.send.size() - before);
     if (o != me) {
@@ -160,7 +162,8 @@ PixelRect composite_transparent(const Communicator& comm, render::Framebuffer& i
   const std::size_t area = region.area();
   const int rw = region.width();
   auto local = [&](std::uint32_t i) {
-    const int y = static_cast<int>(i / static_cast<std::uint32_t>(w)), x = static_cast<int>(i % static_cast<std::uint32_t>(w));
+    const int y = static_cast<int>(i / static_cast<std::uint32_t>(w)),
+              x = static_cast<int>(i % static_cast<std::uint32_t>(w));
     if (!region.contains(x, y)) fail("composite: a fragment for pixel ({}, {}) outside this rank's region", x, y);
     return static_cast<std::size_t>(y - region.y0) * rw + static_cast<std::size_t>(x - region.x0);
   };
@@ -221,9 +224,8 @@ PixelRect composite_transparent(const Communicator& comm, render::Framebuffer& i
       const float* depth = image.depth();
       const std::uint8_t* touched = sc.touched.data();
       const std::size_t first = static_cast<std::size_t>(region.y0) * w;  // regions are whole rows
-      sc.send.resize(encode_rect(image, region, options.rle, sc.send.data(), [&](std::size_t i) {
-        return depth[i] < 1.0f || touched[i - first] != 0;
-      }));
+      sc.send.resize(encode_rect(image, region, options.rle, sc.send.data(),
+                                 [&](std::size_t i) { return depth[i] < 1.0f || touched[i - first] != 0; }));
       s.bytes_sent += sc.send.size();
       ++s.messages;
     }

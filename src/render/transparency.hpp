@@ -97,10 +97,10 @@ struct TransparentFragments {
   std::vector<std::uint32_t> offsets;  ///< width * height + 1 (empty when no pixel has any)
   std::vector<ShadedFragment> fragments;
   std::vector<float> opacity;  ///< per drawable of the scene
-  std::size_t count(std::size_t pixel) const {
-    return offsets.empty() ? 0 : offsets[pixel + 1] - offsets[pixel];
+  std::size_t count(std::size_t pixel) const { return offsets.empty() ? 0 : offsets[pixel + 1] - offsets[pixel]; }
+  const ShadedFragment* at(std::size_t pixel) const {
+    return fragments.data() + (offsets.empty() ? 0 : offsets[pixel]);
   }
-  const ShadedFragment* at(std::size_t pixel) const { return fragments.data() + (offsets.empty() ? 0 : offsets[pixel]); }
 };
 
 /// Splits a frame's drawables: `transparent` gets the surfaces whose opacity is below 1
