@@ -1,6 +1,7 @@
 #include "parallel/composite.hpp"
 
 #include <array>
+#include <limits>
 
 #include "core/error.hpp"
 #include "core/timer.hpp"
@@ -31,15 +32,26 @@ Buffers& recv_buffers() {
   return b;
 }
 
-/// Every rank's active rectangle (an allgather of 4 ints each).
-std::vector<PixelRect> allgather_rects(const Communicator& comm, const PixelRect& mine) {
+/// Every rank's active rectangle (an allgather of 6 ints each: the rectangle and the image
+/// size). Every rank checks that all images have its size, so a mismatch fails on all ranks
+/// alike instead of leaving some waiting for messages that never come.
+std::vector<PixelRect> allgather_rects(const Communicator& comm, const render::Framebuffer& image) {
+  const PixelRect mine = active_rect(image);
   std::vector<PixelRect> all(static_cast<std::size_t>(comm.size()));
   if (comm.size() == 1) {
     all[0] = mine;
     return all;
   }
-  static_assert(sizeof(PixelRect) == 4 * sizeof(int));
-  MPI_Allgather(&mine, 4, MPI_INT, all.data(), 4, MPI_INT, comm.handle());
+  const std::array<int, 6> send = {mine.x0, mine.y0, mine.x1, mine.y1, image.width(), image.height()};
+  std::vector<int> got(6 * static_cast<std::size_t>(comm.size()));
+  MPI_Allgather(send.data(), 6, MPI_INT, got.data(), 6, MPI_INT, comm.handle());
+  for (int r = 0; r < comm.size(); ++r) {
+    const int* g = got.data() + 6 * r;
+    if (g[4] != image.width() || g[5] != image.height())
+      fail("composite: rank {} has a {}x{} image, rank {} one of {}x{}", r, g[4], g[5], comm.rank(), image.width(),
+           image.height());
+    all[static_cast<std::size_t>(r)] = {g[0], g[1], g[2], g[3]};
+  }
   return all;
 }
 
@@ -58,6 +70,8 @@ void run_exchange(const Communicator& comm, const Exchange& x, int tag, render::
   // Every receive first, so that no send waits for its receiver to get there.
   for (std::size_t k = 0; k < x.from.size(); ++k) {
     const std::size_t cap = max_encoded_bytes(x.rect_in[k], rle);
+    if (cap > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+      fail("composite: a message of up to {} bytes is beyond MPI's int counts", cap);
     MPI_Irecv(rb.get(k, cap), static_cast<int>(cap), MPI_BYTE, x.from[k], tag, comm.handle(), &recv[k]);
   }
   for (std::size_t k = 0; k < x.to.size(); ++k) {
@@ -105,7 +119,7 @@ PixelRect composite(const Communicator& comm, render::Framebuffer& image, const 
   CompositeStats s;
   const int p = comm.size(), me = comm.rank();
   const auto rounds = detail::schedule(p, image.width(), image.height(), options);
-  const auto active = detail::active_after_rounds(rounds, allgather_rects(comm, active_rect(image)));
+  const auto active = detail::active_after_rounds(rounds, allgather_rects(comm, image));
   s.rounds = static_cast<int>(rounds.size());
 
   for (std::size_t i = 0; i < rounds.size(); ++i) {

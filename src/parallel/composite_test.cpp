@@ -179,6 +179,15 @@ TEST(Composite, DirectSendSkipsDisjointRectangles) {
   EXPECT_EQ(stats.skipped, static_cast<std::size_t>(comm.size() - 1));
 }
 
+TEST(Composite, ImagesOfDifferentSizesFailOnEveryRank) {
+  const auto comm = Communicator::world();
+  if (comm.size() < 2) GTEST_SKIP() << "needs 2 ranks";
+  Framebuffer image(32, comm.rank() == comm.size() - 1 ? 20 : 24);
+  image.clear(kBackground);
+  EXPECT_THROW(composite(comm, image, {}), Error);
+  EXPECT_EQ(comm.sum(std::int64_t{1}), comm.size());  // and the ranks still talk
+}
+
 // ---- real renders ------------------------------------------------------------------------
 
 /// Every `step`-th triangle of a triangle mesh from `first`, with all its points and point
