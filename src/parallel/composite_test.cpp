@@ -264,13 +264,25 @@ TEST(Composite, SplitRenderEqualsTheOneRankRender) {
   const render::RenderOptions ro{.width = w, .height = h};
   const Framebuffer want = render::Renderer().render(scene_of(s, 0, 1), camera, ro);
   ASSERT_GT(want.count_not(ro.background), 1000u);
-  const Framebuffer mine = render::Renderer().render(scene_of(s, comm.rank(), p), camera, ro);
-  for (const CompositeOptions& o : all_options()) {
-    if (!o.gather) continue;
-    Framebuffer image = mine;
-    composite(comm, image, o);
-    if (comm.is_root()) {
-      EXPECT_EQ(differences(image, want, whole(image)), 0u) << p << " ranks, " << describe(o);
+  // Every p-th triangle per rank; then again with the last rank owning nothing (when there
+  // are two or more) and the others sharing its triangles.
+  for (bool idle_last : {false, true}) {
+    if (idle_last && p < 2) continue;
+    const int sharing = idle_last ? p - 1 : p;
+    const bool idle = comm.rank() >= sharing;
+    const Framebuffer mine =
+        render::Renderer().render(scene_of(s, idle ? 1 << 30 : comm.rank(), idle ? 1 : sharing), camera, ro);
+    if (idle) {
+      EXPECT_TRUE(active_rect(mine).empty());
+    }
+    for (const CompositeOptions& o : all_options()) {
+      if (!o.gather) continue;
+      Framebuffer image = mine;
+      composite(comm, image, o);
+      if (comm.is_root()) {
+        EXPECT_EQ(differences(image, want, whole(image)), 0u)
+            << p << " ranks, " << describe(o) << ", idle last " << idle_last;
+      }
     }
   }
 }
