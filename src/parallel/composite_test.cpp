@@ -179,6 +179,15 @@ TEST(Composite, DirectSendSkipsDisjointRectangles) {
   EXPECT_EQ(stats.skipped, static_cast<std::size_t>(comm.size() - 1));
 }
 
+TEST(Composite, ImagesOfDifferentSizesFailOnEveryRank) {
+  const auto comm = Communicator::world();
+  if (comm.size() < 2) GTEST_SKIP() << "needs 2 ranks";
+  Framebuffer image(32, comm.rank() == comm.size() - 1 ? 20 : 24);
+  image.clear(kBackground);
+  EXPECT_THROW(composite(comm, image, {}), Error);
+  EXPECT_EQ(comm.sum(std::int64_t{1}), comm.size());  // and the ranks still talk
+}
+
 // ---- real renders ------------------------------------------------------------------------
 
 /// Every `step`-th triangle of a triangle mesh from `first`, with all its points and point
@@ -255,13 +264,25 @@ TEST(Composite, SplitRenderEqualsTheOneRankRender) {
   const render::RenderOptions ro{.width = w, .height = h};
   const Framebuffer want = render::Renderer().render(scene_of(s, 0, 1), camera, ro);
   ASSERT_GT(want.count_not(ro.background), 1000u);
-  const Framebuffer mine = render::Renderer().render(scene_of(s, comm.rank(), p), camera, ro);
-  for (const CompositeOptions& o : all_options()) {
-    if (!o.gather) continue;
-    Framebuffer image = mine;
-    composite(comm, image, o);
-    if (comm.is_root()) {
-      EXPECT_EQ(differences(image, want, whole(image)), 0u) << p << " ranks, " << describe(o);
+  // Every p-th triangle per rank; then again with the last rank owning nothing (when there
+  // are two or more) and the others sharing its triangles.
+  for (bool idle_last : {false, true}) {
+    if (idle_last && p < 2) continue;
+    const int sharing = idle_last ? p - 1 : p;
+    const bool idle = comm.rank() >= sharing;
+    const Framebuffer mine =
+        render::Renderer().render(scene_of(s, idle ? 1 << 30 : comm.rank(), idle ? 1 : sharing), camera, ro);
+    if (idle) {
+      EXPECT_TRUE(active_rect(mine).empty());
+    }
+    for (const CompositeOptions& o : all_options()) {
+      if (!o.gather) continue;
+      Framebuffer image = mine;
+      composite(comm, image, o);
+      if (comm.is_root()) {
+        EXPECT_EQ(differences(image, want, whole(image)), 0u)
+            << p << " ranks, " << describe(o) << ", idle last " << idle_last;
+      }
     }
   }
 }
@@ -298,15 +319,22 @@ TEST(Composite, TransparentSplitRenderEqualsTheOneRankRender) {
     ro.transparent_out = &fragments;
     const Framebuffer mine = render::Renderer().render(scene_of(s, comm.rank(), p), camera, ro);
     for (const CompositeOptions& o : all_options()) {
-      if (!o.gather) continue;
       Framebuffer image = mine;
       CompositeStats stats;
-      composite_transparent(comm, image, fragments, o, layers, &stats);
-      const std::size_t dropped = static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(stats.fragments_dropped)));
+      const PixelRect region = composite_transparent(comm, image, fragments, o, layers, &stats);
+      if (!o.gather) {  // each rank's finished band
+        std::size_t bad = 0;
+        for (int y = region.y0; y < region.y1; ++y)
+          for (int x = region.x0; x < region.x1; ++x) bad += !(image.pixel(x, y) == want.pixel(x, y));
+        EXPECT_EQ(bad, 0u) << "K=" << layers << ", " << p << " ranks, " << describe(o) << ", rank " << comm.rank();
+        continue;
+      }
+      const std::size_t dropped =
+          static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(stats.fragments_dropped)));
       if (!comm.is_root()) continue;
       const auto [most, pixels] = color_difference(image, want);
-      const std::string what = fmt::format("K={}, {} ranks, {}: {} pixels differ, by up to {}", layers, p, describe(o),
-                                           pixels, most);
+      const std::string what =
+          fmt::format("K={}, {} ranks, {}: {} pixels differ, by up to {}", layers, p, describe(o), pixels, most);
       if (layers == 8) {
         EXPECT_EQ(serial_stats.transparent_dropped, 0u);
         EXPECT_EQ(dropped, 0u);
