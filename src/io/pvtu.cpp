@@ -195,9 +195,39 @@ mesh::Mesh read_pvtu_piece(const PvtuIndex& index, std::size_t piece) {
 
 mesh::Mesh read_pvtu(const std::string& path) {
   const PvtuIndex index = read_pvtu_index(path);
+  return read_pvtu_pieces(index, 0, index.pieces.size());
+}
+
+namespace {
+
+/// An empty array of a declared VTK type ("Float32", ...) and components.
+DataArray empty_array(const PvtuArray& a, const PvtuIndex& index) {
+  const auto type = dtype_from_name(a.type);
+  if (!type) fail("{}: array '{}' has the type {}, which has no values to read", index.path, a.name, a.type);
+  return dispatch_dtype(*type, [&](auto zero) { return DataArray::owned(std::vector<decltype(zero)>{}, a.components); });
+}
+
+mesh::Mesh declared_but_empty(const PvtuIndex& index) {
+  const std::string points = index.points_type.empty() ? "Float32" : index.points_type;
+  mesh::Mesh m(mesh::UnstructuredMesh(empty_array({"Points", points, 3}, index), mesh::CellShape::Tetra,
+                                      DataArray::owned(std::vector<std::int32_t>{})));
+  for (const auto& a : index.point_arrays)
+    if (a.type != "String") m.add_field({a.name, Association::Point, empty_array(a, index)});
+  for (const auto& a : index.cell_arrays)
+    if (a.type != "String") m.add_field({a.name, Association::Cell, empty_array(a, index)});
+  for (const auto& f : index.field_data) m.add_field(f);
+  return m;
+}
+
+}  // namespace
+
+mesh::Mesh read_pvtu_pieces(const PvtuIndex& index, std::size_t first, std::size_t last) {
+  if (first > last || last > index.pieces.size())
+    fail("{}: pieces {}..{} asked for, of {}", index.path, first, last, index.pieces.size());
+  if (first == last) return declared_but_empty(index);
   std::vector<MeshPiece> pieces;
   std::vector<mesh::Field> globals;
-  for (std::size_t i = 0; i < index.pieces.size(); ++i) {
+  for (std::size_t i = first; i < last; ++i) {
     const mesh::Mesh piece = read_pvtu_piece(index, i);
     MeshPiece part{std::get<mesh::UnstructuredMesh>(piece.geometry()), {}, index.pieces[i].where};
     // Each piece has the dataset's FieldData (or none); the first piece that has any gives it.

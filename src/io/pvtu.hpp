@@ -60,6 +60,11 @@ mesh::Mesh read_pvtu_piece(const PvtuIndex& index, std::size_t piece);
 /// global fields as read_pvtu_piece gives them, from the first piece that has any).
 mesh::Mesh read_pvtu(const std::string& path);
 
+/// Pieces [first, last) merged the same way (a rank's share of a .pvtu). No pieces gives a
+/// mesh with no points or cells that still carries every declared array (empty), so that a
+/// rank with nothing to read has the fields the others have.
+mesh::Mesh read_pvtu_pieces(const PvtuIndex& index, std::size_t first, std::size_t last);
+
 /// Where piece `piece` of `pvtu_path` goes: "dir/OUT.pvtu", 2 -> "dir/OUT/OUT_2.vtu".
 std::string pvtu_piece_path(const std::string& pvtu_path, int piece);
 
