@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <limits>
 
 #include "core/error.hpp"
@@ -138,10 +139,25 @@ double partition_imbalance(std::span<const std::int32_t> part, std::span<const d
   return *std::max_element(load.begin(), load.end()) / (total / parts);
 }
 
+std::optional<mesh::ShellGrid> shell_structure(const mesh::Mesh& mesh) {
+  if (const auto* shell = std::get_if<mesh::ShellGrid>(&mesh.geometry())) return *shell;
+  const mesh::Field* f = mesh.fields().find("ShellGrid", mesh::Association::Global);
+  if (!f || f->data.size() * static_cast<std::size_t>(f->data.components()) != 4) return std::nullopt;
+  const std::vector<double> v = f->data.to_vector<double>();
+  if (v[0] < 1 || v[1] < 1 || v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]) || v[0] > 1e5 || v[1] > 1e5 ||
+      !(v[2] > 0 && v[2] < v[3]))
+    return std::nullopt;
+  const mesh::ShellGrid grid(static_cast<int>(v[0]), static_cast<int>(v[1]), v[2], v[3]);
+  // The marker is trusted only when the counts agree (the file was not cut or edited since).
+  if (grid.cell_count() != mesh.cell_count() || grid.point_count() != mesh.point_count()) return std::nullopt;
+  return grid;
+}
+
 Partition partition_mesh(const mesh::Mesh& mesh, const PartitionOptions& options) {
   if (options.parts < 1) fail("partition: {} parts (need at least 1)", options.parts);
   const std::vector<double> weights = cell_weights(mesh, options.weight_field);
-  const auto* shell = std::get_if<mesh::ShellGrid>(&mesh.geometry());
+  const std::optional<mesh::ShellGrid> structure = shell_structure(mesh);
+  const mesh::ShellGrid* shell = structure ? &*structure : nullptr;
   PartitionMethod method = options.method;
   if (method == PartitionMethod::Auto) method = shell ? PartitionMethod::Shell : PartitionMethod::Metis;
   if (method == PartitionMethod::Shell && !shell)

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -44,6 +45,11 @@ struct Partition {
 /// not one component, or negative or not finite somewhere. Parts may exceed the cell
 /// count (some parts are then empty) and parts == 1 costs nothing.
 Partition partition_mesh(const mesh::Mesh& mesh, const PartitionOptions& options);
+
+/// The shell a mesh is: its ShellGrid geometry, or — for explicit wedges read from a .vtu
+/// that strata wrote from a shell — the FieldData "ShellGrid" (mt, nr, r_inner, r_outer),
+/// when the point and cell counts agree with it. The shell method partitions by it.
+std::optional<mesh::ShellGrid> shell_structure(const mesh::Mesh& mesh);
 
 /// The per-cell weights of options.weight_field, checked as partition_mesh does; empty
 /// when no weight field is named.
