@@ -44,6 +44,13 @@ struct FilterRun {
   }
 };
 
+/// The boundary of `input` itself: on a distributed input, without the faces between ranks.
+filters::BoundaryOptions boundary_options(const FilterRun& run) {
+  filters::BoundaryOptions b;
+  if (run.context.interior_faces) b.interior_faces = run.context.interior_faces(run.path);
+  return b;
+}
+
 filters::ClipOptions clip_options(const ObjectSpec& o) {
   filters::ClipOptions c;
   c.planes = o.clip;
@@ -81,7 +88,8 @@ Extracted extract_volume(const mesh::Mesh& input, const ObjectSpec& o, FilterRun
     if (o.mode == ObjectMode::Shrink) {
       x.surface = run([&](auto* r) { return filters::shrink(cells, {o.shrink_factor}, r); });
     } else {
-      x.surface = run([&](auto* r) { return filters::boundary(cells, {}, r); });
+      const filters::BoundaryOptions b = clipped ? filters::BoundaryOptions{} : boundary_options(run);
+      x.surface = run([&](auto* r) { return filters::boundary(cells, b, r); });
       run.finish(x.surface, SurfaceOrigin::Boundary);
       x.edges = run([&](auto* r) { return filters::edges(cells, {EdgesOptions::All}, r); });
     }
@@ -97,7 +105,7 @@ Extracted extract_volume(const mesh::Mesh& input, const ObjectSpec& o, FilterRun
     }
     return x;
   }
-  x.surface = run([&](auto* r) { return filters::boundary(input, {}, r); });
+  x.surface = run([&](auto* r) { return filters::boundary(input, boundary_options(run), r); });
   run.finish(x.surface, SurfaceOrigin::Boundary);
   if (o.mode == ObjectMode::SurfaceWithEdges || o.mode == ObjectMode::Wireframe)
     x.edges = run([&](auto* r) { return filters::edges(input, {EdgesOptions::Boundary}, r); });

@@ -1,0 +1,61 @@
+// render_distributed: one scene rendered by every rank of the job into one image — the
+// parallel pipeline of `mpiexec -n P strata render`.
+//
+//   inputs distributed (distributed_inputs.hpp) -> build_scene on this rank's cells, with
+//   ranges, bounds and seam normals agreed over the ranks -> per frame: the cost model picks
+//   sort-last (render locally, composite.hpp) or sort-middle (sort_middle.hpp) -> rank 0
+//   resolves supersampling and draws the annotations.
+//
+// Every stage that can fail on one rank only runs inside `collectively`, so an error anywhere
+// ends the run on every rank with that error (RemoteError), never a hang. With one rank this
+// is exactly build_scene + Renderer::render.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "parallel/communicator.hpp"
+#include "parallel/composite.hpp"
+#include "parallel/cost_model.hpp"
+#include "parallel/distributed_inputs.hpp"
+#include "render/scene_builder.hpp"
+
+namespace strata::parallel {
+
+struct ParallelRenderOptions {
+  FrameMode mode = FrameMode::Auto;  ///< sort-last, sort-middle, or the cost model's choice
+  /// Forces a sort-last strategy; unset: the cost model's cheapest.
+  std::optional<CompositeStrategy> strategy{};
+  int radix_k = 4;
+  bool rle = true;
+  DistributeOptions distribute{};
+  int frames = 1;      ///< render this many frames (timing: the median after the first)
+  bool depth = false;  ///< rank 0 needs the depth buffer too (--depth)
+};
+
+/// Seconds of one frame on this rank (the command reports rank 0's, and the maxima).
+struct FrameTimes {
+  double render_s = 0;     ///< local rasterization (sort-last) or the band's (sort-middle)
+  double composite_s = 0;  ///< compositing (sort-last) or geometry exchange (sort-middle)
+  double gather_s = 0;     ///< final image to rank 0
+  double resolve_s = 0;    ///< supersampling resolve and annotations, rank 0
+  double seconds = 0;      ///< the whole frame
+};
+
+struct ParallelFrame {
+  render::Framebuffer image;  ///< rank 0: the finished image
+  render::BuiltScene built;   ///< this rank's scene
+  FrameChoice choice;         ///< how the frames were put together, and why
+  FrameTimes last, median;    ///< the last frame's stages; the median frame (after the first)
+  DistributeTimes inputs;     ///< reading and distributing the inputs, this rank
+  std::size_t triangles = 0;  ///< over all ranks
+  std::size_t transparent_fragments = 0;
+  render::RenderStats stats;  ///< this rank's last local render
+  CompositeStats composite;   ///< this rank's last composite
+  Partition partition;        ///< the partition computed (root), if any
+};
+
+/// Renders `spec` on every rank of `comm` (collective); rank 0's image is the frame.
+ParallelFrame render_distributed(const Communicator& comm, const render::SceneSpec& spec,
+                                 const ParallelRenderOptions& options = {});
+
+}  // namespace strata::parallel
