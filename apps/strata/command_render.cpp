@@ -27,6 +27,7 @@
 #include "render/renderer.hpp"
 #include "render/scene_builder.hpp"
 #include "render/scene_json.hpp"
+#include "parallel/parallel_render.hpp"
 
 namespace strata::cli {
 namespace {
@@ -48,6 +49,9 @@ struct RenderCommand {
   std::vector<std::string> clips;
   bool scalar_bar = false, axes = false, bounding_box = false, cull = false;
   std::string scalar_bar_title;
+  // Distributed runs (mpiexec): scene key "parallel".
+  std::string mode = "auto", composite = "auto", partition_method = "auto", partition_weights;
+  int radix_k = 4;
 };
 
 Vec3d parse_vec3(const std::string& text, const std::string& what) {
@@ -205,7 +209,31 @@ render::SceneSpec scene_from_flags(const RenderCommand& o) {
   c.elevation = o.elevation;
   c.zoom = o.zoom;
   annotations_from_flags(o, spec);
+  spec.parallel.mode = o.mode == "auto" ? "" : o.mode;
+  spec.parallel.composite = o.composite == "auto" ? "" : o.composite;
+  spec.parallel.radix_k = o.radix_k;
+  spec.parallel.partition = o.partition_method == "auto" ? "" : o.partition_method;
+  spec.parallel.weights = o.partition_weights;
   return spec;
+}
+
+/// The scene's "parallel" settings as the parallel layer's options.
+parallel::ParallelRenderOptions parallel_options(const render::SceneSpec& spec, const RenderCommand& o) {
+  parallel::ParallelRenderOptions p;
+  const render::ParallelSpec& ps = spec.parallel;
+  if (ps.mode == "sort-last") p.mode = parallel::FrameMode::SortLast;
+  if (ps.mode == "sort-middle") p.mode = parallel::FrameMode::SortMiddle;
+  if (ps.composite == "direct-send") p.strategy = parallel::CompositeStrategy::DirectSend;
+  if (ps.composite == "binary-swap") p.strategy = parallel::CompositeStrategy::BinarySwap;
+  if (ps.composite == "radix-k") p.strategy = parallel::CompositeStrategy::RadixK;
+  p.radix_k = ps.radix_k;
+  if (ps.partition == "metis") p.distribute.partition.method = parallel::PartitionMethod::Metis;
+  if (ps.partition == "shell") p.distribute.partition.method = parallel::PartitionMethod::Shell;
+  if (ps.partition == "blocks") p.distribute.partition.method = parallel::PartitionMethod::Blocks;
+  p.distribute.partition.weight_field = ps.weights;
+  p.frames = o.frames;
+  p.depth = !o.depth_output.empty();
+  return p;
 }
 
 /// With a scene file only these say something the scene does not: where the output goes.
@@ -227,31 +255,19 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
   } else {
     spec = scene_from_flags(o);
   }
-  render::BuiltScene built = render::build_scene(spec);
+  const parallel::Communicator comm = parallel::Communicator::world();
+  parallel::ParallelFrame frame = parallel::render_distributed(comm, spec, parallel_options(spec, o));
+  if (!comm.is_root()) return;  // rank 0 writes and reports
+  const render::BuiltScene& built = frame.built;
   for (const auto& w : built.warnings) fmt::print(stderr, "strata: warning: {}\n", w);
-  const render::Scene& scene = built.scene;
   const render::Camera& camera = built.camera;
   const int width = spec.width, height = spec.height;
-
-  render::Renderer renderer;
-  render::RenderStats stats;
-  std::vector<double> times;
-  const render::Framebuffer* image = nullptr;
-  for (int f = 0; f < o.frames; ++f) {
-    image = &renderer.render(scene, camera, built.options, &stats);
-    times.push_back(stats.seconds);
-  }
-  // Steady state: the median of the frames after the first (which also allocates).
-  if (times.size() > 1) times.erase(times.begin());
-  std::sort(times.begin(), times.end());
-  const double render_s = times[times.size() / 2];
-  // Overlays go on a copy of the resolved frame, and only when asked for.
-  render::Framebuffer annotated;
-  if (built.annotations.any()) {
-    annotated = *image;
-    render::draw_annotations(annotated, scene, camera, built.annotations);
-    image = &annotated;
-  }
+  const render::RenderStats& stats = frame.stats;
+  const render::Framebuffer* image = &frame.image;
+  const double render_s = frame.median.seconds;
+  const std::size_t triangles = frame.triangles;
+  if (comm.size() > 1 && !o.json)
+    fmt::print(stderr, "strata: {} ranks: {}\n", comm.size(), frame.choice.reason);
   Stopwatch write_clock;
   if (!o.output.empty()) image->write_png(o.output);
   if (!o.depth_output.empty()) image->write_depth(o.depth_output);
@@ -261,10 +277,10 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
   const double total_s = total.seconds();
   if (o.json) {
     nlohmann::json j;
-    j["triangles"] = scene.triangle_count();
+    j["triangles"] = triangles;
     j["render_s"] = render_s;
     j["total_s"] = total_s;
-    j["read_s"] = built.read_s;
+    j["read_s"] = comm.size() > 1 ? frame.inputs.read_s : built.read_s;
     j["filter_s"] = built.filter_s;
     j["write_s"] = write_s;
     // The last frame's stages (render_s is the median frame).
@@ -278,6 +294,23 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
     j["binned"] = stats.binned;
     j["transparent_fragments"] = stats.transparent_fragments;
     j["threads"] = thread_count();
+    j["ranks"] = comm.size();
+    if (comm.size() > 1) {
+      j["parallel"] = {{"mode", parallel::mode_name(frame.choice.mode)},
+                       {"strategy", parallel::to_string(frame.choice.strategy)},
+                       {"reason", frame.choice.reason},
+                       {"partition_s", frame.inputs.partition_s},
+                       {"distribute_s", frame.inputs.distribute_s},
+                       {"local_render_s", frame.median.render_s},
+                       {"composite_s", frame.median.composite_s},
+                       {"gather_s", frame.median.gather_s},
+                       {"resolve_s", frame.last.resolve_s},
+                       {"bytes_sent", frame.composite.bytes_sent}};
+      if (!frame.partition.part.empty())
+        j["parallel"]["partition"] = {{"method", frame.partition.method},
+                                      {"edge_cut", frame.partition.edge_cut},
+                                      {"imbalance", frame.partition.imbalance}};
+    }
     j["camera"] = {{"position", {camera.position.x, camera.position.y, camera.position.z}},
                    {"focal_point", {camera.focal_point.x, camera.focal_point.y, camera.focal_point.z}},
                    {"view_up", {camera.view_up.x, camera.view_up.y, camera.view_up.z}},
@@ -289,7 +322,7 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
     return;
   }
   fmt::print("{} triangles rendered at {}x{} in {:.4f} s ({:.1f} M triangles/s), {:.3f} s in all{}\n",
-             scene.triangle_count(), width, height, render_s, scene.triangle_count() / render_s * 1e-6, total_s,
+             triangles, width, height, render_s, static_cast<double>(triangles) / render_s * 1e-6, total_s,
              o.output.empty() ? "" : " -> " + o.output);
 }
 
@@ -354,6 +387,18 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--scalar-bar-title", o->scalar_bar_title, "The scalar bar's title (default: the field's name)");
   cmd->add_flag("--axes", o->axes, "Draw an axes triad (X red, Y green, Z blue) at the bottom left");
   cmd->add_flag("--bounding-box", o->bounding_box, "Draw the edges of the drawn bounds, depth-tested");
+  cmd->add_option("--mode", o->mode, "Distributed frames: sort-last, sort-middle, or auto (the cost model picks)")
+      ->check(CLI::IsMember({"auto", "sort-last", "sort-middle"}))
+      ->capture_default_str();
+  cmd->add_option("--composite", o->composite, "Sort-last compositing: direct-send, binary-swap, radix-k, or auto")
+      ->check(CLI::IsMember({"auto", "direct-send", "binary-swap", "radix-k"}))
+      ->capture_default_str();
+  cmd->add_option("--radix-k", o->radix_k, "Group size of radix-k compositing")->check(CLI::Range(2, 64))->capture_default_str();
+  cmd->add_option("--partition-method", o->partition_method,
+                  "How rank 0 partitions an input under mpiexec: metis, shell, blocks, or auto")
+      ->check(CLI::IsMember({"auto", "metis", "shell", "blocks"}))
+      ->capture_default_str();
+  cmd->add_option("--partition-weights", o->partition_weights, "Cell field of partition weights (cell cost)");
   cmd->add_flag("--json", o->json, "Print one JSON object: triangles, render_s, total_s, camera, ...");
   cmd->callback([o, cmd] { run(*o, *cmd); });
 }

@@ -1,5 +1,8 @@
 // The strata command-line program: one subcommand per capability.
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <thread>
 #include <memory>
 
 #include <CLI/CLI.hpp>
@@ -8,16 +11,35 @@
 #include "apps/strata/commands.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
+#include "parallel/communicator.hpp"
+
+namespace {
+
+/// Under mpiexec the ranks on one machine share its cores: each gets its share of threads.
+std::unique_ptr<strata::ThreadLimit> share_of_cores() {
+  const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+  const int ranks = local ? std::atoi(local) : 1;
+  if (ranks <= 1) return nullptr;
+  return std::make_unique<strata::ThreadLimit>(std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / ranks));
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  // MPI when launched by mpiexec (then every rank runs this same program); nothing otherwise.
+  strata::parallel::MpiSession mpi(&argc, &argv);
   CLI::App app{"strata: in-situ parallel visualization of large simulation grids"};
   app.set_version_flag("--version", std::string(STRATA_VERSION));
   app.require_subcommand(1);
   // Worker threads (default: all cores). The limit must outlive the subcommand callbacks,
   // which run at the end of parse(); option callbacks run before them.
-  std::unique_ptr<strata::ThreadLimit> thread_limit;
+  std::unique_ptr<strata::ThreadLimit> thread_limit = share_of_cores();
   app.add_option_function<int>(
-         "--threads", [&](int threads) { thread_limit = std::make_unique<strata::ThreadLimit>(threads); },
+         "--threads",
+         [&](int threads) {
+           thread_limit.reset();  // limits nest (the smallest wins): drop the default first
+           thread_limit = std::make_unique<strata::ThreadLimit>(threads);
+         },
          "Worker threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
   strata::cli::add_info_command(app);
@@ -32,11 +54,14 @@ int main(int argc, char** argv) {
   strata::cli::add_edges_command(app);
   strata::cli::add_quality_command(app);
   strata::cli::add_render_command(app);
+  strata::cli::add_partition_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const strata::Error& e) {
+    // Under mpiexec an error agreed by the ranks (parallel::RemoteError) reaches every one of
+    // them: each says it and exits non-zero.
     fmt::print(stderr, "strata: {}\n", e.what());
     return 2;
   } catch (const std::bad_alloc&) {
