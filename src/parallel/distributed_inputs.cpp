@@ -11,10 +11,12 @@ namespace {
 bool is_pvtu(const std::string& path) { return path.size() > 5 && path.compare(path.size() - 5, 5, ".pvtu") == 0; }
 
 /// The ids every piece carries through the filters, and the rank that owns its cells.
+/// (A "PartitionId" the input already has — a .pvtu that `strata partition` wrote — is kept.)
 void label(LocalPiece& piece, int rank) {
   piece.mesh.add_field({kGlobalPointIds, mesh::Association::Point, DataArray::owned(piece.global_points)});
-  piece.mesh.add_field({"PartitionId", mesh::Association::Cell,
-                        DataArray::owned(std::vector<std::int32_t>(piece.mesh.cell_count(), rank))});
+  if (!piece.mesh.fields().find("PartitionId", mesh::Association::Cell))
+    piece.mesh.add_field({"PartitionId", mesh::Association::Cell,
+                          DataArray::owned(std::vector<std::int32_t>(piece.mesh.cell_count(), rank))});
 }
 
 }  // namespace
@@ -31,7 +33,7 @@ const LocalPiece& DistributedInputs::piece(const std::string& path) {
 LocalPiece DistributedInputs::load(const std::string& path) {
   Stopwatch clock;
   const int p = comm_.size(), rank = comm_.rank();
-  if (p == 1) {
+  if (p == 1 && !is_pvtu(path)) {
     LocalPiece whole;
     whole.mesh = io::read_mesh(path);
     times_.read_s += clock.seconds();
@@ -39,7 +41,8 @@ LocalPiece DistributedInputs::load(const std::string& path) {
   }
   LocalPiece piece;
   if (is_pvtu(path)) {
-    // Each rank its own pieces, read in parallel; the file's partition is kept.
+    // Each rank its own pieces, read in parallel; the file's partition is kept. (On one
+    // rank too: the points the pieces share are merged, so no seam shows.)
     mesh::Mesh local = collectively(comm_, [&] {
       const io::PvtuIndex index = io::read_pvtu_index(path);
       const std::size_t n = index.pieces.size();

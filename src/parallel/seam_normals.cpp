@@ -117,7 +117,9 @@ void finish_seam_normals(const Communicator& comm, mesh::Mesh& surface, render::
   std::vector<std::size_t> vertices;
   std::vector<Key> keys;
   std::vector<Vec3d> sums;
-  if (origin == render::SurfaceOrigin::Boundary)
+  if (surface.point_count() == 0)
+    ;  // nothing here (a rank without cells may not even have the helper fields); still collective
+  else if (origin == render::SurfaceOrigin::Boundary)
     boundary_seams(surface, seams, vertices, keys, sums);
   else
     contour_seams(surface, seams, vertices, keys, sums);

@@ -222,13 +222,13 @@ struct SampledVolume {
 
 /// One drawable per texture-slice plane of `o`.
 void add_texture_slices(const mesh::Mesh& input, const ObjectSpec& o, const SceneSpec& spec, SampledVolume& volume,
-                        BuiltScene& out, const SceneContext& context) {
+                        BuiltScene& out, const SceneContext& context, int dimension) {
   if (o.color_by.empty()) fail("texture slices need {} with a point field of {}", spec.key("color_by"), o.input);
   const mesh::Field* f = input.fields().find(o.color_by, mesh::Association::Point);
   if (!f)
     fail("{}: '{}' is not a point field of {} (a texture slice interpolates point fields; present: {})",
          spec.key("color_by"), o.color_by, o.input, input.fields().describe());
-  if (input.dimension() != 3) fail("texture slices: {} has no 3D cells to slice", o.input);
+  if (dimension != 3) fail("texture slices: {} has no 3D cells to slice", o.input);
   // (Scene::add refuses an opacity below 1.)
   if (!o.clip.empty() || o.mode != ObjectMode::Surface) fail("texture slices take no clipping planes or mode");
   if (!volume.mesh) {
@@ -336,14 +336,17 @@ BuiltScene build_scene(const SceneSpec& spec, const SceneContext& context) {
       }
       const mesh::Mesh& input = it->second;
       run.path = o.input;
-      if (o.source == ObjectSpec::Source::Boundary && input.dimension() != 3)
+      // The dimension over every rank: a rank without cells must take the path the others take.
+      double local_dimension = input.dimension(), dimension = local_dimension;
+      if (context.min_max) context.min_max(std::span<double>(&local_dimension, 1), std::span<double>(&dimension, 1));
+      if (o.source == ObjectSpec::Source::Boundary && dimension != 3)
         fail("boundary of {} asked for, but it has no 3D cells", o.input);
       if (o.source == ObjectSpec::Source::TextureSlice) {
-        add_texture_slices(input, o, spec, sampled[o.input], out, context);
+        add_texture_slices(input, o, spec, sampled[o.input], out, context, static_cast<int>(dimension));
         continue;
       }
       const bool volume =
-          input.dimension() == 3 && (o.source == ObjectSpec::Source::Auto || o.source == ObjectSpec::Source::Boundary);
+          dimension == 3 && (o.source == ObjectSpec::Source::Auto || o.source == ObjectSpec::Source::Boundary);
       Extracted x = volume ? extract_volume(input, o, run) : extract_surface(input, o, run);
       out.scene.add(make_drawable(input, o, std::move(x), spec, out, context));
     } catch (const Error& e) {

@@ -163,10 +163,10 @@ class ParallelRender(unittest.TestCase):
         os.makedirs(os.path.dirname(out), exist_ok=True)
         run("partition", self.tets, "-n", "3", "-o", out)
         piece = os.path.join(os.path.dirname(out), "tets", "tets_1.vtu")
-        with open(piece) as fh:
-            text = fh.read()
-        with open(piece, "w") as fh:
-            fh.write(text.replace('Name="gauss"', 'Name="other"', 1))
+        with open(piece, "rb") as fh:
+            data = fh.read()
+        with open(piece, "wb") as fh:
+            fh.write(data.replace(b'Name="gauss"', b'Name="other"', 1))
         self.expect_fault_everywhere(("render", out, "--contour", "gauss=0.5", "-o", work("nofield.png")), "gauss")
 
 
