@@ -107,7 +107,19 @@ void expect_round_trip(const Mesh& m) {
 
 TEST(VtuWriter, RoundTripsUnstructuredInEveryEncoding) { expect_round_trip(box_mesh()); }
 TEST(VtuWriter, RoundTripsUniformGridInEveryEncoding) { expect_round_trip(uniform_mesh()); }
-TEST(VtuWriter, RoundTripsShellGridInEveryEncoding) { expect_round_trip(shell_mesh()); }
+/// A shell as read back: its fields plus the FieldData "ShellGrid" that records its structure.
+Mesh shell_as_read() {
+  Mesh m = shell_mesh();
+  m.add_field({"ShellGrid", Association::Global, DataArray::owned(std::vector<double>{2, 2, 0.5, 1.0})});
+  return m;
+}
+
+TEST(VtuWriter, RoundTripsShellGridInEveryEncoding) {
+  for (const auto& options : all_options()) {
+    SCOPED_TRACE(describe(options));
+    expect_same_mesh(shell_as_read(), read_text(vtu_to_string(shell_mesh(), options)));
+  }
+}
 
 TEST(VtuWriter, RoundTripsArraysOfManyCompressedBlocks) {
   const Mesh m = box_mesh(16);  // about 100k cells: several 32 KiB blocks per array
@@ -232,9 +244,8 @@ TEST(VtuWriter, EmptyMesh) {
 
 TEST(VtuWriter, WritesFiles) {
   const std::string path = ::testing::TempDir() + "/strata_vtu_writer_test.vtu";
-  const Mesh m = shell_mesh();
-  write_vtu(m, path, {Encoding::Appended, true, true});
-  expect_same_mesh(m, read_vtu(path));
+  write_vtu(shell_mesh(), path, {Encoding::Appended, true, true});
+  expect_same_mesh(shell_as_read(), read_vtu(path));
   std::remove(path.c_str());
 }
 
