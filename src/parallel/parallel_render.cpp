@@ -1,6 +1,8 @@
 #include "parallel/parallel_render.hpp"
 
 #include <algorithm>
+#include <map>
+#include <set>
 
 #include "core/timer.hpp"
 #include "parallel/sort_middle.hpp"
@@ -48,6 +50,27 @@ double projected_fraction(const render::Scene& scene, const render::Camera& came
   return std::max(0.0, fx) * std::max(0.0, fy) / 4;
 }
 
+/// The warnings every rank gave (on rank 0): a warning of one rank only ("isovalue outside
+/// the field's range", of that rank's cells) says nothing about the whole mesh.
+std::vector<std::string> common_warnings(const Communicator& comm, const std::vector<std::string>& mine) {
+  if (comm.size() == 1) return mine;
+  std::string joined;
+  for (const auto& w : mine) joined += w + '\n';
+  const auto all = comm.gather(std::as_bytes(std::span<const char>(joined.data(), joined.size())));
+  std::vector<std::string> out;
+  if (!comm.is_root()) return out;
+  std::map<std::string, int> count;
+  for (const auto& bytes : all) {
+    const std::string text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    std::set<std::string> seen;  // once per rank
+    for (std::size_t at = 0, end; (end = text.find('\n', at)) != std::string::npos; at = end + 1)
+      if (seen.insert(text.substr(at, end - at)).second) ++count[text.substr(at, end - at)];
+  }
+  for (const auto& w : mine)
+    if (count[w] == comm.size() && std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
+  return out;
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -63,6 +86,7 @@ ParallelFrame render_distributed(const Communicator& comm, const render::SceneSp
   if (options.frames < 1) fail("frames {} must be at least 1", options.frames);
   DistributedInputs inputs(comm, options.distribute);
   out.built = collectively(comm, [&] { return render::build_scene(spec, inputs.context()); });
+  out.built.warnings = common_warnings(comm, out.built.warnings);
   out.inputs = inputs.times();
   out.partition = inputs.last_partition();
   const render::Scene& scene = out.built.scene;
