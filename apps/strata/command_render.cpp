@@ -281,7 +281,7 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
     j["render_s"] = render_s;
     j["total_s"] = total_s;
     j["read_s"] = comm.size() > 1 ? frame.inputs.read_s : built.read_s;
-    j["filter_s"] = built.filter_s;
+    j["filter_s"] = frame.filter_s;  // the slowest rank's
     j["write_s"] = write_s;
     // The last frame's stages (render_s is the median frame).
     j["stages"] = {{"transform_s", stats.transform_s},

@@ -25,7 +25,8 @@ Prediction predict(const FrameLoad& load, const NetworkModel& m, int radix_k) {
   const double share = (p - 1) / p;
   const double gather = (p - 1) * alpha + share * n * 4 * beta;
   const double exchange = share * a * n * 8 * (beta + m.merge_pixel_s / 8);
-  const double fragments = share * static_cast<double>(load.fragments) * 12 * beta;
+  const double f = static_cast<double>(load.fragments);
+  const double fragments = share * f * 12 * beta + f / p * m.fragment_s;
 
   out.direct_send = (p - 1) * alpha + share * a * n * 8 * beta + a * n * m.merge_pixel_s + fragments + gather;
   const bool power_of_two = (load.ranks & (load.ranks - 1)) == 0;
@@ -34,7 +35,9 @@ Prediction predict(const FrameLoad& load, const NetworkModel& m, int radix_k) {
   const int k = std::max(2, radix_k);
   out.radix_k = ceil_log(load.ranks, k) * (k - 1) * alpha + exchange + fragments + gather;
   const double per_rank = static_cast<double>(load.triangles) / p;
-  out.sort_middle = (p - 1) * alpha + per_rank * share * m.triangle_bytes * beta + per_rank * m.triangle_setup_s + gather;
+  const double band = n * 4 / p / m.deflate_bytes_per_s + share * n * 4 / m.inflate_bytes_per_s;
+  out.sort_middle =
+      (p - 1) * alpha + per_rank * share * m.triangle_bytes * beta + per_rank * m.triangle_setup_s + band + gather;
   return out;
 }
 

@@ -14,12 +14,14 @@
 //   radix-k      rounds = ceil(log_k P), (k - 1) alpha per round + (1 - 1/P) a N 8 (beta + merge/8)
 //                + gather
 //   sort-middle  (P - 1) alpha + T/P (P - 1)/P triangle_bytes beta + T/P triangle_setup
-//                + gather (no image exchange: the owner's raster is the final image)
+//                + N 4 / P / deflate + (P - 1)/P N 4 / inflate + gather (no image exchange:
+//                the owner's raster is the final image, compressed before it travels)
 //   gather       (P - 1) alpha + (P - 1)/P N 4 beta   (colour to rank 0)
 //
-// Transparent layers add, sort-last, the fragment lists: (P - 1)/P F 12 beta for F fragments,
-// which sort-middle does not pay (every fragment of a pixel is made where it is resolved).
-// The defaults are what bench/composite measured on this machine's shared-memory MPI.
+// Transparent layers add, sort-last, the fragment lists: (P - 1)/P F 12 beta + F / P fragment_s
+// for F fragments, which sort-middle does not pay (every fragment of a pixel is made where it
+// is resolved). The defaults are what bench/composite and bench/parallel measured on this
+// machine's shared-memory MPI (docs/PERFORMANCE.md).
 #pragma once
 #include <cstdint>
 #include <string>
@@ -34,6 +36,9 @@ struct NetworkModel {
   double merge_pixel_s = 1.5e-9;      ///< depth-merge one pixel
   double triangle_bytes = 30;         ///< a triangle with its share of vertices on the wire
   double triangle_setup_s = 60e-9;    ///< a received triangle at the owner
+  double fragment_s = 30e-9;          ///< merging, sorting and blending one transparent fragment
+  double deflate_bytes_per_s = 3e8;   ///< zlib level 1, compressing a sort-middle band
+  double inflate_bytes_per_s = 1e9;   ///< and decompressing it on rank 0
 };
 
 /// What a frame holds, over all ranks.

@@ -21,12 +21,24 @@ TEST(CostModel, OneRankCostsNothing) {
   EXPECT_EQ(choose_frame(frame(1, 10)).mode, FrameMode::SortLast);
 }
 
-TEST(CostModel, FewTrianglesGoSortMiddleManyGoSortLast) {
-  EXPECT_EQ(choose_frame(frame(4, 40000)).mode, FrameMode::SortMiddle);
-  EXPECT_EQ(choose_frame(frame(4, 50000000)).mode, FrameMode::SortLast);
-  const FrameChoice c = choose_frame(frame(4, 40000));
+TEST(CostModel, TransparentFramesOfFewTrianglesGoSortMiddleHeavyGeometryGoesSortLast) {
+  // Sort-last pays for every transparent fragment; sort-middle for every triangle.
+  FrameLoad light = frame(4, 40000);
+  light.fragments = 2000000;
+  EXPECT_EQ(choose_frame(light).mode, FrameMode::SortMiddle);
+  FrameLoad heavy = light;
+  heavy.triangles = 50000000;
+  EXPECT_EQ(choose_frame(heavy).mode, FrameMode::SortLast);
+  const FrameChoice c = choose_frame(light);
   EXPECT_NE(c.reason.find("sort-middle"), std::string::npos) << c.reason;
   EXPECT_NE(c.reason.find("40000 triangles"), std::string::npos) << c.reason;
+  EXPECT_NE(c.reason.find("2000000 transparent fragments"), std::string::npos) << c.reason;
+}
+
+TEST(CostModel, OpaqueImagesOnSharedMemoryStaySortLast) {
+  // What bench/parallel measured here: the band's compression outweighs the image exchange.
+  EXPECT_EQ(choose_frame(frame(2, 63466)).mode, FrameMode::SortLast);
+  EXPECT_EQ(choose_frame(frame(4, 63466)).mode, FrameMode::SortLast);
 }
 
 TEST(CostModel, TextureSlicesStaySortLastEvenWhenAsked) {
@@ -45,6 +57,7 @@ TEST(CostModel, LatencyTermsGrowAsTheStrategiesSay) {
   m.bytes_per_s = 1e30;
   m.merge_pixel_s = 0;
   m.triangle_setup_s = 0;
+  m.fragment_s = 0;
   const Prediction t = predict(frame(1024, 0), m, 4);
   const double gather = 1023 * m.latency_s;
   EXPECT_NEAR(t.direct_send - gather, 1023 * m.latency_s, 1e-12);

@@ -87,6 +87,7 @@ ParallelFrame render_distributed(const Communicator& comm, const render::SceneSp
   DistributedInputs inputs(comm, options.distribute);
   out.built = collectively(comm, [&] { return render::build_scene(spec, inputs.context()); });
   out.built.warnings = common_warnings(comm, out.built.warnings);
+  out.filter_s = comm.max(out.built.filter_s);
   out.inputs = inputs.times();
   out.partition = inputs.last_partition();
   const render::Scene& scene = out.built.scene;

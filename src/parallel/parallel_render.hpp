@@ -48,6 +48,7 @@ struct ParallelFrame {
   FrameTimes last, median;    ///< the last frame's stages; the median frame (after the first)
   DistributeTimes inputs;     ///< reading and distributing the inputs, this rank
   std::size_t triangles = 0;  ///< over all ranks
+  double filter_s = 0;        ///< the slowest rank's time in the filters
   std::size_t transparent_fragments = 0;
   render::RenderStats stats;  ///< this rank's last local render
   CompositeStats composite;   ///< this rank's last composite
