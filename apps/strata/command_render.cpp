@@ -230,6 +230,7 @@ parallel::ParallelRenderOptions parallel_options(const render::SceneSpec& spec, 
   if (ps.partition == "metis") p.distribute.partition.method = parallel::PartitionMethod::Metis;
   if (ps.partition == "shell") p.distribute.partition.method = parallel::PartitionMethod::Shell;
   if (ps.partition == "blocks") p.distribute.partition.method = parallel::PartitionMethod::Blocks;
+  p.distribute.repartition = ps.partition == "scotch";
   p.distribute.partition.weight_field = ps.weights;
   p.frames = o.frames;
   p.depth = !o.depth_output.empty();
@@ -306,7 +307,7 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
                        {"gather_s", frame.median.gather_s},
                        {"resolve_s", frame.last.resolve_s},
                        {"bytes_sent", frame.composite.bytes_sent}};
-      if (!frame.partition.part.empty())
+      if (!frame.partition.method.empty())
         j["parallel"]["partition"] = {{"method", frame.partition.method},
                                       {"edge_cut", frame.partition.edge_cut},
                                       {"imbalance", frame.partition.imbalance}};
@@ -395,8 +396,9 @@ void add_render_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--radix-k", o->radix_k, "Group size of radix-k compositing")->check(CLI::Range(2, 64))->capture_default_str();
   cmd->add_option("--partition-method", o->partition_method,
-                  "How rank 0 partitions an input under mpiexec: metis, shell, blocks, or auto")
-      ->check(CLI::IsMember({"auto", "metis", "shell", "blocks"}))
+                  "How rank 0 partitions an input under mpiexec: metis, shell, blocks, or auto; scotch "
+                  "repartitions a .pvtu's pieces across the ranks with PT-Scotch")
+      ->check(CLI::IsMember({"auto", "metis", "shell", "blocks", "scotch"}))
       ->capture_default_str();
   cmd->add_option("--partition-weights", o->partition_weights, "Cell field of partition weights (cell cost)");
   cmd->add_flag("--json", o->json, "Print one JSON object: triangles, render_s, total_s, camera, ...");

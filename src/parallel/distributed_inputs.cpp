@@ -3,6 +3,8 @@
 #include "core/timer.hpp"
 #include "io/mesh_io.hpp"
 #include "io/pvtu.hpp"
+#include "parallel/migrate.hpp"
+#include "parallel/scotch_partition.hpp"
 #include "parallel/seam_normals.hpp"
 
 namespace strata::parallel {
@@ -52,6 +54,16 @@ LocalPiece DistributedInputs::load(const std::string& path) {
     clock.restart();
     piece = adopt_local_cells(comm_, std::move(local));
     times_.distribute_s += clock.seconds();
+    if (options_.repartition && p > 1) {
+      clock.restart();
+      PartitionOptions po = options_.partition;
+      po.parts = p;
+      last_partition_ = partition_distributed(comm_, piece, po);
+      times_.partition_s += clock.seconds();
+      clock.restart();
+      piece = migrate(comm_, piece, last_partition_);
+      times_.distribute_s += clock.seconds();
+    }
   } else {
     // Rank 0 reads and partitions; a failure there reaches every rank before the scatter.
     mesh::Mesh whole;

@@ -2,9 +2,9 @@
 // lets render::build_scene run on this rank's cells as if it had the whole mesh.
 //
 // Each input path is distributed once, on first use:
-//   - a .pvtu: every rank reads its own pieces (piece i to rank i P / pieces, contiguous), and
-//     keeps them — the partition the file was written with is reused, as a simulation's is;
-//     shared points are matched across ranks to find the partition seams;
+//   - a .pvtu: every rank reads its own run of pieces and keeps them — the partition the file
+//     was written with is reused, as a simulation's is (or, asked to, repartitioned with
+//     PT-Scotch and migrated); shared points are matched across ranks to find the seams;
 //   - anything else: rank 0 reads the file, partitions it (a shell by its diamonds and radial
 //     slabs, other meshes with METIS over the dual graph; weights optional) and scatters the
 //     pieces.
@@ -25,6 +25,9 @@ namespace strata::parallel {
 
 struct DistributeOptions {
   PartitionOptions partition{};  ///< parts is set to the rank count
+  /// A .pvtu's pieces are repartitioned across the ranks with PT-Scotch (the parallel
+  /// partitioner: no rank holds the whole graph) and migrated, instead of kept as written.
+  bool repartition = false;
 };
 
 /// Seconds spent, on this rank (the maxima over ranks are what the command reports).

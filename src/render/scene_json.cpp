@@ -287,7 +287,7 @@ void read_parallel(const Node& n, ParallelSpec& p) {
     p.radix_k = n["radix_k"].integer();
     if (p.radix_k < 2 || p.radix_k > 64) n["radix_k"].error("{} is not in 2..64", p.radix_k);
   }
-  p.partition = one_of("partition", {"auto", "metis", "shell", "blocks"});
+  p.partition = one_of("partition", {"auto", "metis", "shell", "blocks", "scotch"});
   if (p.partition == "auto") p.partition.clear();
   if (n.has("weights")) p.weights = n["weights"].string();
 }

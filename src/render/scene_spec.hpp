@@ -81,7 +81,7 @@ struct ParallelSpec {
   std::string mode;       ///< "", "sort-last" or "sort-middle"
   std::string composite;  ///< "", "direct-send", "binary-swap" or "radix-k"
   int radix_k = 4;
-  std::string partition;  ///< "", "metis", "shell" or "blocks" (inputs read by rank 0)
+  std::string partition;  ///< "", "metis", "shell", "blocks" (inputs read by rank 0) or "scotch" (.pvtu)
   std::string weights;    ///< a cell field of partition weights (cell cost), or ""
 };
 

@@ -113,6 +113,9 @@ class ParallelRender(unittest.TestCase):
         for ranks in (1, 3):
             got = self.render("pvtu", out, *args, ranks=ranks)
             self.assertEqual(differing(one, got)[0], 0, f"{ranks} ranks reading the pieces")
+        # Repartitioned across 4 ranks with PT-Scotch (the pieces migrate): the same image.
+        got = self.render("pvtu_scotch", out, *args, "--partition-method", "scotch", ranks=4)
+        self.assertEqual(differing(one, got)[0], 0, "4 ranks after PT-Scotch")
         # Surfaces coloured by the partition show 3 colours (the palette's first three).
         self.render("partition_colours", out, "--partition", "PartitionId", ranks=3)
 
