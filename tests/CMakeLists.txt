@@ -20,6 +20,10 @@ endforeach()
 # The parallel layer's tests again under mpiexec, at 2 to 5 ranks on however few cores
 # (oversubscribed); Open MPI refuses root without the two variables. mpiexec's own timeout
 # bounds a hang, which then fails the test instead of stalling CI.
+# Under the sanitizers, processes started by mpiexec run without LeakSanitizer: Open MPI
+# leaves its once-per-process allocations to the exit and unloads the components that made
+# them first, so they can be neither freed nor told apart (suppressions see "<unknown
+# module>"). strata's own code is leak-checked by the one-rank runs of the same tests.
 set(STRATA_MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
     ASAN_OPTIONS=detect_leaks=0)
 if(TARGET strata_parallel_test)

@@ -20,6 +20,7 @@ struct Writer {
   std::vector<std::byte>& out;
   template <class T>
   void put(const T* data, std::size_t n) {
+    if (n == 0) return;
     const auto* p = reinterpret_cast<const std::byte*>(data);
     out.insert(out.end(), p, p + n * sizeof(T));
   }
@@ -36,6 +37,7 @@ struct Reader {
   std::size_t at = 0;
   template <class T>
   void get(T* data, std::size_t n) {
+    if (n == 0) return;  // (data may be null then, which memcpy must not see)
     if (in.size() - at < n * sizeof(T)) fail("sort-middle: the message from rank {} is truncated", from);
     std::memcpy(data, in.data() + at, n * sizeof(T));
     at += n * sizeof(T);

@@ -18,4 +18,4 @@ endforeach()
 add_test(NAME doc_shell_examples COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/extract_examples.py sh ${docs_dir})
 # (The MPI examples run as root here: Open MPI needs to be told that is intended.)
 set_tests_properties(doc_shell_examples PROPERTIES ENVIRONMENT
-                     "STRATA_BIN=$<TARGET_FILE_DIR:strata_cli>;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+                     "STRATA_BIN=$<TARGET_FILE_DIR:strata_cli>;${STRATA_MPI_ENV}")

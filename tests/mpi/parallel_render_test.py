@@ -8,8 +8,9 @@ import argparse, json, os, subprocess, sys, time, unittest
 
 ARGS = None
 # Open MPI refuses root without these; --oversubscribe lets 5 ranks share 2 cores.
+# (Under the sanitizers CTest also turns LeakSanitizer off for these runs: tests/CMakeLists.txt.)
 MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1", ASAN_OPTIONS="detect_leaks=0")
+               OMPI_MCA_rmaps_base_oversubscribe="1")
 SIZE = "240x180"
 
 
