@@ -102,6 +102,11 @@ class ParallelRender(unittest.TestCase):
                     self.assertLessEqual(n, len(one) // 4 // 1000, f"{n} pixels differ at {ranks} ranks {mode}")
                     self.assertLessEqual(worst, 2)
 
+    def test_supersampled_frames_are_composited_before_they_are_resolved(self):
+        self.assert_same_from_every_rank_count(
+            "ssaa", self.tets, "--contour", "gauss=0.3,0.6", "--opacity", "0.5", "--slice", "0.5,0.5,0.5,0,0,1",
+            "--color-by", "distance", "--ssaa", counts=(3,), modes=("--mode=sort-last", "--mode=sort-middle"))
+
     def test_partition_command_and_pvtu_pieces_per_rank(self):
         out = work("parts/tets.pvtu")
         os.makedirs(os.path.dirname(out), exist_ok=True)
