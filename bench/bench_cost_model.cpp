@@ -1,4 +1,5 @@
-// bench_cost_model [--latency S] [--bandwidth B/s] [--merge S] [--active A] [--triangles T]:
+// bench_cost_model [--latency S] [--bandwidth B/s] [--merge S] [--active A] [--triangles T]
+//                  [--transparent | --fragments F]:
 // parallel/cost_model's predicted compositing time per 1280x1024 frame for each strategy
 // and sort-middle, at 2 to 4096 ranks; one JSON line per rank count. The defaults are the
 // model's own constants (measured here by bench/composite); pass a cluster's alpha and beta
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   load.active = 0.4;
   load.triangles = 1'000'000;
   bool transparent = false;
+  double fragments = -1;  // --fragments F: the count itself, instead of one layer over the drawn pixels
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&] {
@@ -34,9 +36,10 @@ int main(int argc, char** argv) {
     else if (a == "--active") load.active = next();
     else if (a == "--triangles") load.triangles = static_cast<std::int64_t>(next());
     else if (a == "--transparent") transparent = true;
+    else if (a == "--fragments") fragments = next(), transparent = true;
     else {
       std::printf("usage: bench_cost_model [--latency S] [--bandwidth B/s] [--merge S] [--active A] "
-                  "[--triangles T] [--transparent]\n");
+                  "[--triangles T] [--transparent | --fragments F]\n");
       return a == "--help" ? 0 : 2;
     }
   }
@@ -44,7 +47,9 @@ int main(int argc, char** argv) {
     for (int q : {p, p + p / 2}) {
       if (q > 4096) continue;
       load.ranks = q;
-      load.fragments = transparent ? static_cast<std::int64_t>(2 * load.active * load.pixels) : 0;
+      load.fragments = !transparent ? 0
+                       : fragments >= 0 ? static_cast<std::int64_t>(fragments)
+                                        : static_cast<std::int64_t>(load.active * load.pixels);
       const Prediction t = predict(load, model, 4);
       const FrameChoice c = choose_frame(load, FrameMode::Auto, model, 4);
       nlohmann::json j = {{"bench", "cost_model"},

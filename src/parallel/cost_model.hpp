@@ -35,10 +35,10 @@ struct NetworkModel {
   double bytes_per_s = 2.0e9;         ///< 1 / beta
   double merge_pixel_s = 1.5e-9;      ///< depth-merge one pixel
   double triangle_bytes = 30;         ///< a triangle with its share of vertices on the wire
-  double triangle_setup_s = 60e-9;    ///< a received triangle at the owner
+  double triangle_setup_s = 250e-9;   ///< packing, sending, unpacking and preparing a triangle
   double fragment_s = 30e-9;          ///< merging, sorting and blending one transparent fragment
-  double deflate_bytes_per_s = 3e8;   ///< zlib level 1, compressing a sort-middle band
-  double inflate_bytes_per_s = 1e9;   ///< and decompressing it on rank 0
+  double deflate_bytes_per_s = 1e8;   ///< zlib level 1, compressing a sort-middle band
+  double inflate_bytes_per_s = 3e8;   ///< and decompressing it on rank 0
 };
 
 /// What a frame holds, over all ranks.

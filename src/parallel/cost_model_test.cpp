@@ -24,7 +24,7 @@ TEST(CostModel, OneRankCostsNothing) {
 TEST(CostModel, TransparentFramesOfFewTrianglesGoSortMiddleHeavyGeometryGoesSortLast) {
   // Sort-last pays for every transparent fragment; sort-middle for every triangle.
   FrameLoad light = frame(4, 40000);
-  light.fragments = 2000000;
+  light.fragments = 4000000;
   EXPECT_EQ(choose_frame(light).mode, FrameMode::SortMiddle);
   FrameLoad heavy = light;
   heavy.triangles = 50000000;
@@ -32,7 +32,7 @@ TEST(CostModel, TransparentFramesOfFewTrianglesGoSortMiddleHeavyGeometryGoesSort
   const FrameChoice c = choose_frame(light);
   EXPECT_NE(c.reason.find("sort-middle"), std::string::npos) << c.reason;
   EXPECT_NE(c.reason.find("40000 triangles"), std::string::npos) << c.reason;
-  EXPECT_NE(c.reason.find("2000000 transparent fragments"), std::string::npos) << c.reason;
+  EXPECT_NE(c.reason.find("4000000 transparent fragments"), std::string::npos) << c.reason;
 }
 
 TEST(CostModel, OpaqueImagesOnSharedMemoryStaySortLast) {

@@ -110,8 +110,8 @@ ParallelFrame render_distributed(const Communicator& comm, const render::SceneSp
   load.pixels = static_cast<std::int64_t>(width) * height;
   load.active = active;
   load.triangles = sums[0];
-  // Fragments are not known before the frame: a layer or two over the covered pixels.
-  load.fragments = transparent ? static_cast<std::int64_t>(2 * active * load.pixels) : 0;
+  // Fragments are not known before the frame: one layer over the covered pixels.
+  load.fragments = transparent ? static_cast<std::int64_t>(active * load.pixels) : 0;
   load.texture_slices = maxes[2] > 0;
   out.choice = choose_frame(load, options.mode, {}, options.radix_k);
   if (options.strategy) out.choice.strategy = *options.strategy;
@@ -151,6 +151,7 @@ ParallelFrame render_distributed(const Communicator& comm, const render::SceneSp
       SortMiddleStats sm;
       render_sort_middle(comm, scene, camera, ro, work, options.depth, &sm);
       t.render_s = sm.raster_s;
+      out.stats = sm.render;
       t.composite_s = sm.geometry_s + sm.exchange_s;
       t.gather_s = sm.gather_s;
     }

@@ -374,7 +374,7 @@ void render_sort_middle(const Communicator& comm, const render::Scene& scene, co
   band_options.resolve_ssaa = false;
   band_options.tile_rows = band_rows(tile_rows, p, comm.rank());
   render::Renderer renderer;
-  image = renderer.render(band, camera, band_options);
+  image = renderer.render(band, camera, band_options, &s.render);
   s.raster_s = clock.seconds();
 
   // Bands to rank 0, compressed by their owners in parallel.

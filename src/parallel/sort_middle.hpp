@@ -38,6 +38,7 @@ struct SortMiddleStats {
   std::size_t triangles_sent = 0;  ///< this rank's, to other ranks (one per owner)
   std::size_t bytes_sent = 0;      ///< this rank's primitives to other ranks
   std::size_t band_bytes = 0;      ///< this rank's compressed band
+  render::RenderStats render;      ///< the band's rasterization
 };
 
 /// Renders `scene` (this rank's drawables; every rank has the same drawables in the same
