@@ -95,21 +95,20 @@ ParallelFrame render_distributed(const Communicator& comm, const render::SceneSp
 
   // The frame's load over all ranks, and the way to put it together.
   const LocalLoad mine = local_load(scene);
-  std::int64_t sums[2] = {mine.triangles, 0};
+  const std::int64_t triangles = comm.sum(mine.triangles);
   std::int64_t maxes[3] = {mine.transparent, mine.lines, mine.texture};
   const int scale = out.built.options.ssaa ? 2 : 1;
   const int width = out.built.options.width * scale, height = out.built.options.height * scale;
   double active = projected_fraction(scene, camera, width, height);
-  comm.allreduce(sums, ReduceOp::Sum);
   comm.allreduce(maxes, ReduceOp::Max);
   active = comm.max(active);
-  out.triangles = static_cast<std::size_t>(sums[0]);
+  out.triangles = static_cast<std::size_t>(triangles);
   const bool transparent = maxes[0] > 0, lines = maxes[1] > 0;
   FrameLoad load;
   load.ranks = p;
   load.pixels = static_cast<std::int64_t>(width) * height;
   load.active = active;
-  load.triangles = sums[0];
+  load.triangles = triangles;
   // Fragments are not known before the frame: one layer over the covered pixels.
   load.fragments = transparent ? static_cast<std::int64_t>(active * load.pixels) : 0;
   load.texture_slices = maxes[2] > 0;
