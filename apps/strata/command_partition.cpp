@@ -22,13 +22,6 @@ struct PartitionCommand {
   bool json = false;
 };
 
-parallel::PartitionMethod method_of(const std::string& name) {
-  if (name == "metis") return parallel::PartitionMethod::Metis;
-  if (name == "shell") return parallel::PartitionMethod::Shell;
-  if (name == "blocks") return parallel::PartitionMethod::Blocks;
-  return parallel::PartitionMethod::Auto;
-}
-
 void run(const PartitionCommand& o) {
   if (!o.output.ends_with(".pvtu")) fail("-o: '{}' must end in .pvtu", o.output);
   Stopwatch clock;
@@ -36,7 +29,7 @@ void run(const PartitionCommand& o) {
   const double read_s = clock.seconds();
   parallel::PartitionOptions options;
   options.parts = o.parts;
-  options.method = method_of(o.method);
+  options.method = parallel::partition_method_from_name(o.method);
   options.weight_field = o.weights;
   const parallel::Partition partition = parallel::partition_mesh(whole, options);
   clock.restart();

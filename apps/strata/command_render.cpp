@@ -227,10 +227,9 @@ parallel::ParallelRenderOptions parallel_options(const render::SceneSpec& spec, 
   if (ps.composite == "binary-swap") p.strategy = parallel::CompositeStrategy::BinarySwap;
   if (ps.composite == "radix-k") p.strategy = parallel::CompositeStrategy::RadixK;
   p.radix_k = ps.radix_k;
-  if (ps.partition == "metis") p.distribute.partition.method = parallel::PartitionMethod::Metis;
-  if (ps.partition == "shell") p.distribute.partition.method = parallel::PartitionMethod::Shell;
-  if (ps.partition == "blocks") p.distribute.partition.method = parallel::PartitionMethod::Blocks;
   p.distribute.repartition = ps.partition == "scotch";
+  if (!ps.partition.empty() && !p.distribute.repartition)
+    p.distribute.partition.method = parallel::partition_method_from_name(ps.partition);
   p.distribute.partition.weight_field = ps.weights;
   p.frames = o.frames;
   p.depth = !o.depth_output.empty();

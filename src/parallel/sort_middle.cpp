@@ -219,21 +219,14 @@ void unpack_piece(Reader& r, std::vector<Assembled>& drawables) {
   }
 }
 
-/// How `source` is drawn, without its geometry (the owner supplies that).
+/// How `source` is drawn, without its geometry (the owner supplies that). A copy, so that
+/// every style field travels; the mesh's arrays are shared, not copied, and then dropped.
 render::Drawable style_of(const render::Drawable& source) {
-  render::Drawable d;
-  d.color_by = source.color_by;
+  render::Drawable d = source;
+  d.mesh = {};
+  d.edges.reset();
+  d.texture_slice.reset();
   d.component = 0;  // the scalars travel as the one component drawn
-  d.color_map = source.color_map;
-  d.range = source.range;
-  d.color = source.color;
-  d.mode = source.mode;
-  d.edge_color = source.edge_color;
-  d.line_width = source.line_width;
-  d.material = source.material;
-  d.shading = source.shading;
-  d.cull_back_faces = source.cull_back_faces;
-  d.opacity = source.opacity;
   return d;
 }
 

@@ -122,8 +122,12 @@ class ParallelRender(unittest.TestCase):
         # Repartitioned across 4 ranks with PT-Scotch (the pieces migrate): the same image.
         got = self.render("pvtu_scotch", out, *args, "--partition-method", "scotch", ranks=4)
         self.assertEqual(differing(one, got)[0], 0, "4 ranks after PT-Scotch")
-        # Surfaces coloured by the partition show 3 colours (the palette's first three).
-        self.render("partition_colours", out, "--partition", "PartitionId", ranks=3)
+        # Surfaces coloured by the pieces' PartitionId: the same at 3 ranks as on one, and
+        # not the plain (white) surface.
+        colours = self.render("partition_colours", out, "--partition", "PartitionId")
+        self.assertEqual(differing(colours, self.render("partition_colours", out, "--partition", "PartitionId",
+                                                        ranks=3))[0], 0)
+        self.assertGreater(differing(colours, self.render("plain", out))[0], len(colours) // 4 // 20)
 
     def test_json_reports_the_choice_and_compositing_times(self):
         r = run("render", self.tets, "--contour", "gauss=0.5", "--size", SIZE, "-o", work("json.png"), "--json",
