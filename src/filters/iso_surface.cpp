@@ -4,7 +4,6 @@
 #include <cmath>
 #include <concepts>
 
-#include <tbb/parallel_for.h>
 
 #include "filters/marching_tets.hpp"
 #include "filters/tetrahedralize.hpp"
@@ -172,7 +171,7 @@ std::vector<RawTriangle> generate_triangles(const Source& source, ScalarArray<S>
     if (!options.use_cell_list && n > 0 && source.shape(0) == CellShape::Tetra) tets = source.packed_ids();
   const auto [lowest, highest] = std::minmax_element(options.values.begin(), options.values.end());
   const S low = static_cast<S>(*lowest), high = static_cast<S>(*highest);
-  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t chunk) {
+  for_each_task(chunks, [&](std::size_t chunk) {
     const std::size_t begin = chunk * kChunk, end = std::min(n, begin + kChunk);
     auto& out = parts[chunk];
     if (tets) {

@@ -1,11 +1,10 @@
 #include "filters/span_index.hpp"
 
-#include <tbb/parallel_for.h>
 
 namespace strata::filters {
 namespace {
 
-constexpr std::size_t kChunk = std::size_t{1} << 14;  // cells per build task
+constexpr std::size_t kBuildChunk = std::size_t{1} << 14;  // cells per build task
 
 // The field as the trees read it: Float32 and Float64 arrays in place, others converted
 // once to Float64 (component 0).
@@ -24,13 +23,13 @@ DataArray readable_values(const DataArray& data, int& component) {
 // parallel chunks. Sets values.exact to whether every rounded range is exact.
 std::vector<SpanEntry> collect_entries(SpanValues& values) {
   const std::size_t n = values.mesh->cell_count();
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  const std::size_t chunks = (n + kBuildChunk - 1) / kBuildChunk;
   std::vector<SpanEntry> entries(n);
   std::vector<std::size_t> kept(chunks);
   std::vector<char> exact(chunks);
   with_cell_spans(values, [&](const auto& spans) {
-    tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t k) {
-      const std::size_t begin = k * kChunk, end = std::min(n, begin + kChunk);
+    for_each_task(chunks, [&](std::size_t k) {
+      const std::size_t begin = k * kBuildChunk, end = std::min(n, begin + kBuildChunk);
       std::size_t out = begin;
       bool all_exact = true;
       for (std::size_t c = begin; c < end; ++c) {
@@ -47,7 +46,7 @@ std::vector<SpanEntry> collect_entries(SpanValues& values) {
   // Close the gaps left by cells that can never be active (none for most fields).
   std::size_t total = 0;
   for (std::size_t k = 0; k < chunks; ++k) {
-    const std::size_t begin = k * kChunk;
+    const std::size_t begin = k * kBuildChunk;
     if (begin != total) std::copy(entries.begin() + begin, entries.begin() + begin + kept[k], entries.begin() + total);
     total += kept[k];
   }

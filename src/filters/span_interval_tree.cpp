@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include <tbb/parallel_invoke.h>
+#include "core/parallel.hpp"
 
 namespace strata::filters {
 namespace {
@@ -29,7 +29,7 @@ class IntervalBuilder {
     }
     const IntervalNode node = make_node(b, e);
     std::vector<IntervalNode> left, right;
-    tbb::parallel_invoke([&] { left = build(b, node.begin); }, [&] { right = build(node.end, e); });
+    parallel_invoke([&] { left = build(b, node.begin); }, [&] { right = build(node.end, e); });
     out.push_back(node);
     out[0].left = append(left, out);
     out[0].right = append(right, out);

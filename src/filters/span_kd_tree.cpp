@@ -2,16 +2,16 @@
 
 #include <algorithm>
 
-#include <tbb/parallel_invoke.h>
+#include "core/parallel.hpp"
 
 namespace strata::filters {
 namespace {
 
 // Subtrees at least this large are built as separate tasks.
-constexpr std::size_t kParallelBuild = std::size_t{1} << 15;
+constexpr std::size_t kParallelSplit = std::size_t{1} << 15;
 
-constexpr auto lo_less = [](const SpanEntry& a, const SpanEntry& b) { return a.span.lo < b.span.lo; };
-constexpr auto hi_less = [](const SpanEntry& a, const SpanEntry& b) { return a.span.hi < b.span.hi; };
+constexpr auto by_lo = [](const SpanEntry& a, const SpanEntry& b) { return a.span.lo < b.span.lo; };
+constexpr auto by_hi = [](const SpanEntry& a, const SpanEntry& b) { return a.span.hi < b.span.hi; };
 
 // Puts the median of [b, e) by this depth's key at the middle, then splits both halves.
 void split(SpanEntry* b, SpanEntry* e, int depth) {
@@ -19,11 +19,11 @@ void split(SpanEntry* b, SpanEntry* e, int depth) {
   if (n <= kKdLeafSize) return;
   SpanEntry* m = b + n / 2;
   if (depth % 2 == 0)
-    std::nth_element(b, m, e, lo_less);
+    std::nth_element(b, m, e, by_lo);
   else
-    std::nth_element(b, m, e, hi_less);
-  if (n >= kParallelBuild) {
-    tbb::parallel_invoke([&] { split(b, m, depth + 1); }, [&] { split(m + 1, e, depth + 1); });
+    std::nth_element(b, m, e, by_hi);
+  if (n >= kParallelSplit) {
+    parallel_invoke([&] { split(b, m, depth + 1); }, [&] { split(m + 1, e, depth + 1); });
   } else {
     split(b, m, depth + 1);
     split(m + 1, e, depth + 1);
@@ -31,14 +31,14 @@ void split(SpanEntry* b, SpanEntry* e, int depth) {
 }
 
 // A node's ranges read from the cache.
-struct CachedKeys {
+struct KdCachedKeys {
   const FloatSpan* spans;
   FloatSpan operator()(std::size_t pos) const { return spans[pos]; }
 };
 
 // A node's ranges recomputed from its cell's vertices.
 template <class Spans>
-struct MeshKeys {
+struct KdMeshKeys {
   const std::uint32_t* order;
   const Spans& spans;
   FloatSpan operator()(std::size_t pos) const { return round_outwards(spans(order[pos])); }
@@ -143,10 +143,10 @@ std::size_t search_kd_tree(const KdTree& tree, const SpanValues& values, double 
   return with_cell_spans(values, [&](const auto& spans) {
     using Spans = std::decay_t<decltype(spans)>;
     if (!tree.spans.empty()) {
-      KdSearch<CachedKeys, Spans> search(tree, CachedKeys{tree.spans.data()}, spans, values.exact, value, bits);
+      KdSearch<KdCachedKeys, Spans> search(tree, KdCachedKeys{tree.spans.data()}, spans, values.exact, value, bits);
       return search.run(tree.order.size(), stats);
     }
-    KdSearch<MeshKeys<Spans>, Spans> search(tree, MeshKeys<Spans>{tree.order.data(), spans}, spans, values.exact, value,
+    KdSearch<KdMeshKeys<Spans>, Spans> search(tree, KdMeshKeys<Spans>{tree.order.data(), spans}, spans, values.exact, value,
                                             bits);
     return search.run(tree.order.size(), stats);
   });

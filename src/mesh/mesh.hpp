@@ -77,7 +77,7 @@ template <class F>
 void for_each_cell(const Mesh& mesh, const F& functor, std::size_t grain = 2048) {
   visit_cells(mesh, [&](const auto& source) {
     if constexpr (strata::detail::HasScratch<F>) {
-      tbb::enumerable_thread_specific<typename F::Scratch> scratch;
+      PerThread<typename F::Scratch> scratch;
       for_each_chunk(
           IndexRange{0, source.cell_count()},
           [&](std::size_t begin, std::size_t end) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include <tbb/parallel_for.h>
 
 namespace strata::render {
 namespace {
@@ -136,7 +135,7 @@ void Binner::build(const std::vector<FrameDrawable>& draws, const FrameTransform
     }
   }
   const std::size_t chunk_count = n;
-  tbb::parallel_for(std::size_t{0}, chunk_count, [&](std::size_t i) { bin_chunk(chunks_[i], draws, frame, grid); });
+  for_each_task(chunk_count, [&](std::size_t i) { bin_chunk(chunks_[i], draws, frame, grid); });
 
   // Counting sort: tile-major, chunk order within a tile.
   const std::size_t tiles = static_cast<std::size_t>(grid.count());
@@ -160,7 +159,7 @@ void Binner::build(const std::vector<FrameDrawable>& draws, const FrameTransform
   tile_begin_[tiles] = total;
   if (entries_.size() < total) entries_.resize(total);
   explicit_.resize(extra_total);
-  tbb::parallel_for(std::size_t{0}, chunk_count, [&](std::size_t i) {
+  for_each_task(chunk_count, [&](std::size_t i) {
     Chunk& c = chunks_[i];
     std::uint32_t* cur = cursor.data() + i * tiles;
     for (std::size_t k = 0; k < c.ids.size(); ++k) {

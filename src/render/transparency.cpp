@@ -5,7 +5,6 @@
 #include <cstring>
 
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 
 #include "render/shading.hpp"
 
@@ -181,7 +180,7 @@ void TransparentPass::collect(const TileGrid& grid, TransparentFragments& out) c
     for (std::size_t k = 0; k < c.pixel.size(); ++k) out.offsets[c.pixel[k] + 1] = c.count[k];
   for (std::size_t i = 0; i < pixels; ++i) out.offsets[i + 1] += out.offsets[i];
   out.fragments.resize(total);
-  tbb::parallel_for(std::size_t{0}, captured_.size(), [&](std::size_t t) {
+  for_each_task(captured_.size(), [&](std::size_t t) {
     const Captured& c = captured_[t];
     const ShadedFragment* from = c.fragments.data();
     for (std::size_t k = 0; k < c.pixel.size(); ++k) {
