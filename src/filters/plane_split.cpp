@@ -1,10 +1,10 @@
 #include "filters/plane_split.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
-#include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
 #include "filters/cell_subset.hpp"
@@ -18,7 +18,7 @@ using mesh::CellIds;
 using mesh::CellShape;
 
 enum : std::uint8_t { kPositive = 1, kNegative = 2, kCut = 3 };
-constexpr std::size_t kChunk = 4096;  // cut cells per work item; fixed so the output order is too
+constexpr std::size_t kCutChunk = 4096;  // cut cells per work item; fixed so the output order is too
 constexpr std::size_t kMaxPoints = 0x3fffffff;
 
 // Centres of the cut hexahedra (the only cells whose tetrahedra need one), numbered in
@@ -26,6 +26,7 @@ constexpr std::size_t kMaxPoints = 0x3fffffff;
 struct Centres {
   std::vector<std::int32_t> of_cut;  // per cut cell: its centre, or -1
   std::vector<std::uint32_t> cell;
+  std::vector<std::array<std::uint32_t, 8>> corners;  // the hexahedron's point ids
   std::vector<Vec3d> position;
   std::vector<double> distance;
 };
@@ -65,6 +66,7 @@ class Splitter {
         select_indices(cut_.size(), [&](std::size_t j) { return source_.shape(cut_[j]) == CellShape::Hexahedron; });
     centres_.of_cut.assign(cut_.size(), -1);
     centres_.cell.resize(hexes.size());
+    centres_.corners.resize(hexes.size());
     centres_.position.resize(hexes.size());
     centres_.distance.resize(hexes.size());
     for_each(IndexRange{0, hexes.size()}, [&](std::size_t i) {
@@ -73,7 +75,10 @@ class Splitter {
       CellIds ids;
       source_.get(cut_[hexes[i]], ids);
       Vec3d sum{};
-      for (int k = 0; k < ids.count; ++k) sum += source_.point(ids.ids[k]);
+      for (int k = 0; k < ids.count; ++k) {
+        centres_.corners[i][static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(ids.ids[k]);
+        sum += source_.point(ids.ids[k]);
+      }
       centres_.position[i] = sum / static_cast<double>(ids.count);
       centres_.distance[i] = plane_.distance(centres_.position[i]);
     });
@@ -127,12 +132,12 @@ class Splitter {
 
   // Pieces of all cut cells in cut-list order, and the sorted, unique keys of the cut points.
   void make_pieces() {
-    const std::size_t chunks = (cut_.size() + kChunk - 1) / kChunk;
+    const std::size_t chunks = (cut_.size() + kCutChunk - 1) / kCutChunk;
     std::vector<std::vector<Piece>> parts(chunks);
     std::vector<std::vector<PointKey>> cut_parts(chunks);
-    tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t k) {
+    for_each_task(chunks, [&](std::size_t k) {
       SimplexCutter cutter(parts[k], cut_parts[k], keep_negative_);
-      for (std::size_t j = k * kChunk, end = std::min(cut_.size(), j + kChunk); j < end; ++j) split_cell(j, cutter);
+      for (std::size_t j = k * kCutChunk, end = std::min(cut_.size(), j + kCutChunk); j < end; ++j) split_cell(j, cutter);
     });
     concatenate(parts, pieces_);
     concatenate(cut_parts, cut_keys_);
@@ -158,7 +163,6 @@ class Splitter {
 
   mesh::Mesh make_cells(const std::vector<std::uint32_t>& whole);
   DataArray make_points();
-  void interpolate_fields(const mesh::Mesh& input, mesh::Mesh& out) const;
 
   const Source& source_;
   Plane plane_;
@@ -239,29 +243,29 @@ T from_double(double v) {
 }
 
 // Point fields: copied at input points, averaged at centres, interpolated at cut points.
-template <class Source>
-void Splitter<Source>::interpolate_fields(const mesh::Mesh& input, mesh::Mesh& out) const {
-  const std::size_t first_cut = npoints_ + centres_.cell.size(), n = first_cut + lerps_.size();
+// It needs no cell source (the centres keep their corners), so it is compiled once per
+// element type rather than once per element type and kind of mesh.
+void interpolate_fields(const mesh::Mesh& input, std::size_t npoints, const Centres& centres,
+                        const std::vector<Lerp>& lerps, mesh::Mesh& out) {
+  const std::size_t first_cut = npoints + centres.cell.size(), n = first_cut + lerps.size();
   for (const auto& field : input.fields().all()) {
     if (field.association != mesh::Association::Point) continue;
     DataArray values = field.data.visit([&](auto view) {
       using T = typename decltype(view)::value_type;
       const int nc = view.components();
       std::vector<T> v(n * static_cast<std::size_t>(nc));
-      for_each(IndexRange{0, npoints_}, [&](std::size_t p) {
+      for_each(IndexRange{0, npoints}, [&](std::size_t p) {
         for (int c = 0; c < nc; ++c) v[p * nc + c] = view(p, c);
       });
-      for_each(IndexRange{0, centres_.cell.size()}, [&](std::size_t i) {
-        CellIds ids;
-        source_.get(centres_.cell[i], ids);
+      for_each(IndexRange{0, centres.cell.size()}, [&](std::size_t i) {
         for (int c = 0; c < nc; ++c) {
           double sum = 0;
-          for (int k = 0; k < ids.count; ++k) sum += static_cast<double>(view(static_cast<std::size_t>(ids.ids[k]), c));
-          v[(npoints_ + i) * nc + c] = from_double<T>(sum / ids.count);
+          for (const std::uint32_t corner : centres.corners[i]) sum += static_cast<double>(view(corner, c));
+          v[(npoints + i) * nc + c] = from_double<T>(sum / 8);
         }
       });
-      for_each(IndexRange{0, lerps_.size()}, [&](std::size_t i) {
-        const Lerp& l = lerps_[i];
+      for_each(IndexRange{0, lerps.size()}, [&](std::size_t i) {
+        const Lerp& l = lerps[i];
         for (int c = 0; c < nc; ++c) {
           const double a = static_cast<double>(v[l.a * nc + c]), b = static_cast<double>(v[l.b * nc + c]);
           v[(first_cut + i) * nc + c] = from_double<T>(a + (b - a) * l.t);
@@ -283,7 +287,7 @@ PlaneSplit Splitter<Source>::run(const mesh::Mesh& input, std::span<const std::u
       cls_.size(), [&](std::size_t c) { return cls_[c] == kPositive || (keep_negative_ && cls_[c] == kNegative); });
   PlaneSplit out;
   out.cells = make_cells(whole);
-  interpolate_fields(input, out.cells);
+  interpolate_fields(input, npoints_, centres_, lerps_, out.cells);
   const std::size_t nw = whole.size(), n = nw + pieces_.size();
   out.origin.resize(n);
   out.inside.resize(n);
