@@ -5,7 +5,7 @@
 #include <vector>
 
 namespace strata {
-namespace {
+namespace array_view_test {
 
 struct Node {  // a solver's array-of-structs layout
   std::int32_t flag;
@@ -88,5 +88,5 @@ TEST(DType, NamesRoundTrip) {
   EXPECT_FALSE(dtype_from_name("Float16").has_value());
 }
 
-}  // namespace
+}  // namespace array_view_test
 }  // namespace strata

@@ -5,7 +5,7 @@
 #include <numbers>
 
 namespace strata {
-namespace {
+namespace math_test {
 
 TEST(Math, VectorOps) {
   const Vec3d a{1, 0, 0}, b{0, 1, 0};
@@ -39,5 +39,5 @@ TEST(Math, BoxGrows) {
   EXPECT_TRUE(box.contains({0, 1, 4}));
 }
 
-}  // namespace
+}  // namespace math_test
 }  // namespace strata

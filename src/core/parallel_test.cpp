@@ -8,7 +8,7 @@
 #include "core/error.hpp"
 
 namespace strata {
-namespace {
+namespace parallel_test {
 
 struct CountWithScratch {
   struct Scratch {
@@ -83,5 +83,5 @@ TEST(Error, CarriesLocation) {
   }
 }
 
-}  // namespace
+}  // namespace parallel_test
 }  // namespace strata

@@ -9,7 +9,7 @@
 #include "mesh/generate.hpp"
 
 namespace strata::filters {
-namespace {
+namespace boundary_test {
 
 class BoundaryEveryShape : public ::testing::TestWithParam<mesh::BoxShape> {};
 
@@ -97,5 +97,5 @@ TEST(Boundary, SurfaceMeshGivesItsBoundaryEdges) {
   EXPECT_EQ(*std::get<mesh::UnstructuredMesh>(edges.geometry()).single_shape(), mesh::CellShape::Line);
 }
 
-}  // namespace
+}  // namespace boundary_test
 }  // namespace strata::filters

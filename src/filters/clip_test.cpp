@@ -9,7 +9,7 @@
 #include "mesh/generate.hpp"
 
 namespace strata::filters {
-namespace {
+namespace clip_test {
 
 Mesh box(mesh::BoxShape shape, int n = 6, double jitter = 0.2) {
   mesh::BoxOptions o;
@@ -247,5 +247,5 @@ TEST(Clip, BadInput) {
   }
 }
 
-}  // namespace
+}  // namespace clip_test
 }  // namespace strata::filters

@@ -10,7 +10,7 @@
 #include "filters/test_surface_facts.hpp"
 
 namespace strata::filters {
-namespace {
+namespace contour_test {
 
 using mesh::Mesh;
 
@@ -128,5 +128,5 @@ TEST(Contour, SameTrianglesWhateverTheThreadCount) {
   EXPECT_EQ(a.points().to_vector<float>(), b.points().to_vector<float>());
 }
 
-}  // namespace
+}  // namespace contour_test
 }  // namespace strata::filters

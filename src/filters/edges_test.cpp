@@ -8,7 +8,7 @@
 #include "mesh/topology.hpp"
 
 namespace strata::filters {
-namespace {
+namespace edges_test {
 
 using mesh::Mesh;
 Mesh box(mesh::BoxShape shape, int n, double jitter = 0) {
@@ -109,5 +109,5 @@ TEST(Edges, BadAngle) {
   EXPECT_THROW(edges(box(mesh::BoxShape::Tet, 1), mode(EdgesOptions::Feature, 200)), Error);
 }
 
-}  // namespace
+}  // namespace edges_test
 }  // namespace strata::filters

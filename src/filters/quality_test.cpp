@@ -10,7 +10,7 @@
 #include "mesh/generate.hpp"
 
 namespace strata::filters {
-namespace {
+namespace quality_test {
 
 using mesh::CellShape;
 using mesh::Mesh;
@@ -157,5 +157,5 @@ TEST(Quality, BadInput) {
   EXPECT_THROW(quality(grid, {.metrics = {}, .bins = 0}), Error);
 }
 
-}  // namespace
+}  // namespace quality_test
 }  // namespace strata::filters

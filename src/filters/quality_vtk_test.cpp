@@ -20,7 +20,7 @@
 #include "mesh/generate.hpp"
 
 namespace strata::filters {
-namespace {
+namespace quality_vtk_test {
 
 using mesh::Mesh;
 
@@ -248,5 +248,5 @@ TEST_P(QualityAgainstVtkSurface, TrianglesAndQuadrilateralsAgreeCellByCell) {
 
 INSTANTIATE_TEST_SUITE_P(FlatAndBumpy, QualityAgainstVtkSurface, ::testing::Values(0.0, 0.3));
 
-}  // namespace
+}  // namespace quality_vtk_test
 }  // namespace strata::filters

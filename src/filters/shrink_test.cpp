@@ -11,7 +11,7 @@
 #include "mesh/generate.hpp"
 
 namespace strata::filters {
-namespace {
+namespace shrink_test {
 
 Mesh box(mesh::BoxShape shape, double jitter) {
   mesh::BoxOptions o;
@@ -141,5 +141,5 @@ TEST(Shrink, FactorOutsideTheRangeIsAnError) {
   for (double f : {0.0, -0.5, 1.5, std::nan("")}) EXPECT_THROW(shrink(input, {.factor = f}), Error) << f;
 }
 
-}  // namespace
+}  // namespace shrink_test
 }  // namespace strata::filters

@@ -10,7 +10,7 @@
 #include "mesh/generate.hpp"
 
 namespace strata::filters {
-namespace {
+namespace slice_test {
 
 class SliceEveryShape : public ::testing::TestWithParam<mesh::BoxShape> {};
 
@@ -78,5 +78,5 @@ TEST(Slice, BadPlanesAreErrors) {
   EXPECT_THROW(slice(input, s), Error);
 }
 
-}  // namespace
+}  // namespace slice_test
 }  // namespace strata::filters

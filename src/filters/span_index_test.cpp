@@ -10,7 +10,7 @@
 #include "mesh/generate.hpp"
 
 namespace strata::filters {
-namespace {
+namespace span_index_test {
 
 using mesh::Mesh;
 
@@ -297,5 +297,5 @@ TEST(SpanIndex, QueryWorkGrowsLikeKPlusSqrtN) {
   }
 }
 
-}  // namespace
+}  // namespace span_index_test
 }  // namespace strata::filters

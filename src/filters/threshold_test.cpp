@@ -7,7 +7,7 @@
 #include "mesh/generate.hpp"
 
 namespace strata::filters {
-namespace {
+namespace threshold_test {
 
 ThresholdOptions range(std::string field, double lo, double hi,
                        ThresholdOptions::Criterion criterion = ThresholdOptions::AllPoints) {
@@ -132,5 +132,5 @@ TEST(Threshold, BadInput) {
   EXPECT_THROW(threshold(spheres, range("distance", 1, 0)), Error);
 }
 
-}  // namespace
+}  // namespace threshold_test
 }  // namespace strata::filters

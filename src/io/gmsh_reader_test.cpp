@@ -13,7 +13,7 @@
 #include "mesh/cell_geometry.hpp"
 
 namespace strata::io {
-namespace {
+namespace gmsh_reader_test {
 
 using mesh::Association;
 using mesh::CellShape;
@@ -506,5 +506,5 @@ TEST(GmshReaderErrors, AbsurdEntityCount) {
                     "$Entities claims 1000000000000000 entries");
 }
 
-}  // namespace
+}  // namespace gmsh_reader_test
 }  // namespace strata::io

@@ -13,7 +13,7 @@
 #include <vector>
 
 namespace strata::io {
-namespace {
+namespace legacy_vtk_reader_test {
 
 using mesh::Association;
 using mesh::CellShape;
@@ -599,5 +599,5 @@ TEST(LegacyVtkReaderErrors, TruncatedMetadata) {
                     "unexpected end of file in a METADATA");
 }
 
-}  // namespace
+}  // namespace legacy_vtk_reader_test
 }  // namespace strata::io

@@ -8,7 +8,7 @@
 #include "io/png_writer.hpp"
 
 namespace strata::io {
-namespace {
+namespace png_test {
 
 std::vector<std::uint8_t> pattern(int width, int height) {
   std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * height * 4);
@@ -73,5 +73,5 @@ TEST(Png, BadInputIsAnErrorNamingTheSource) {
   EXPECT_THROW(encode_png(rgba.data(), 0, 16), Error);
 }
 
-}  // namespace
+}  // namespace png_test
 }  // namespace strata::io

@@ -11,7 +11,7 @@
 #include "mesh/generate.hpp"
 
 namespace strata::io {
-namespace {
+namespace pvtu_test {
 
 namespace fs = std::filesystem;
 using mesh::Association;
@@ -283,5 +283,5 @@ TEST(Pvtu, ErrorWritingPiecesWithDifferentFields) {
   EXPECT_FALSE(fs::exists(folder / "data.pvtu"));
 }
 
-}  // namespace
+}  // namespace pvtu_test
 }  // namespace strata::io

@@ -13,7 +13,7 @@ namespace {
 
 constexpr std::size_t kDataAlignment = 8;
 constexpr std::string_view kAppendedStart = "<AppendedData encoding=\"raw\">\n   _";
-constexpr std::string_view kAppendedEnd = "\n  </AppendedData>\n</VTKFile>\n";
+constexpr std::string_view kAppendedTail = "\n  </AppendedData>\n</VTKFile>\n";
 
 void append_escaped(std::string_view value, std::string& out) {
   for (char c : value) {
@@ -147,14 +147,14 @@ std::string VtkXmlWriter::to_string() {
   finish();
   std::string out = xml_;
   if (appended_.empty()) return out;
-  out.reserve(out.size() + appended_size_ + kAppendedEnd.size());
+  out.reserve(out.size() + appended_size_ + kAppendedTail.size());
   for (std::size_t i = 0; i < appended_.size(); ++i) {
     out.append(padding_[i], '\0');
     // std::string::append(nullptr, 0) is fine; the buffers here may be empty.
     out.append(reinterpret_cast<const char*>(appended_[i].header.data()), appended_[i].header.size());
     out.append(reinterpret_cast<const char*>(appended_[i].body.data()), appended_[i].body.size());
   }
-  out += kAppendedEnd;
+  out += kAppendedTail;
   return out;
 }
 
@@ -180,7 +180,7 @@ void VtkXmlWriter::write_file(const std::string& path) {
          write_bytes(file.get(), payload.header.data(), payload.header.size()) &&
          write_bytes(file.get(), payload.body.data(), payload.body.size());
   }
-  if (ok && !appended_.empty()) ok = write_bytes(file.get(), kAppendedEnd.data(), kAppendedEnd.size());
+  if (ok && !appended_.empty()) ok = write_bytes(file.get(), kAppendedTail.data(), kAppendedTail.size());
   if (!ok || std::fclose(file.release()) != 0) fail("{}: write failed: {}", path, std::strerror(errno));
 }
 

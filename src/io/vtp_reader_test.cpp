@@ -8,7 +8,7 @@
 #include "io/vtu_test_support.hpp"
 
 namespace strata::io {
-namespace {
+namespace vtp_reader_test {
 
 using namespace ::testing;
 using io::testing::buffer_of;
@@ -107,5 +107,5 @@ TEST(VtpReader, BadInputNamesTheProblem) {
   expect_error(io::testing::ascii_tet(), "PolyData");
 }
 
-}  // namespace
+}  // namespace vtp_reader_test
 }  // namespace strata::io

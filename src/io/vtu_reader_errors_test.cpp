@@ -10,7 +10,7 @@
 #include "io/vtu_writer.hpp"
 
 namespace strata::io {
-namespace {
+namespace vtu_reader_errors_test {
 
 using namespace testing;
 
@@ -305,5 +305,5 @@ TEST(VtuReaderErrors, ErrorsNameTheLine) {
   }
 }
 
-}  // namespace
+}  // namespace vtu_reader_errors_test
 }  // namespace strata::io

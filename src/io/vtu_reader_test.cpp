@@ -10,7 +10,7 @@
 #include "io/vtu_writer.hpp"
 
 namespace strata::io {
-namespace {
+namespace vtu_reader_test {
 
 using namespace testing;
 using mesh::Association;
@@ -394,5 +394,5 @@ TEST(VtuReader, ReadsFromDisk) {
   std::remove(path.c_str());
 }
 
-}  // namespace
+}  // namespace vtu_reader_test
 }  // namespace strata::io

@@ -11,7 +11,7 @@
 #include "mesh/generate.hpp"
 
 namespace strata::io {
-namespace {
+namespace vtu_writer_test {
 
 using namespace testing;
 using mesh::Association;
@@ -310,5 +310,5 @@ TEST(VtpWriter, VolumeCellsAreAnError) {
   }
 }
 
-}  // namespace
+}  // namespace vtu_writer_test
 }  // namespace strata::io

@@ -8,7 +8,7 @@
 #include "mesh/cell_geometry.hpp"
 
 namespace strata::mesh {
-namespace {
+namespace cell_shape_test {
 
 // Reference cells in world space with positive volume under VTK's ordering.
 std::vector<Vec3d> reference_points(CellShape shape) {
@@ -134,5 +134,5 @@ TEST(CellGeometry, HexWithTwistedFacesHasExactTrilinearVolume) {
   EXPECT_NEAR(cell_measure(CellShape::Hexahedron, p), gauss, 1e-8);
 }
 
-}  // namespace
+}  // namespace cell_shape_test
 }  // namespace strata::mesh

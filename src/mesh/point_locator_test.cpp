@@ -11,7 +11,7 @@
 #include "mesh/shell_locator.hpp"
 
 namespace strata::mesh {
-namespace {
+namespace point_locator_test {
 
 double linear(const Vec3d& p) { return 1.5 + 2 * p.x - 3 * p.y + 0.5 * p.z; }
 
@@ -182,11 +182,11 @@ TEST(PointLocator, RejectsMeshesWithoutVolume) {
   EXPECT_THROW(PointLocator{m}, Error);
 }
 
-}  // namespace
+}  // namespace point_locator_test
 }  // namespace strata::mesh
 
 namespace strata::mesh {
-namespace {
+namespace point_locator_test {
 
 TEST(PointLocator, HintIsTriedFirstButNeverChangesWhetherAPointIsFound) {
   BoxOptions o;
@@ -215,5 +215,5 @@ TEST(PointLocator, HintIsTriedFirstButNeverChangesWhetherAPointIsFound) {
   }
 }
 
-}  // namespace
+}  // namespace point_locator_test
 }  // namespace strata::mesh

@@ -12,7 +12,7 @@
 #include "mesh/topology.hpp"
 
 namespace strata::mesh {
-namespace {
+namespace shell_grid_test {
 
 TEST(ShellGrid, CountsFollowTerra) {
   const ShellGrid g(32, 64, 0.55, 1.0);
@@ -116,5 +116,5 @@ TEST(ShellGrid, MantleTemperatureHasBoundaryLayersAndPlumes) {
   EXPECT_THROW(ShellGrid(4, 4, 1.0, 0.5), Error);
 }
 
-}  // namespace
+}  // namespace shell_grid_test
 }  // namespace strata::mesh

@@ -9,7 +9,7 @@
 #include "mesh/generate.hpp"
 
 namespace strata::mesh {
-namespace {
+namespace topology_test {
 
 struct Case {
   BoxShape shape;
@@ -150,5 +150,5 @@ TEST(Topology, NonManifoldFaceIsAnError) {
   EXPECT_THROW(unique_faces(mesh), Error);
 }
 
-}  // namespace
+}  // namespace topology_test
 }  // namespace strata::mesh

@@ -12,7 +12,7 @@
 #include "mesh/topology.hpp"
 
 namespace strata::mesh {
-namespace {
+namespace unstructured_mesh_test {
 
 // A solver's node record: coordinates and state interleaved (array-of-structs).
 struct SolverNode {
@@ -158,5 +158,5 @@ TEST(Generators, BoxFieldsMatchTheirFormulas) {
   EXPECT_THROW(mesh.fields().get("nope"), Error);
 }
 
-}  // namespace
+}  // namespace unstructured_mesh_test
 }  // namespace strata::mesh

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 namespace strata::parallel {
-namespace {
+namespace communicator_test {
 
 TEST(Communicator, ReductionsSeeEveryRank) {
   const auto comm = Communicator::world();
@@ -51,5 +51,5 @@ TEST(Communicator, ResultsPassThroughWhenAllSucceed) {
   EXPECT_EQ(collectively(comm, [&] { return comm.rank() * 2; }), comm.rank() * 2);
 }
 
-}  // namespace
+}  // namespace communicator_test
 }  // namespace strata::parallel

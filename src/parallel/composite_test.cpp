@@ -16,7 +16,7 @@
 #include "render/renderer.hpp"
 
 namespace strata::parallel {
-namespace {
+namespace composite_test {
 
 using render::Framebuffer;
 using render::Rgba8;
@@ -350,5 +350,5 @@ TEST(Composite, TransparentSplitRenderEqualsTheOneRankRender) {
   }
 }
 
-}  // namespace
+}  // namespace composite_test
 }  // namespace strata::parallel

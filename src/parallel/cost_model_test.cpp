@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 namespace strata::parallel {
-namespace {
+namespace cost_model_test {
 
 FrameLoad frame(int ranks, std::int64_t triangles) {
   FrameLoad l;
@@ -69,5 +69,5 @@ TEST(CostModel, FoldingCostsNonPowersOfTwo) {
   EXPECT_GT(predict(frame(3, 0)).binary_swap, predict(frame(4, 0)).binary_swap);
 }
 
-}  // namespace
+}  // namespace cost_model_test
 }  // namespace strata::parallel

@@ -22,7 +22,7 @@
 #include "parallel/scotch_partition.hpp"
 
 namespace strata::parallel {
-namespace {
+namespace distribute_test {
 
 PartitionOptions opts(int parts, PartitionMethod method = PartitionMethod::Auto, std::string weight = {}) {
   PartitionOptions o;
@@ -414,5 +414,5 @@ TEST(Distribute, ScotchErrorOnOneRankReachesAll) {
   EXPECT_EQ(comm.sum(std::int64_t{1}), comm.size());
 }
 
-}  // namespace
+}  // namespace distribute_test
 }  // namespace strata::parallel

@@ -10,7 +10,7 @@
 #include "parallel/shell_partition.hpp"
 
 namespace strata::parallel {
-namespace {
+namespace partition_test {
 
 PartitionOptions opts(int parts, PartitionMethod method = PartitionMethod::Auto, std::string weight = {}) {
   PartitionOptions o;
@@ -150,5 +150,5 @@ TEST(Partition, BadOptionsAreRejected) {
   EXPECT_THROW(partition_method_from_name("random"), Error);
 }
 
-}  // namespace
+}  // namespace partition_test
 }  // namespace strata::parallel

@@ -12,7 +12,7 @@
 #include "render/scalar_bar.hpp"
 
 namespace strata::render {
-namespace {
+namespace annotations_test {
 
 using testing::triangles;
 using testing::uv_sphere;
@@ -224,5 +224,5 @@ TEST(BoundingBox, EdgesLandOnTheProjectedCornersAndHideBehindTheSurface) {
   EXPECT_TRUE(empty.drawables().empty());
 }
 
-}  // namespace
+}  // namespace annotations_test
 }  // namespace strata::render

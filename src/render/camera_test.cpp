@@ -6,7 +6,7 @@
 #include "render/camera.hpp"
 
 namespace strata::render {
-namespace {
+namespace camera_test {
 
 void expect_near(const Vec3d& a, const Vec3d& b, double tol = 1e-9) {
   EXPECT_NEAR(a.x, b.x, tol);
@@ -117,5 +117,5 @@ TEST(Camera, DegenerateCamerasAreErrors) {
   EXPECT_THROW(f.projection_matrix(1), Error);
 }
 
-}  // namespace
+}  // namespace camera_test
 }  // namespace strata::render

@@ -8,7 +8,7 @@
 #include "render/framebuffer.hpp"
 
 namespace strata::render {
-namespace {
+namespace color_map_test {
 
 std::uint8_t channel(std::uint32_t rgba, int c) { return static_cast<std::uint8_t>(rgba >> (8 * c)); }
 
@@ -114,5 +114,5 @@ TEST(Color, ParsesHexAndParaViewTriples) {
   }
 }
 
-}  // namespace
+}  // namespace color_map_test
 }  // namespace strata::render

@@ -5,7 +5,7 @@
 #include "render/font.hpp"
 
 namespace strata::render {
-namespace {
+namespace font_test {
 
 TEST(Font, GlyphsHaveCoverageAndSpacesHaveNone) {
   Font font(24);
@@ -95,5 +95,5 @@ TEST(Font, MissingFileNamesThePathAndBadSizesAreRejected) {
   }
 }
 
-}  // namespace
+}  // namespace font_test
 }  // namespace strata::render

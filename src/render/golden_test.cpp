@@ -22,7 +22,7 @@
 #include "render/scene_builder.hpp"
 
 namespace strata::render {
-namespace {
+namespace golden_test {
 
 constexpr int kLevelTolerance = 2;
 constexpr double kOutlierFraction = 0.005;
@@ -131,5 +131,5 @@ TEST_F(GoldenModes, ElementClipOpensTheGrid) {
   expect_matches_golden(render(o), "clip");
 }
 
-}  // namespace
+}  // namespace golden_test
 }  // namespace strata::render

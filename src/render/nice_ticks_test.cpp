@@ -8,7 +8,7 @@
 #include "render/nice_ticks.hpp"
 
 namespace strata::render {
-namespace {
+namespace nice_ticks_test {
 
 using V = std::vector<double>;
 
@@ -101,5 +101,5 @@ TEST(NiceTicks, ExtremeRangesStayFiniteAndFew) {
   }
 }
 
-}  // namespace
+}  // namespace nice_ticks_test
 }  // namespace strata::render

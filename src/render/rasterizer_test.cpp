@@ -16,7 +16,7 @@
 #include "render/renderer.hpp"
 
 namespace strata::render {
-namespace {
+namespace rasterizer_test {
 
 using testing::pixel_camera;
 using testing::triangles;
@@ -368,5 +368,5 @@ TEST(Rasterizer, BadDrawablesAreErrors) {
   EXPECT_THROW(Renderer().render(scene, Camera{}, {.width = 0, .height = 10}), Error);
 }
 
-}  // namespace
+}  // namespace rasterizer_test
 }  // namespace strata::render

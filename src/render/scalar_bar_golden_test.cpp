@@ -19,7 +19,7 @@
 #include "render/render_test_support.hpp"
 
 namespace strata::render {
-namespace {
+namespace scalar_bar_golden_test {
 
 constexpr int kWidth = 160, kHeight = 360;
 constexpr int kLevelTolerance = 24;
@@ -71,5 +71,5 @@ TEST(ScalarBarGolden, MatchesTheCommittedImage) {
                                                       << kLevelTolerance;
 }
 
-}  // namespace
+}  // namespace scalar_bar_golden_test
 }  // namespace strata::render

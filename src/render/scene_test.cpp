@@ -16,7 +16,7 @@
 #include "render/scene_json.hpp"
 
 namespace strata::render {
-namespace {
+namespace scene_test {
 
 using namespace ::testing;
 
@@ -238,5 +238,5 @@ TEST_F(SceneBuild, SceneFileBuildsLikeTheFlags) {
   EXPECT_NEAR(b.camera.position.x, fitted.position.x, 1e-12);
 }
 
-}  // namespace
+}  // namespace scene_test
 }  // namespace strata::render

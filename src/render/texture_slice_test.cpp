@@ -14,7 +14,7 @@
 #include "render/renderer.hpp"
 
 namespace strata::render {
-namespace {
+namespace texture_slice_test {
 
 constexpr int kWidth = 320, kHeight = 256;
 
@@ -222,5 +222,5 @@ TEST(TextureSlice, BadInputIsAnError) {
   EXPECT_THROW(scene.add(d), Error);
 }
 
-}  // namespace
+}  // namespace texture_slice_test
 }  // namespace strata::render

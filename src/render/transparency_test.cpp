@@ -18,7 +18,7 @@
 #include "render/transparency.hpp"
 
 namespace strata::render {
-namespace {
+namespace transparency_test {
 
 using testing::pixel_camera;
 using testing::triangles;
@@ -310,5 +310,5 @@ TEST(Transparency, BadOpacityAndLayersAreErrors) {
                  Error);
 }
 
-}  // namespace
+}  // namespace transparency_test
 }  // namespace strata::render
