@@ -49,8 +49,9 @@ class ArrayView {
     view.layout_.count = count;
     view.layout_.components = components;
     view.layout_.stride = stride_bytes;
-    for (int c = 0; c < components; ++c)
-      view.layout_.base[c] = reinterpret_cast<const std::byte*>(first) + c * sizeof(T);
+    const auto* base = reinterpret_cast<const std::byte*>(first);
+    if (base == nullptr) return view;  // an empty array's: no offset from null (undefined)
+    for (int c = 0; c < components; ++c) view.layout_.base[c] = base + c * sizeof(T);
     return view;
   }
 
@@ -90,6 +91,7 @@ class ArrayView {
 
   /// True when the tuples are packed back to back (data()[i * components + c]) and aligned.
   bool contiguous() const {
+    if (layout_.base[0] == nullptr) return layout_.count == 0;  // (no offsets from null)
     if (layout_.stride != static_cast<std::ptrdiff_t>(sizeof(T)) * layout_.components) return false;
     for (int c = 1; c < layout_.components; ++c)
       if (layout_.base[c] != layout_.base[0] + c * sizeof(T)) return false;

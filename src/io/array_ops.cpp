@@ -38,6 +38,7 @@ To safe_cast(From value) {
 // True when the tuples lie back to back in memory (alignment not required).
 bool is_packed(const RawLayout& layout, std::size_t element_size) {
   const auto nc = static_cast<std::size_t>(layout.components);
+  if (layout.base[0] == nullptr) return layout.count == 0;  // (no offsets from null)
   if (layout.stride != static_cast<std::ptrdiff_t>(element_size * nc)) return false;
   for (std::size_t c = 1; c < nc; ++c)
     if (layout.base[c] != layout.base[0] + c * element_size) return false;
