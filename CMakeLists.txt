@@ -14,42 +14,59 @@ option(STRATA_BENCH "Build the benchmarks" ON)
 
 include(cmake/dependencies.cmake)
 include(cmake/warnings.cmake)
+include(cmake/build_speed.cmake)
 
-# The library: one folder per layer (see DESIGN.md); sources are found by name so that
-# a new file needs no CMake edit. Unit tests (*_test.cpp) sit beside their sources.
-set(STRATA_LAYERS core mesh io filters render parallel ${STRATA_EXTRA_LAYERS})
-list(REMOVE_DUPLICATES STRATA_LAYERS)
-set(STRATA_SOURCES)
-set(STRATA_TEST_SOURCES)
+# The library: one static library per layer (see DESIGN.md), each linking only the layers
+# listed before it, so the build enforces the layering. Sources are found by name so that
+# a new file needs no CMake edit; unit tests (*_test.cpp) sit beside their sources.
+set(STRATA_LAYERS core mesh io filters render parallel)
+set(STRATA_LIBRARIES)
+set(previous_layer)
 foreach(layer IN LISTS STRATA_LAYERS)
   file(GLOB layer_sources CONFIGURE_DEPENDS src/${layer}/*.cpp)
+  set(sources)
   foreach(source IN LISTS layer_sources)
     if(source MATCHES "_test\\.cpp$")
       list(APPEND STRATA_TEST_SOURCES_${layer} ${source})
     else()
-      list(APPEND STRATA_SOURCES ${source})
+      list(APPEND sources ${source})
     endif()
   endforeach()
+  add_library(strata_${layer} STATIC ${sources})
+  add_library(strata::${layer} ALIAS strata_${layer})
+  target_include_directories(strata_${layer} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(strata_${layer} PRIVATE strata_warnings)
+  if(previous_layer)
+    target_link_libraries(strata_${layer} PUBLIC strata_${previous_layer})
+  endif()
+  strata_speed_up(strata_${layer})
+  list(APPEND STRATA_LIBRARIES strata_${layer})
+  set(previous_layer ${layer})
 endforeach()
 
-add_library(strata_cli_includes INTERFACE)
-add_library(strata STATIC ${STRATA_SOURCES})
-target_include_directories(strata PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_include_directories(strata_cli_includes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strata PUBLIC TBB::tbb fmt::fmt PRIVATE strata_warnings ZLIB::ZLIB PNG::PNG pugixml::pugixml
-                      nlohmann_json::nlohmann_json)
-target_link_libraries(strata PRIVATE Freetype::Freetype)  # render/font: annotation text
+# What each layer needs of the outside world; public where its headers include it.
+target_link_libraries(strata_core PUBLIC fmt::fmt PRIVATE TBB::tbb)  # core/error.hpp formats with fmt
+target_compile_definitions(strata_core PUBLIC STRATA_VERSION="${PROJECT_VERSION}")
+target_link_libraries(strata_io PRIVATE ZLIB::ZLIB PNG::PNG pugixml::pugixml)
+target_link_libraries(strata_filters PRIVATE TBB::tbb)  # parallel_sort
+target_link_libraries(strata_render PRIVATE TBB::tbb nlohmann_json::nlohmann_json Freetype::Freetype)
 # parallel/: MPI is public (communicator.hpp includes mpi.h); the partitioners are private.
-target_link_libraries(strata PUBLIC MPI::MPI_C PRIVATE ${METIS_LIBRARY} ${PTSCOTCH_LIBRARY} ${PTSCOTCHERR_LIBRARY}
-                      ${SCOTCH_LIBRARY} ${SCOTCHERR_LIBRARY})
-target_include_directories(strata PRIVATE ${METIS_INCLUDE_DIR} ${PTSCOTCH_INCLUDE_DIR})
-target_compile_definitions(strata PUBLIC OMPI_SKIP_MPICXX=1)  # the C API only; no MPI C++ bindings
-target_compile_definitions(strata PUBLIC STRATA_VERSION="${PROJECT_VERSION}")
+target_link_libraries(strata_parallel PUBLIC MPI::MPI_C PRIVATE TBB::tbb ZLIB::ZLIB ${METIS_LIBRARY} ${PTSCOTCH_LIBRARY}
+                      ${PTSCOTCHERR_LIBRARY} ${SCOTCH_LIBRARY} ${SCOTCHERR_LIBRARY})
+target_include_directories(strata_parallel PRIVATE ${METIS_INCLUDE_DIR} ${PTSCOTCH_INCLUDE_DIR})
+target_compile_definitions(strata_parallel PUBLIC OMPI_SKIP_MPICXX=1)  # the C API only; no MPI C++ bindings
+
+# `strata`: every layer, for the programs, tests and benchmarks that use them all.
+add_library(strata INTERFACE)
+target_link_libraries(strata INTERFACE ${STRATA_LIBRARIES})
+add_library(strata_cli_includes INTERFACE)
+target_include_directories(strata_cli_includes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
 file(GLOB STRATA_CLI_SOURCES CONFIGURE_DEPENDS apps/strata/*.cpp)
 add_executable(strata_cli ${STRATA_CLI_SOURCES})
 set_target_properties(strata_cli PROPERTIES OUTPUT_NAME strata RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(strata_cli PRIVATE strata strata_warnings strata_cli_includes CLI11::CLI11 nlohmann_json::nlohmann_json)
+strata_speed_up(strata_cli)
 
 if(STRATA_TESTS)
   enable_testing()

@@ -1,6 +1,6 @@
 # Compiler flags for strata's own targets: warnings on, errors in CI (STRATA_WERROR).
 add_library(strata_warnings INTERFACE)
-target_compile_options(strata_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
+target_compile_options(strata_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>
                        $<$<BOOL:${STRATA_WERROR}>:-Werror>)
 
 if(STRATA_SANITIZE)

@@ -1,14 +1,16 @@
-# libFuzzer targets (STRATA_FUZZ=ON, clang, the whole build compiled with
-# -fsanitize=fuzzer-no-link,address,...): one per reader.
-add_executable(fuzz_vtu fuzz_vtu.cpp)
-target_link_libraries(fuzz_vtu PRIVATE strata)
-target_compile_options(fuzz_vtu PRIVATE -fsanitize=fuzzer)
-target_link_options(fuzz_vtu PRIVATE -fsanitize=fuzzer)
-add_executable(fuzz_legacy_vtk fuzz_legacy_vtk.cpp)
-target_link_libraries(fuzz_legacy_vtk PRIVATE strata)
-target_compile_options(fuzz_legacy_vtk PRIVATE -fsanitize=fuzzer)
-target_link_options(fuzz_legacy_vtk PRIVATE -fsanitize=fuzzer)
-add_executable(fuzz_gmsh fuzz_gmsh.cpp)
-target_link_libraries(fuzz_gmsh PRIVATE strata)
-target_compile_options(fuzz_gmsh PRIVATE -fsanitize=fuzzer)
-target_link_options(fuzz_gmsh PRIVATE -fsanitize=fuzzer)
+# libFuzzer targets, one per reader (STRATA_FUZZ=ON, clang). They link the same objects as
+# the sanitizer build's tests: scripts/build asan configures clang with ASan + UBSan and
+# compiles the layers a reader runs (core, mesh, io) with libFuzzer's coverage as well, so
+# the fuzz targets cost three small links, not a third build of the library.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "STRATA_FUZZ needs clang (libFuzzer); configure with CMAKE_CXX_COMPILER=clang++")
+endif()
+foreach(layer core mesh io)
+  target_compile_options(strata_${layer} PRIVATE -fsanitize=fuzzer-no-link)
+endforeach()
+foreach(name vtu legacy_vtk gmsh)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE strata_io)
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+endforeach()

@@ -14,6 +14,7 @@ foreach(layer IN LISTS STRATA_LAYERS)
   endif()
   target_compile_definitions(strata_${layer}_test PRIVATE STRATA_CLI="$<TARGET_FILE:strata_cli>")
   target_compile_definitions(strata_${layer}_test PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  strata_speed_up(strata_${layer}_test)
   gtest_discover_tests(strata_${layer}_test DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${layer})
 endforeach()
 
