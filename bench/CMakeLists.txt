@@ -3,6 +3,9 @@
 foreach(name io topology contour span_index raster texslice composite cost_model)
   add_executable(bench_${name} bench_${name}.cpp bench_common.hpp)
   target_link_libraries(bench_${name} PRIVATE strata strata_warnings nlohmann_json::nlohmann_json)
+  # Outside build/bench (whose figures count) the benchmarks are only compile-checked, at
+  # the tests' level (see tests/CMakeLists.txt).
+  target_compile_options(bench_${name} PRIVATE ${STRATA_TEST_OPTIMIZE})
   set_target_properties(bench_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endforeach()
 

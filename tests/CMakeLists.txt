@@ -1,6 +1,11 @@
-include(GoogleTest)
-
 # One GoogleTest binary per layer, built from the *_test.cpp files beside the sources.
+# Each binary runs whole, split into GoogleTest shards (GTEST_TOTAL_SHARDS/GTEST_SHARD_INDEX)
+# that CTest runs side by side: a process per test case (gtest_discover_tests) cost more
+# than the cases themselves under the sanitizers, 527 process starts for 95 s of CPU where
+# the whole binaries take 48. The filters' cases are the longest, so they get more shards.
+set(STRATA_TEST_SHARDS_filters 4)
+set(STRATA_TEST_SHARDS_parallel 2)
+set(STRATA_TEST_SHARDS_mesh 2)
 foreach(layer IN LISTS STRATA_LAYERS)
   if(NOT STRATA_TEST_SOURCES_${layer})
     continue()
@@ -14,8 +19,23 @@ foreach(layer IN LISTS STRATA_LAYERS)
   endif()
   target_compile_definitions(strata_${layer}_test PRIVATE STRATA_CLI="$<TARGET_FILE:strata_cli>")
   target_compile_definitions(strata_${layer}_test PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(strata_${layer}_test PRIVATE ${STRATA_TEST_OPTIMIZE})  # (see build_speed.cmake)
   strata_speed_up(strata_${layer}_test)
-  gtest_discover_tests(strata_${layer}_test DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${layer})
+  set(shards 1)
+  if(STRATA_TEST_SHARDS_${layer})
+    set(shards ${STRATA_TEST_SHARDS_${layer}})
+  endif()
+  math(EXPR last "${shards} - 1")
+  foreach(shard RANGE ${last})
+    set(name unit_${layer})
+    if(shards GREATER 1)
+      math(EXPR number "${shard} + 1")
+      set(name unit_${layer}_${number}_of_${shards})
+    endif()
+    add_test(NAME ${name} COMMAND strata_${layer}_test --gtest_color=no)
+    set_tests_properties(${name} PROPERTIES LABELS "${layer};unit"
+                         ENVIRONMENT "GTEST_TOTAL_SHARDS=${shards};GTEST_SHARD_INDEX=${shard}" COST 10)
+  endforeach()
 endforeach()
 
 # The parallel layer's tests again under mpiexec, at 2 to 5 ranks on however few cores

@@ -1,7 +1,8 @@
 # Tests of strata against its peers (VTK's readers and writers through python3-vtk9).
 add_test(NAME interop_vtu COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtu_interop.py
                                   --strata $<TARGET_FILE:strata_cli> --workdir ${CMAKE_CURRENT_BINARY_DIR}/vtu)
-set_tests_properties(interop_vtu PROPERTIES LABELS interop TIMEOUT 600)
+# (COST: the longest tests start first, so that no single one is left running on one core at the end.)
+set_tests_properties(interop_vtu PROPERTIES LABELS interop TIMEOUT 600 COST 30)
 
 # Parallel .pvtu files: VTK's vtkXMLPUnstructuredGridWriter pieces read by strata, and the
 # pieces `strata convert --pieces` writes read by vtkXMLPUnstructuredGridReader.
