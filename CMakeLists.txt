@@ -19,7 +19,7 @@ include(cmake/build_speed.cmake)
 # The library: one static library per layer (see DESIGN.md), each linking only the layers
 # listed before it, so the build enforces the layering. Sources are found by name so that
 # a new file needs no CMake edit; unit tests (*_test.cpp) sit beside their sources.
-set(STRATA_LAYERS core mesh io filters render parallel)
+set(STRATA_LAYERS core mesh io filters render parallel insitu)
 set(STRATA_LIBRARIES)
 set(previous_layer)
 foreach(layer IN LISTS STRATA_LAYERS)
@@ -55,6 +55,7 @@ target_link_libraries(strata_parallel PUBLIC MPI::MPI_C PRIVATE TBB::tbb ZLIB::Z
                       ${PTSCOTCHERR_LIBRARY} ${SCOTCH_LIBRARY} ${SCOTCHERR_LIBRARY})
 target_include_directories(strata_parallel PRIVATE ${METIS_INCLUDE_DIR} ${PTSCOTCH_INCLUDE_DIR})
 target_compile_definitions(strata_parallel PUBLIC OMPI_SKIP_MPICXX=1)  # the C API only; no MPI C++ bindings
+target_link_libraries(strata_insitu PRIVATE nlohmann_json::nlohmann_json)
 
 # `strata`: every layer, for the programs, tests and benchmarks that use them all.
 add_library(strata INTERFACE)
