@@ -454,10 +454,11 @@ bool verify_blueprint(const Node& root, std::string& report, std::string_view to
   try {
     const Published published = from_blueprint(root, topology);
     const mesh::Mesh& m = published.mesh;
+    const std::size_t copies = published.copies.size();
     report = fmt::format(
         "topology '{}': {} mesh, {} points, {} cells, {} fields, {}", published.topology, m.kind_name(),
         m.point_count(), m.cell_count(), m.fields().size(),
-        published.copies.empty() ? std::string("zero copy") : fmt::format("{} copies", published.copies.size()));
+        copies == 0 ? std::string("zero copy") : fmt::format("{} cop{}", copies, copies == 1 ? "y" : "ies"));
     return true;
   } catch (const Error& e) {
     report = e.what();

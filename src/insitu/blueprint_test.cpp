@@ -499,7 +499,7 @@ TEST(BlueprintJson, OwnedArraysKeepTheMeshAlive) {
     })");
     std::string report;
     EXPECT_TRUE(verify_blueprint(root, report)) << report;
-    EXPECT_THAT(report, HasSubstr("topology 'mesh': unstructured mesh, 3 points, 1 cells, 1 fields"));
+    EXPECT_THAT(report, HasSubstr("topology 'mesh': unstructured mesh, 3 points, 1 cells, 1 fields, 1 copy"));
     published = from_blueprint(root);
   }
   // JSON lists of integers are Int64 arrays; x and y became integer coordinates (copied).
