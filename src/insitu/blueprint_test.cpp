@@ -502,12 +502,35 @@ TEST(BlueprintJson, OwnedArraysKeepTheMeshAlive) {
     EXPECT_THAT(report, HasSubstr("topology 'mesh': unstructured mesh, 3 points, 1 cells, 1 fields, 1 copy"));
     published = from_blueprint(root);
   }
-  // JSON lists of integers are Int64 arrays; x and y became integer coordinates (copied).
+  // JSON lists of integers are Int64 arrays: x and y are integer coordinates (copied).
+  EXPECT_THAT(published.copies.at(0), HasSubstr("coordsets/coords/values: x, y are integers; copied to Float64"));
   EXPECT_EQ(published.cycle, 2);
   EXPECT_EQ(published.time, 1.5);
   EXPECT_EQ(cells_of(published).connectivity().dtype(), DType::Int64);
   EXPECT_EQ(published.mesh.bounds().hi.y, 1.0);
   EXPECT_EQ(published.mesh.fields().get("h").data.as_double(0), 0.5);
+}
+
+TEST(BlueprintJson, JoinedOwnedComponentsStayAlive) {
+  Published published;
+  {
+    const Node root = Node::parse_json(R"({
+      "coordsets": {"c": {"type": "explicit", "values": {"x": [0.0, 1.5, 0.0], "y": [0.0, 0.0, 2.5]}}},
+      "topologies": {"t": {"type": "unstructured", "coordset": "c",
+                           "elements": {"shape": "tri", "connectivity": [0, 1, 2]}}},
+      "fields": {"wind": {"association": "element", "topology": "t", "values": {"u": [0.5], "v": [-0.5]}}}
+    })");
+    published = from_blueprint(root);
+  }
+  // x and y are the parsed lists themselves (z: zeros), and so are the wind's components.
+  ASSERT_EQ(published.copies.size(), 1u);
+  EXPECT_THAT(published.copies[0], HasSubstr("coordsets/c/values/z: missing (2D)"));
+  EXPECT_TRUE(cells_of(published).points().owns_memory());
+  EXPECT_EQ(published.mesh.bounds().hi.x, 1.5);
+  EXPECT_EQ(published.mesh.bounds().hi.y, 2.5);
+  const DataArray& wind = published.mesh.fields().get("wind").data;
+  EXPECT_EQ(wind.components(), 2);
+  EXPECT_EQ(wind.as_double(0, 1), -0.5);
 }
 
 TEST(BlueprintErrors, EveryMessageNamesThePath) {
