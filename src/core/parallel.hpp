@@ -62,13 +62,6 @@ class PerThread {
     return *slot.value;
   }
 
-  /// Calls f(T&) for every T that some thread built.
-  template <class F>
-  void for_each_built(F&& f) {
-    for (Slot& slot : slots_)
-      if (slot.value) f(*slot.value);
-  }
-
  private:
   struct alignas(64) Slot {  // a cache line each: threads write their own slot
     std::optional<T> value;

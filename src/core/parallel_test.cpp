@@ -56,6 +56,29 @@ TEST(Parallel, ReduceAndScan) {
   EXPECT_EQ(values[199999], 599997u);
 }
 
+TEST(Parallel, ReduceGivesTheSameFloatingSumEveryRun) {
+  // Fixed chunks combined in order: the sum does not depend on the threads' schedule.
+  std::vector<double> values(300000);
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = 1.0 / static_cast<double>(i + 1);
+  const auto sum = [&] {
+    return reduce(
+        IndexRange{0, values.size()}, 0.0,
+        [&](std::size_t b, std::size_t e) {
+          double s = 0;
+          for (std::size_t i = b; i < e; ++i) s += values[i];
+          return s;
+        },
+        std::plus<double>(), 1000);
+  };
+  double expected = 0;
+  for (std::size_t b = 0; b < values.size(); b += 1000) {
+    double s = 0;
+    for (std::size_t i = b; i < b + 1000; ++i) s += values[i];
+    expected += s;
+  }
+  for (int run = 0; run < 5; ++run) ASSERT_EQ(sum(), expected);
+}
+
 TEST(Parallel, ExceptionsReachTheCaller) {
   EXPECT_THROW(for_each(IndexRange{0, 100000}, [](std::size_t i) {
                  if (i == 5000) fail("bad element {}", i);
