@@ -7,6 +7,19 @@
 namespace strata::insitu {
 namespace {
 
+// The names of a '/' path; empty ones are skipped, so "a//b" and a leading or trailing '/'
+// name the same node as "a/b". (Not views::split: clang 14 cannot compile libstdc++ 12's.)
+std::vector<std::string_view> path_names(std::string_view path) {
+  std::vector<std::string_view> names;
+  while (!path.empty()) {
+    const std::size_t slash = path.find('/');
+    if (slash != 0) names.push_back(path.substr(0, slash));
+    if (slash == std::string_view::npos) break;
+    path.remove_prefix(slash + 1);
+  }
+  return names;
+}
+
 using Json = nlohmann::ordered_json;  // keeps the keys in the order the text has them
 
 // Doubles hold every integer up to 2^53 exactly.
@@ -198,9 +211,7 @@ Node* Node::child(std::string_view name) const {
 
 Node& Node::fetch(std::string_view path) {
   Node* node = this;
-  for (auto part : std::views::split(path, '/')) {
-    const std::string_view name(part.begin(), part.end());
-    if (name.empty()) continue;  // "a//b" and a leading or trailing '/' name the same as "a/b"
+  for (const std::string_view name : path_names(path)) {
     if (node->kind_ == Kind::Empty) node->kind_ = Kind::Object;
     if (node->kind_ != Kind::Object) node->fail_here("a leaf ({}) has no child '{}'", node->kind_name(), name);
     Node* next = node->child(name);
@@ -217,9 +228,7 @@ Node& Node::fetch(std::string_view path) {
 
 const Node* Node::find(std::string_view path) const {
   const Node* node = this;
-  for (auto part : std::views::split(path, '/')) {
-    const std::string_view name(part.begin(), part.end());
-    if (name.empty()) continue;
+  for (const std::string_view name : path_names(path)) {
     node = node->child(name);
     if (node == nullptr) return nullptr;
   }

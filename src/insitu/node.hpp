@@ -19,7 +19,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
-#include <ranges>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -110,9 +109,30 @@ class Node {
   bool is_array() const { return kind_ == Kind::Array; }
 
   /// The children of an object, in insertion order, as `const Node&` (nothing for a leaf).
-  auto children() const {
-    return children_ | std::views::transform([](const std::unique_ptr<Node>& child) -> const Node& { return *child; });
-  }
+  /// (A small range of its own: clang 14 cannot compile libstdc++ 12's views::transform.)
+  class Children {
+   public:
+    class iterator {
+     public:
+      explicit iterator(std::vector<std::unique_ptr<Node>>::const_iterator at) : at_(at) {}
+      const Node& operator*() const { return **at_; }
+      iterator& operator++() {
+        ++at_;
+        return *this;
+      }
+      bool operator==(const iterator&) const = default;
+
+     private:
+      std::vector<std::unique_ptr<Node>>::const_iterator at_;
+    };
+    explicit Children(const std::vector<std::unique_ptr<Node>>& list) : list_(list) {}
+    iterator begin() const { return iterator(list_.begin()); }
+    iterator end() const { return iterator(list_.end()); }
+
+   private:
+    const std::vector<std::unique_ptr<Node>>& list_;
+  };
+  Children children() const { return Children(children_); }
   std::size_t child_count() const { return children_.size(); }
 
   /// The string of a string leaf; throws for any other kind.
