@@ -58,7 +58,9 @@ if(TARGET strata_parallel_test)
   endforeach()
 endif()
 
-# Tests that cross processes or check strata against its peers (VTK, Gmsh).
+# Tests that cross processes or check strata against its peers (VTK, Gmsh), and the C API
+# compiled as C.
+add_subdirectory(c_api)
 add_subdirectory(interop)
 add_subdirectory(cli)
 add_subdirectory(docs)
