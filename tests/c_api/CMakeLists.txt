@@ -9,3 +9,9 @@ foreach(example node_example)
   add_test(NAME c_api_${example} COMMAND c_api_${example})
   set_tests_properties(c_api_${example} PROPERTIES LABELS "insitu;c_api")
 endforeach()
+
+# docs/blueprint.md shows node_example.c: the page's copy must be the file.
+add_test(NAME c_api_doc_example_matches
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_example_matches.py ${PROJECT_SOURCE_DIR}/docs/blueprint.md
+                 ${CMAKE_CURRENT_SOURCE_DIR}/node_example.c)
+set_tests_properties(c_api_doc_example_matches PROPERTIES LABELS "insitu;c_api;docs")
