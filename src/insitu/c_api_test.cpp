@@ -214,6 +214,15 @@ TEST(CApiNode, NullArgumentsAreInvalidArguments) {
   EXPECT_EQ(json_of(node), R"({"t":1.5,"empty":[]})");
 }
 
+TEST(CApiNode, AStringThatIsNotUtf8IsAnInputErrorWhenWritten) {
+  OwnedNode node;
+  ASSERT_EQ(strata_node_set_path_char8_str(node, "state/name", "\xff"), STRATA_OK);
+  EXPECT_EQ(strata_node_print(node), STRATA_ERROR_INPUT);
+  EXPECT_THAT(strata_last_error(), StartsWith("strata_node_print: state/name: cannot be written as JSON: "));
+  EXPECT_EQ(strata_node_to_json(node, 2), nullptr);
+  EXPECT_THAT(strata_last_error(), StartsWith("strata_node_to_json: state/name: "));
+}
+
 TEST(CApiNode, AStrideShorterThanAnElementIsAnInvalidArgument) {
   OwnedNode node;
   std::int64_t ids[3] = {1, 2, 3};

@@ -117,6 +117,23 @@ Json to_json_value(const Node& node) {
   return object;
 }
 
+/// The first node below `node` (or `node` itself) whose name or string JSON cannot write
+/// (not UTF-8); null when there is none.
+const Node* first_not_utf8(const Node& node) {
+  const auto writable = [](const std::string& text) {
+    try {
+      (void)Json(text).dump();
+      return true;
+    } catch (const Json::type_error&) {
+      return false;
+    }
+  };
+  if (!writable(node.name()) || (node.is_string() && !writable(node.as_string()))) return &node;
+  for (const Node& child : node.children())
+    if (const Node* found = first_not_utf8(child)) return found;
+  return nullptr;
+}
+
 }  // namespace
 
 Node::Node(const Node& other) { copy_contents(other); }
@@ -335,6 +352,13 @@ Node Node::parse_json(std::string_view text) {
   return root;
 }
 
-std::string Node::to_json(int indent) const { return to_json_value(*this).dump(indent); }
+std::string Node::to_json(int indent) const {
+  try {
+    return to_json_value(*this).dump(indent);
+  } catch (const Json::type_error& e) {  // a name or string that is not UTF-8
+    const Node* bad = first_not_utf8(*this);
+    fail("{}: cannot be written as JSON: {}", bad != nullptr ? bad->where() : where(), e.what());
+  }
+}
 
 }  // namespace strata::insitu

@@ -140,7 +140,8 @@ class Node {
   /// naming the path ("fields/a/values: element 1 of the list is a string; lists must hold
   /// numbers only").
   static Node parse_json(std::string_view text);
-  /// The tree as JSON (arrays as lists of numbers); `indent` < 0 writes one line.
+  /// The tree as JSON (arrays as lists of numbers); `indent` < 0 writes one line. A name or
+  /// string that is not UTF-8 throws strata::Error naming its path.
   std::string to_json(int indent = 2) const;
 
  private:

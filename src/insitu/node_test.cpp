@@ -241,5 +241,13 @@ TEST(NodeJson, ErrorsNameThePath) {
   EXPECT_THAT(parse_error(R"({"a": )"), HasSubstr("JSON: "));
 }
 
+TEST(NodeJson, WritingAStringThatIsNotUtf8NamesItsPath) {
+  Node root;
+  root["fields/a/name"] = "ok";
+  root["fields/b/name"] = "\xff\xfe";
+  EXPECT_THAT(error_of([&] { (void)root.to_json(); }),
+              HasSubstr("fields/b/name: cannot be written as JSON: [json.exception.type_error.316] invalid UTF-8"));
+}
+
 }  // namespace node_test
 }  // namespace strata::insitu
