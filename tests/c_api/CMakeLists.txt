@@ -1,0 +1,17 @@
+# The C API compiled as C: each example is a C11 program (no warnings under -Wall -Wextra
+# -pedantic, as errors in the release build) that links the library as a solver would, and
+# passes when it returns 0. Linked as C++: the library needs the C++ runtime.
+foreach(example node_example)
+  add_executable(c_api_${example} ${example}.c)
+  set_target_properties(c_api_${example} PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+                                                    LINKER_LANGUAGE CXX)
+  target_link_libraries(c_api_${example} PRIVATE strata_insitu strata_warnings)
+  add_test(NAME c_api_${example} COMMAND c_api_${example})
+  set_tests_properties(c_api_${example} PROPERTIES LABELS "insitu;c_api")
+endforeach()
+
+# docs/blueprint.md shows node_example.c: the page's copy must be the file.
+add_test(NAME c_api_doc_example_matches
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_example_matches.py ${PROJECT_SOURCE_DIR}/docs/blueprint.md
+                 ${CMAKE_CURRENT_SOURCE_DIR}/node_example.c)
+set_tests_properties(c_api_doc_example_matches PROPERTIES LABELS "insitu;c_api;docs")
