@@ -68,6 +68,9 @@ add_executable(strata_cli ${STRATA_CLI_SOURCES})
 set_target_properties(strata_cli PROPERTIES OUTPUT_NAME strata RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(strata_cli PRIVATE strata strata_warnings strata_cli_includes CLI11::CLI11 nlohmann_json::nlohmann_json)
 strata_speed_up(strata_cli)
+# One unity batch for the whole CLI: each batch compiles its own copy of the CLI11 code the
+# commands use, and that code, not the commands, is most of the CLI's compile time.
+set_target_properties(strata_cli PROPERTIES UNITY_BUILD_BATCH_SIZE 0)
 
 if(STRATA_TESTS)
   enable_testing()
