@@ -1,4 +1,6 @@
-/* strata.h — strata's public C API: the node half (a Conduit-like tree and Blueprint checks).
+/* strata.h — strata's public C API: nodes (a Conduit-like tree), Blueprint checks, and the
+ * in-situ Session a solver opens once, publishes its mesh to every step and executes
+ * actions on (docs/insitu.md walks through instrumenting a code).
  *
  * A solver describes what it publishes as a tree of named values, a strata_node, whose
  * leaves are strings, integers, doubles or arrays; the arrays may be the solver's own memory
@@ -41,6 +43,9 @@ typedef enum strata_status {
 
 /* A node of a tree: empty, an object (named children in insertion order) or a leaf. */
 typedef struct strata_node strata_node;
+
+/* An in-situ session: opened once by every rank of the solver, closed before MPI_Finalize. */
+typedef struct strata_session strata_session;
 
 /* Called on every failure, in the failing thread, after the last error is stored. */
 typedef void (*strata_error_function)(void* user_data, int status, const char* message);
@@ -129,6 +134,26 @@ int strata_blueprint_verify(const strata_node* mesh, const char* topology);
 
 /* Verifies as above into info: info/valid (1 or 0), info/message (summary or error); STRATA_OK once info is set. */
 int strata_blueprint_verify_info(const strata_node* mesh, const char* topology, strata_node* info);
+
+/* ---- Sessions -------------------------------------------------------------------------- */
+/* Collective: every rank of the session's communicator calls these in the same order.
+ * With exceptions "catch" (the default) a failure on any rank returns the same non-zero
+ * status and the same strata_last_error() on every rank, and the next call works. */
+
+/* Opens a session on options (mpi_comm, actions_file, default_dir, exceptions, threads,
+ * static_topology; docs/insitu.md). *session is NULL after a failure. */
+int strata_open(strata_session** session, const strata_node* options);
+
+/* Publishes this rank's part of the mesh (Conduit Mesh Blueprint); its arrays are read in
+ * place, not copied, until the next publish or close. */
+int strata_publish(strata_session* session, const strata_node* mesh);
+
+/* Runs actions (an Ascent action list) on the published mesh; NULL or an empty node runs
+ * the actions given at open (actions_file). */
+int strata_execute(strata_session* session, const strata_node* actions);
+
+/* Closes the session and frees it (NULL is ignored); MPI is left as the solver had it. */
+int strata_close(strata_session* session);
 
 #ifdef __cplusplus
 }
