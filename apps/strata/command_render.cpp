@@ -3,8 +3,8 @@
 //               [--scalar-bar [--scalar-bar-title T]] [--axes] [--bounding-box]
 // strata render SCENE.json -o OUT.png
 //
-// The flags (or the scene file, render/scene_json.hpp) become a SceneSpec, which
-// render::build_scene reads, filters and places the camera for.
+// The flags (or the scene file, insitu/scene_json.hpp) become a SceneSpec, which
+// insitu::build_scene reads, filters and places the camera for.
 // Extracts surfaces from a mesh with the filters and renders them in software. Without any
 // of --boundary, --contour or --slice a volume mesh draws its boundary and a surface mesh
 // (a .vtp, say) draws itself. The camera is VTK's: explicit (--camera-position and
@@ -25,9 +25,9 @@
 #include "filters/plane.hpp"
 #include "render/annotations.hpp"
 #include "render/renderer.hpp"
-#include "render/scene_builder.hpp"
-#include "render/scene_json.hpp"
-#include "parallel/parallel_render.hpp"
+#include "insitu/distributed_render.hpp"
+#include "insitu/scene_builder.hpp"
+#include "insitu/scene_json.hpp"
 
 namespace strata::cli {
 namespace {
@@ -93,8 +93,8 @@ filters::Plane parse_plane(const std::string& text, const std::string& what) {
 }
 
 /// The style every object drawn from the command line shares.
-render::ObjectSpec style(const RenderCommand& o) {
-  render::ObjectSpec s;
+insitu::ObjectSpec style(const RenderCommand& o) {
+  insitu::ObjectSpec s;
   s.input = o.input;
   s.color_by = o.color_by;
   s.component = o.component;
@@ -114,7 +114,7 @@ render::ObjectSpec style(const RenderCommand& o) {
   const int modes = o.edges + o.wireframe + (o.shrink > 0) + o.element_edges + !o.partition.empty();
   if (modes > 1) fail("--edges, --wireframe, --shrink, --element-edges and --partition exclude each other");
   if (o.shrink != 0 && !(o.shrink > 0 && o.shrink <= 1)) fail("--shrink: {} is not in (0, 1]", o.shrink);
-  using render::ObjectMode;
+  using insitu::ObjectMode;
   s.mode = o.edges                ? ObjectMode::SurfaceWithEdges
            : o.wireframe          ? ObjectMode::Wireframe
            : o.shrink > 0         ? ObjectMode::Shrink
@@ -130,7 +130,7 @@ render::ObjectSpec style(const RenderCommand& o) {
   return s;
 }
 
-void annotations_from_flags(const RenderCommand& o, render::SceneSpec& spec) {
+void annotations_from_flags(const RenderCommand& o, insitu::SceneSpec& spec) {
   if (o.scalar_bar && o.color_by.empty()) fail("--scalar-bar needs --color-by FIELD (the bar shows that field's map)");
   if (!o.scalar_bar_title.empty() && !o.scalar_bar) fail("--scalar-bar-title needs --scalar-bar");
   spec.annotations.scalar_bar = o.scalar_bar;
@@ -141,31 +141,31 @@ void annotations_from_flags(const RenderCommand& o, render::SceneSpec& spec) {
 
 /// The scene the command-line flags describe: one object per --boundary, --contour and
 /// the --slice planes together.
-render::SceneSpec scene_from_flags(const RenderCommand& o) {
-  render::SceneSpec spec;
-  spec.syntax = render::SceneSpec::Syntax::Flags;
+insitu::SceneSpec scene_from_flags(const RenderCommand& o) {
+  insitu::SceneSpec spec;
+  spec.syntax = insitu::SceneSpec::Syntax::Flags;
   std::tie(spec.width, spec.height) = parse_size(o.size);
   spec.background = render::parse_color(o.background, "--background");
   spec.ssaa = o.ssaa;
-  const render::ObjectSpec base = style(o);
+  const insitu::ObjectSpec base = style(o);
   const bool any = o.boundary || !o.contours.empty() || !o.slices.empty() || !o.texture_slices.empty();
   if (o.boundary || !any) {
-    render::ObjectSpec b = base;
+    insitu::ObjectSpec b = base;
     b.name = o.boundary ? "--boundary" : o.input;
-    b.source = o.boundary ? render::ObjectSpec::Source::Boundary : render::ObjectSpec::Source::Auto;
+    b.source = o.boundary ? insitu::ObjectSpec::Source::Boundary : insitu::ObjectSpec::Source::Auto;
     spec.objects.push_back(b);
   }
   for (const auto& text : o.contours) {
-    render::ObjectSpec c = base;
+    insitu::ObjectSpec c = base;
     c.name = "--contour " + text;
-    c.source = render::ObjectSpec::Source::Contour;
+    c.source = insitu::ObjectSpec::Source::Contour;
     std::tie(c.contour_field, c.contour_values) = parse_contour(text);
     spec.objects.push_back(c);
   }
   if (!o.slices.empty()) {
-    render::ObjectSpec sl = base;
+    insitu::ObjectSpec sl = base;
     sl.name = "--slice";
-    sl.source = render::ObjectSpec::Source::Slice;
+    sl.source = insitu::ObjectSpec::Source::Slice;
     if (!(o.slice_opacity > 0 && o.slice_opacity <= 1))
       fail("--slice-opacity: {} is not in (0, 1] (1 is opaque)", o.slice_opacity);
     sl.opacity = o.slice_opacity;
@@ -173,18 +173,18 @@ render::SceneSpec scene_from_flags(const RenderCommand& o) {
     spec.objects.push_back(sl);
   }
   if (!o.texture_slices.empty()) {
-    render::ObjectSpec t = base;
+    insitu::ObjectSpec t = base;
     t.name = "--texture-slice";
-    t.source = render::ObjectSpec::Source::TextureSlice;
+    t.source = insitu::ObjectSpec::Source::TextureSlice;
     // Texture slices are opaque surfaces without modes or clipping.
-    t.mode = render::ObjectMode::Surface;
+    t.mode = insitu::ObjectMode::Surface;
     t.clip.clear();
     t.opacity = 1;
     for (const auto& p : o.texture_slices) t.slices.push_back(parse_plane(p, "--texture-slice"));
     spec.objects.push_back(t);
   }
 
-  render::CameraSpec& c = spec.camera;
+  insitu::CameraSpec& c = spec.camera;
   c.parallel = o.parallel;
   if (o.view_angle != 0) {
     if (!(o.view_angle > 0 && o.view_angle < 180)) fail("--view-angle: {} is not in (0, 180) degrees", o.view_angle);
@@ -218,9 +218,9 @@ render::SceneSpec scene_from_flags(const RenderCommand& o) {
 }
 
 /// The scene's "parallel" settings as the parallel layer's options.
-parallel::ParallelRenderOptions parallel_options(const render::SceneSpec& spec, const RenderCommand& o) {
-  parallel::ParallelRenderOptions p;
-  const render::ParallelSpec& ps = spec.parallel;
+insitu::ParallelRenderOptions parallel_options(const insitu::SceneSpec& spec, const RenderCommand& o) {
+  insitu::ParallelRenderOptions p;
+  const insitu::ParallelSpec& ps = spec.parallel;
   if (ps.mode == "sort-last") p.mode = parallel::FrameMode::SortLast;
   if (ps.mode == "sort-middle") p.mode = parallel::FrameMode::SortMiddle;
   if (ps.composite == "direct-send") p.strategy = parallel::CompositeStrategy::DirectSend;
@@ -246,19 +246,19 @@ bool outside_the_scene(const CLI::Option& option) {
 void run(const RenderCommand& o, const CLI::App& cmd) {
   Stopwatch total;
   if (o.frames < 1) fail("--frames: {} must be at least 1", o.frames);
-  render::SceneSpec spec;
+  insitu::SceneSpec spec;
   if (o.input.ends_with(".json")) {
     for (const CLI::Option* option : cmd.get_options())
       if (option->count() > 0 && !outside_the_scene(*option))
         fail("{}: with a scene file, {} belongs in the scene", o.input, option->get_name());
-    spec = render::read_scene_json(o.input);
+    spec = insitu::read_scene_json(o.input);
   } else {
     spec = scene_from_flags(o);
   }
   const parallel::Communicator comm = parallel::Communicator::world();
-  parallel::ParallelFrame frame = parallel::render_distributed(comm, spec, parallel_options(spec, o));
+  insitu::ParallelFrame frame = insitu::render_distributed(comm, spec, parallel_options(spec, o));
   if (!comm.is_root()) return;  // rank 0 writes and reports
-  const render::BuiltScene& built = frame.built;
+  const insitu::BuiltScene& built = frame.built;
   for (const auto& w : built.warnings) fmt::print(stderr, "strata: warning: {}\n", w);
   const render::Camera& camera = built.camera;
   const int width = spec.width, height = spec.height;

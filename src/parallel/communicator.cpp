@@ -60,6 +60,30 @@ Communicator Communicator::world() {
 
 Communicator Communicator::self() { return Communicator(g_active ? MPI_COMM_SELF : MPI_COMM_NULL, 0, 1); }
 
+Communicator Communicator::single() { return Communicator(MPI_COMM_NULL, 0, 1); }
+
+Communicator Communicator::duplicate(MPI_Comm comm) {
+  int initialized = 0, finalized = 0;
+  MPI_Initialized(&initialized);
+  MPI_Finalized(&finalized);
+  if (!initialized || finalized) fail("a communicator was given, but MPI is not initialised (call MPI_Init first)");
+  if (comm == MPI_COMM_NULL) fail("the communicator given is MPI_COMM_NULL");
+  MPI_Comm dup = MPI_COMM_NULL;
+  if (MPI_Comm_dup(comm, &dup) != MPI_SUCCESS) fail("MPI_Comm_dup failed on the communicator given");
+  int rank = 0, size = 1;
+  MPI_Comm_rank(dup, &rank);
+  MPI_Comm_size(dup, &size);
+  return Communicator(dup, rank, size, true);
+}
+
+void Communicator::release() {
+  if (!owned_) return;
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (!finalized) MPI_Comm_free(&comm_);
+  *this = single();
+}
+
 void Communicator::barrier() const {
   if (size_ > 1) MPI_Barrier(comm_);
 }

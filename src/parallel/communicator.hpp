@@ -60,6 +60,16 @@ class Communicator {
   static Communicator world();
   /// A job of one rank, even under mpiexec (MPI_COMM_SELF), e.g. for serial reference runs.
   static Communicator self();
+  /// A job of one rank that never calls MPI, whether or not it is initialised (a serial
+  /// in-situ session of a solver that may not use MPI at all).
+  static Communicator single();
+  /// A duplicate of `comm` (a solver's communicator), so that strata's messages can never
+  /// match the solver's; MPI must be initialised. The duplicate is strata's: release() it
+  /// before MPI_Finalize.
+  static Communicator duplicate(MPI_Comm comm);
+  /// Frees the communicator made by duplicate() (and makes this a job of one rank); does
+  /// nothing for the others, or when MPI is already finalised.
+  void release();
 
   int rank() const { return rank_; }
   int size() const { return size_; }
@@ -100,9 +110,11 @@ class Communicator {
   void agree(const std::string& local_error) const;
 
  private:
-  Communicator(MPI_Comm comm, int rank, int size) : comm_(comm), rank_(rank), size_(size) {}
+  Communicator(MPI_Comm comm, int rank, int size, bool owned = false)
+      : comm_(comm), rank_(rank), size_(size), owned_(owned) {}
   MPI_Comm comm_ = MPI_COMM_NULL;
   int rank_ = 0, size_ = 1;
+  bool owned_ = false;  ///< made by duplicate()
 };
 
 /// Runs `stage` on this rank and agrees on the outcome (see Communicator::agree): an

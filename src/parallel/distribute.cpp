@@ -143,7 +143,24 @@ void find_interfaces(const Communicator& comm, LocalPiece& piece) {
     piece.interface_faces[f.cell] |= static_cast<std::uint8_t>(1u << f.local);
 }
 
-LocalPiece adopt_local_cells(const Communicator& comm, mesh::Mesh local) {
+namespace {
+
+/// The points of `local` identified across ranks by their exact coordinates (points at
+/// the same position are one global point, numbered in order of the lowest rank that has it).
+struct PointIdentity {
+  std::vector<std::int64_t> merged;     ///< point -> its first coincident point on this rank
+  std::vector<std::int64_t> unique_of;  ///< representative point -> index in rep (else -1)
+  std::vector<std::int64_t> rep;        ///< one point per distinct position, in order of first occurrence
+  std::vector<std::int64_t> gid;        ///< per rep: the global id
+  std::vector<std::uint8_t> shared;     ///< per rep: whether another rank has the position too
+  std::int64_t cell_offset = 0;         ///< the global id of this rank's first cell
+  /// The index in rep of point q.
+  std::size_t of(std::int64_t q) const {
+    return static_cast<std::size_t>(unique_of[static_cast<std::size_t>(merged[static_cast<std::size_t>(q)])]);
+  }
+};
+
+PointIdentity identify_points(const Communicator& comm, const mesh::Mesh& local) {
   const int p = comm.size();
   const std::size_t npoints = local.point_count(), ncells = local.cell_count();
   // Local coordinates, and the points merged where they coincide exactly: `rep` lists one
@@ -163,25 +180,30 @@ LocalPiece adopt_local_cells(const Communicator& comm, mesh::Mesh local) {
     const auto ka = bits(static_cast<std::size_t>(a)), kb = bits(static_cast<std::size_t>(b));
     return ka != kb ? ka < kb : a < b;
   });
-  std::vector<std::int64_t> merged(npoints);  // original point -> its first coincident point
+  PointIdentity id;
+  auto& merged = id.merged;
+  merged.resize(npoints);  // original point -> its first coincident point
   for (std::size_t i = 0; i < npoints; ++i) {
     const auto at = static_cast<std::size_t>(order[i]);
     merged[at] = i > 0 && bits(at) == bits(static_cast<std::size_t>(order[i - 1]))
                      ? merged[static_cast<std::size_t>(order[i - 1])]
                      : order[i];
   }
-  std::vector<std::int64_t> rep;
-  std::vector<std::int64_t> unique_of(npoints, -1);  // representative -> index in rep
+  auto& rep = id.rep;
+  auto& unique_of = id.unique_of;
+  unique_of.assign(npoints, -1);
   for (std::size_t i = 0; i < npoints; ++i)
     if (merged[i] == static_cast<std::int64_t>(i))
       unique_of[i] = static_cast<std::int64_t>(rep.size()), rep.push_back(static_cast<std::int64_t>(i));
 
-  std::vector<std::int64_t> gid(rep.size());
-  std::vector<std::uint8_t> shared(rep.size(), 0);
+  auto& gid = id.gid;
+  gid.resize(rep.size());
+  auto& shared = id.shared;
+  shared.assign(rep.size(), 0);
   std::vector<std::int64_t> rank_counts(static_cast<std::size_t>(p), 0);
   rank_counts[static_cast<std::size_t>(comm.rank())] = static_cast<std::int64_t>(ncells);
   comm.allreduce(rank_counts, ReduceOp::Sum);
-  const std::int64_t cell_offset =
+  id.cell_offset =
       std::accumulate(rank_counts.begin(), rank_counts.begin() + comm.rank(), std::int64_t{0});
   if (p == 1) {
     std::iota(gid.begin(), gid.end(), 0);
@@ -266,6 +288,17 @@ LocalPiece adopt_local_cells(const Communicator& comm, mesh::Mesh local) {
       gid[u] = got[r][cursor[r]++];
     }
   }
+  return id;
+}
+
+}  // namespace
+
+LocalPiece adopt_local_cells(const Communicator& comm, mesh::Mesh local) {
+  const std::size_t ncells = local.cell_count();
+  const PointIdentity id = identify_points(comm, local);
+  const auto& rep = id.rep;
+  const auto& gid = id.gid;
+  const auto& shared = id.shared;
   // The piece: distinct points sorted by global id, cells as they were.
   std::vector<std::size_t> by_gid(rep.size());
   std::iota(by_gid.begin(), by_gid.end(), 0);
@@ -286,13 +319,32 @@ LocalPiece adopt_local_cells(const Communicator& comm, mesh::Mesh local) {
   piece.mesh = assemble_cells(
       local, all_cells,
       [&](std::int64_t q) {
-        return position[static_cast<std::size_t>(
-            unique_of[static_cast<std::size_t>(merged[static_cast<std::size_t>(q)])])];
+        return position[id.of(q)];
       },
       select_points(local, source_points));
   copy_fields(local, source_points, all_cells, piece.mesh);
   piece.global_cells.resize(ncells);
-  std::iota(piece.global_cells.begin(), piece.global_cells.end(), cell_offset);
+  std::iota(piece.global_cells.begin(), piece.global_cells.end(), id.cell_offset);
+  piece.interface_faces.assign(ncells, 0);
+  for (const SharedFace& f : match_shared_faces(comm, piece))
+    piece.interface_faces[f.cell] |= static_cast<std::uint8_t>(1u << f.local);
+  return piece;
+}
+
+
+LocalPiece identify_in_place(const Communicator& comm, mesh::Mesh local) {
+  const PointIdentity id = identify_points(comm, local);
+  LocalPiece piece;
+  const std::size_t npoints = local.point_count(), ncells = local.cell_count();
+  piece.global_points.resize(npoints);
+  piece.interface_points.resize(npoints);
+  for (std::size_t q = 0; q < npoints; ++q) {
+    piece.global_points[q] = id.gid[id.of(static_cast<std::int64_t>(q))];
+    piece.interface_points[q] = id.shared[id.of(static_cast<std::int64_t>(q))];
+  }
+  piece.global_cells.resize(ncells);
+  std::iota(piece.global_cells.begin(), piece.global_cells.end(), id.cell_offset);
+  piece.mesh = std::move(local);
   piece.interface_faces.assign(ncells, 0);
   for (const SharedFace& f : match_shared_faces(comm, piece))
     piece.interface_faces[f.cell] |= static_cast<std::uint8_t>(1u << f.local);

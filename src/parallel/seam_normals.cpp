@@ -112,14 +112,14 @@ void contour_seams(const mesh::Mesh& surface, const SeamPoints& seams, std::vect
 
 }  // namespace
 
-void finish_seam_normals(const Communicator& comm, mesh::Mesh& surface, render::SurfaceOrigin origin,
+void finish_seam_normals(const Communicator& comm, mesh::Mesh& surface, SurfaceOrigin origin,
                          const SeamPoints& seams) {
   std::vector<std::size_t> vertices;
   std::vector<Key> keys;
   std::vector<Vec3d> sums;
   if (surface.point_count() == 0)
     ;  // nothing here (a rank without cells may not even have the helper fields); still collective
-  else if (origin == render::SurfaceOrigin::Boundary)
+  else if (origin == SurfaceOrigin::Boundary)
     boundary_seams(surface, seams, vertices, keys, sums);
   else
     contour_seams(surface, seams, vertices, keys, sums);

@@ -15,9 +15,11 @@
 
 #include "mesh/mesh.hpp"
 #include "parallel/communicator.hpp"
-#include "render/scene_builder.hpp"
 
 namespace strata::parallel {
+
+/// Where a surface came from, which decides how its seam vertices are found.
+enum class SurfaceOrigin { Boundary, Contour };
 
 /// The point field that carries each local point's global id through the filters.
 inline constexpr const char* kGlobalPointIds = "GlobalPointIds";
@@ -33,7 +35,7 @@ struct SeamPoints {
 /// same surfaces in the same order). Boundary surfaces must carry kGlobalPointIds (copied from
 /// the input); contours must come with seam keys (filters::ContourOptions::seam_keys). The
 /// helper fields are removed afterwards.
-void finish_seam_normals(const Communicator& comm, mesh::Mesh& surface, render::SurfaceOrigin origin,
+void finish_seam_normals(const Communicator& comm, mesh::Mesh& surface, SurfaceOrigin origin,
                          const SeamPoints& seams);
 
 }  // namespace strata::parallel

@@ -16,7 +16,7 @@ namespace {
 using render::PreparedDrawable;
 
 /// Appends plain data to a message.
-struct Writer {
+struct BandWriter {
   std::vector<std::byte>& out;
   template <class T>
   void put(const T* data, std::size_t n) {
@@ -31,7 +31,7 @@ struct Writer {
 };
 
 /// Reads it back, refusing to run past the end (a malformed message is an error, not a crash).
-struct Reader {
+struct BandReader {
   std::span<const std::byte> in;
   int from;
   std::size_t at = 0;
@@ -169,7 +169,7 @@ void pack_piece(const PreparedDrawable& d, std::uint32_t k, const std::vector<st
   h.line_points = static_cast<std::uint32_t>(line_used.size());
   h.normals = d.normals != nullptr;
   h.scalars = d.scalars == nullptr ? 0 : (d.cell_scalars ? 2 : 1);
-  Writer w{out};
+  BandWriter w{out};
   w.put(h);
   for (std::uint32_t v : used) w.put(d.points + 3 * v, 3);
   if (h.normals)
@@ -184,7 +184,7 @@ void pack_piece(const PreparedDrawable& d, std::uint32_t k, const std::vector<st
 }
 
 /// Appends a received piece to its drawable's assembly.
-void unpack_piece(Reader& r, std::vector<Assembled>& drawables) {
+void unpack_piece(BandReader& r, std::vector<Assembled>& drawables) {
   const auto h = r.get<PieceHeader>();
   if (h.drawable >= drawables.size()) fail("sort-middle: rank {} sent drawable {} of {}", r.from, h.drawable, drawables.size());
   Assembled& a = drawables[h.drawable];
@@ -264,7 +264,7 @@ render::Scene band_scene(const render::Scene& scene, std::vector<Assembled>& par
 /// This rank's rows of `image`, colour (and depth), zlib-compressed.
 std::vector<std::byte> pack_band(const render::Framebuffer& image, const std::vector<std::uint8_t>& rows, bool depth) {
   std::vector<std::byte> raw;
-  Writer w{raw};
+  BandWriter w{raw};
   const auto width = static_cast<std::size_t>(image.width());
   for (std::size_t row = 0; row < rows.size(); ++row) {
     if (!rows[row]) continue;
@@ -296,7 +296,7 @@ void unpack_band(std::span<const std::byte> packed, int from, const std::vector<
                  packed.size() - sizeof n) != Z_OK ||
       size != n)
     fail("sort-middle: rank {}'s band does not decompress", from);
-  Reader r{raw, from};
+  BandReader r{raw, from};
   const auto width = static_cast<std::size_t>(image.width());
   for (std::size_t row = 0; row < rows.size(); ++row) {
     if (!rows[row]) continue;
@@ -359,7 +359,7 @@ void render_sort_middle(const Communicator& comm, const render::Scene& scene, co
   clock.restart();
   std::vector<Assembled> parts(drawables.size());
   for (int r = 0; r < p; ++r) {
-    Reader reader{in[r], r};
+    BandReader reader{in[r], r};
     while (!reader.done()) unpack_piece(reader, parts);
   }
   const render::Scene band = band_scene(scene, parts);

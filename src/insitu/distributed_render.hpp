@@ -1,7 +1,7 @@
 // render_distributed: one scene rendered by every rank of the job into one image — the
 // parallel pipeline of `mpiexec -n P strata render`.
 //
-//   inputs distributed (distributed_inputs.hpp) -> build_scene on this rank's cells, with
+//   sources distributed (sources.hpp) -> build_scene on this rank's cells, with
 //   ranges, bounds and seam normals agreed over the ranks -> per frame: the cost model picks
 //   sort-last (render locally, composite.hpp) or sort-middle (sort_middle.hpp) -> rank 0
 //   resolves supersampling and draws the annotations.
@@ -16,15 +16,15 @@
 #include "parallel/communicator.hpp"
 #include "parallel/composite.hpp"
 #include "parallel/cost_model.hpp"
-#include "parallel/distributed_inputs.hpp"
-#include "render/scene_builder.hpp"
+#include "insitu/scene_builder.hpp"
+#include "insitu/sources.hpp"
 
-namespace strata::parallel {
+namespace strata::insitu {
 
 struct ParallelRenderOptions {
-  FrameMode mode = FrameMode::Auto;  ///< sort-last, sort-middle, or the cost model's choice
+  parallel::FrameMode mode = parallel::FrameMode::Auto;  ///< sort-last, sort-middle, or the cost model's choice
   /// Forces a sort-last strategy; unset: the cost model's cheapest.
-  std::optional<CompositeStrategy> strategy{};
+  std::optional<parallel::CompositeStrategy> strategy{};
   int radix_k = 4;
   bool rle = true;
   DistributeOptions distribute{};
@@ -43,20 +43,25 @@ struct FrameTimes {
 
 struct ParallelFrame {
   render::Framebuffer image;  ///< rank 0: the finished image
-  render::BuiltScene built;   ///< this rank's scene
-  FrameChoice choice;         ///< how the frames were put together, and why
+  BuiltScene built;   ///< this rank's scene
+  parallel::FrameChoice choice;         ///< how the frames were put together, and why
   FrameTimes last, median;    ///< the last frame's stages; the median frame (after the first)
   DistributeTimes inputs;     ///< reading and distributing the inputs, this rank
   std::size_t triangles = 0;  ///< over all ranks
   double filter_s = 0;        ///< the slowest rank's time in the filters
   std::size_t transparent_fragments = 0;
   render::RenderStats stats;  ///< this rank's last local render
-  CompositeStats composite;   ///< this rank's last composite
-  Partition partition;        ///< the partition computed (root), if any
+  parallel::CompositeStats composite;   ///< this rank's last composite
+  parallel::Partition partition;        ///< the partition computed (root), if any
 };
 
-/// Renders `spec` on every rank of `comm` (collective); rank 0's image is the frame.
-ParallelFrame render_distributed(const Communicator& comm, const render::SceneSpec& spec,
+/// Renders `spec` on every rank of `sources`' communicator (collective) from those sources;
+/// rank 0's image is the frame.
+ParallelFrame render_distributed(Sources& sources, const SceneSpec& spec, const ParallelRenderOptions& options = {});
+
+/// As above, with sources made for this frame from `comm` and options.distribute (the CLI:
+/// every source is a file).
+ParallelFrame render_distributed(const parallel::Communicator& comm, const SceneSpec& spec,
                                  const ParallelRenderOptions& options = {});
 
-}  // namespace strata::parallel
+}  // namespace strata::insitu

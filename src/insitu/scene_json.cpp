@@ -1,4 +1,4 @@
-#include "render/scene_json.hpp"
+#include "insitu/scene_json.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -10,12 +10,12 @@
 
 #include "core/error.hpp"
 
-namespace strata::render {
+namespace strata::insitu {
 namespace {
 
 using nlohmann::json;
 
-const char* type_name(const json& j) {
+const char* scene_type_name(const json& j) {
   switch (j.type()) {
     case json::value_t::null:
       return "null";
@@ -35,9 +35,9 @@ const char* type_name(const json& j) {
 }
 
 /// A JSON value and its key path, with typed getters whose errors name both.
-class Node {
+class SceneValue {
  public:
-  Node(const json& j, std::string path, const std::string& what) : j_(j), path_(std::move(path)), what_(what) {}
+  SceneValue(const json& j, std::string path, const std::string& what) : j_(j), path_(std::move(path)), what_(what) {}
 
   const json& value() const { return j_; }
   const std::string& path() const { return path_; }
@@ -49,7 +49,7 @@ class Node {
 
   /// Rejects keys other than `known` (a scene typo must not pass silently).
   void expect_object(std::initializer_list<const char*> known) const {
-    if (!j_.is_object()) error("expected an object, got {}", type_name(j_));
+    if (!j_.is_object()) error("expected an object, got {}", scene_type_name(j_));
     for (const auto& [key, v] : j_.items()) {
       bool ok = false;
       for (const char* k : known) ok |= key == k;
@@ -57,11 +57,11 @@ class Node {
     }
   }
   bool has(const char* key) const { return j_.contains(key); }
-  Node operator[](const char* key) const { return {j_.at(key), child_path(key), what_}; }
-  Node operator[](std::size_t i) const { return {j_.at(i), fmt::format("{}[{}]", path_, i), what_}; }
+  SceneValue operator[](const char* key) const { return {j_.at(key), child_path(key), what_}; }
+  SceneValue operator[](std::size_t i) const { return {j_.at(i), fmt::format("{}[{}]", path_, i), what_}; }
 
   double number() const {
-    if (!j_.is_number()) error("expected a number, got {}", type_name(j_));
+    if (!j_.is_number()) error("expected a number, got {}", scene_type_name(j_));
     const double x = j_.get<double>();
     if (!std::isfinite(x)) error("{} is not finite", x);
     return x;
@@ -72,15 +72,15 @@ class Node {
     return static_cast<int>(x);
   }
   bool boolean() const {
-    if (!j_.is_boolean()) error("expected true or false, got {}", type_name(j_));
+    if (!j_.is_boolean()) error("expected true or false, got {}", scene_type_name(j_));
     return j_.get<bool>();
   }
   std::string string() const {
-    if (!j_.is_string()) error("expected a string, got {}", type_name(j_));
+    if (!j_.is_string()) error("expected a string, got {}", scene_type_name(j_));
     return j_.get<std::string>();
   }
   std::size_t array_size() const {
-    if (!j_.is_array()) error("expected an array, got {}", type_name(j_));
+    if (!j_.is_array()) error("expected an array, got {}", scene_type_name(j_));
     return j_.size();
   }
   std::vector<double> numbers(std::size_t count = 0) const {
@@ -105,16 +105,16 @@ class Node {
     error("'{}' is not one of {}", s, fmt::join(names, ", "));
   }
   /// "#rrggbb", "r,g,b" (0..1, as ParaView writes it) or [r, g, b] in 0..1.
-  Rgba8 color() const {
+  render::Rgba8 color() const {
     if (j_.is_string()) {
       try {
-        return parse_color(j_.get<std::string>(), path_);
+        return render::parse_color(j_.get<std::string>(), path_);
       } catch (const Error& e) {
         fail("{}: {}", what_, e.what());
       }
     }
     const auto v = numbers(3);
-    Rgba8 c;
+    render::Rgba8 c;
     std::uint8_t* out[3] = {&c.r, &c.g, &c.b};
     for (int i = 0; i < 3; ++i) {
       if (!(v[i] >= 0 && v[i] <= 1)) error("colour component {} is not in 0..1", v[i]);
@@ -145,7 +145,7 @@ class Node {
   const std::string& what_;
 };
 
-void read_clip(const Node& n, ObjectSpec& o) {
+void read_clip(const SceneValue& n, ObjectSpec& o) {
   n.expect_object({"planes", "mode", "inside_out"});
   if (!n.has("planes")) n.error("needs \"planes\": [[ox, oy, oz, nx, ny, nz], ...]");
   o.clip = n["planes"].planes();
@@ -155,7 +155,7 @@ void read_clip(const Node& n, ObjectSpec& o) {
   if (n.has("inside_out")) o.clip_inside_out = n["inside_out"].boolean();
 }
 
-void read_source(const Node& n, ObjectSpec& o) {
+void read_source(const SceneValue& n, ObjectSpec& o) {
   int sources = 0;
   if (n.has("boundary")) {
     ++sources;
@@ -164,7 +164,7 @@ void read_source(const Node& n, ObjectSpec& o) {
   }
   if (n.has("contour")) {
     ++sources;
-    const Node c = n["contour"];
+    const SceneValue c = n["contour"];
     c.expect_object({"field", "values"});
     if (!c.has("field") || !c.has("values")) c.error("needs \"field\" and \"values\"");
     o.source = ObjectSpec::Source::Contour;
@@ -185,7 +185,7 @@ void read_source(const Node& n, ObjectSpec& o) {
   if (sources > 1) n.error("give at most one of \"boundary\", \"contour\", \"slice\" and \"texture_slice\"");
 }
 
-void read_style(const Node& n, ObjectSpec& o) {
+void read_style(const SceneValue& n, ObjectSpec& o) {
   if (n.has("mode")) {
     o.mode = static_cast<ObjectMode>(
         n["mode"].choice({"surface", "surface_with_edges", "wireframe", "shrink", "element_edges", "partition"}));
@@ -215,10 +215,10 @@ void read_style(const Node& n, ObjectSpec& o) {
     if (!(o.opacity > 0 && o.opacity <= 1)) n["opacity"].error("{} is not in (0, 1] (1 is opaque)", o.opacity);
   }
   if (n.has("cull_back_faces")) o.cull_back_faces = n["cull_back_faces"].boolean();
-  if (n.has("shading")) o.shading = n["shading"].choice({"phong", "gouraud"}) == 0 ? Shading::Phong : Shading::Gouraud;
+  if (n.has("shading")) o.shading = n["shading"].choice({"phong", "gouraud"}) == 0 ? render::Shading::Phong : render::Shading::Gouraud;
 }
 
-ObjectSpec read_object(const Node& n, const std::string& what, const std::string& base_dir) {
+ObjectSpec read_object(const SceneValue& n, const std::string& what, const std::string& base_dir) {
   n.expect_object({"input", "boundary", "contour", "slice", "texture_slice", "clip", "mode", "shrink_factor",
                    "partition_field", "color_by", "component", "colormap", "range", "color", "edge_color", "line_width",
                    "opacity", "shading", "cull_back_faces"});
@@ -237,7 +237,7 @@ ObjectSpec read_object(const Node& n, const std::string& what, const std::string
   return o;
 }
 
-void read_camera(const Node& n, CameraSpec& c) {
+void read_camera(const SceneValue& n, CameraSpec& c) {
   n.expect_object({"position", "focal_point", "view_up", "view_angle", "parallel", "azimuth", "elevation", "zoom"});
   if (n.has("position")) c.position = n["position"].vec3();
   if (n.has("focal_point")) c.focal_point = n["focal_point"].vec3();
@@ -258,7 +258,7 @@ void read_camera(const Node& n, CameraSpec& c) {
 }
 
 /// true, false, or {"title": T}.
-void read_scalar_bar(const Node& n, Annotations& a) {
+void read_scalar_bar(const SceneValue& n, render::Annotations& a) {
   if (n.value().is_boolean()) {
     a.scalar_bar = n.boolean();
     return;
@@ -269,11 +269,11 @@ void read_scalar_bar(const Node& n, Annotations& a) {
 }
 /// "parallel": {"mode", "composite", "radix_k", "partition", "weights"}; the names are
 /// checked here, so that a typo fails before any rank reads anything.
-void read_parallel(const Node& n, ParallelSpec& p) {
+void read_parallel(const SceneValue& n, ParallelSpec& p) {
   n.expect_object({"mode", "composite", "radix_k", "partition", "weights"});
   auto one_of = [&](const char* key, std::initializer_list<const char*> names) {
     if (!n.has(key)) return std::string();
-    const Node v = n[key];
+    const SceneValue v = n[key];
     const std::string s = v.string();
     for (const char* name : names)
       if (s == name) return s;
@@ -303,18 +303,18 @@ SceneSpec parse_scene_json(std::string_view text, const std::string& what, const
     // nlohmann's message already says "at line L, column C".
     fail("{}: not valid JSON: {}", what, e.what());
   }
-  const Node root(doc, "", what);
-  if (!doc.is_object()) fail("{}: expected a JSON object at the top, got {}", what, type_name(doc));
+  const SceneValue root(doc, "", what);
+  if (!doc.is_object()) fail("{}: expected a JSON object at the top, got {}", what, scene_type_name(doc));
   root.expect_object({"objects", "camera", "size", "background", "ssaa", "scalar_bar", "axes", "bounding_box", "parallel"});
   SceneSpec spec;
   if (!root.has("objects")) fail("{}: needs \"objects\": the list of things to draw", what);
-  const Node objects = root["objects"];
+  const SceneValue objects = root["objects"];
   const std::size_t n = objects.array_size();
   if (n == 0) objects.error("expected at least one object");
   for (std::size_t i = 0; i < n; ++i) spec.objects.push_back(read_object(objects[i], what, base_dir));
   if (root.has("camera")) read_camera(root["camera"], spec.camera);
   if (root.has("size")) {
-    const Node s = root["size"];
+    const SceneValue s = root["size"];
     const auto v = s.numbers(2);
     if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]) || v[0] < 1 || v[1] < 1 || v[0] > 16384 || v[1] > 16384)
       s.error("[{}, {}] is not [width, height] with integer sides in 1..16384", v[0], v[1]);
@@ -339,4 +339,4 @@ SceneSpec read_scene_json(const std::string& path) {
   return parse_scene_json(buffer.str(), path, dir);
 }
 
-}  // namespace strata::render
+}  // namespace strata::insitu

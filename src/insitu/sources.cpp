@@ -1,4 +1,4 @@
-#include "parallel/distributed_inputs.hpp"
+#include "insitu/sources.hpp"
 
 #include "core/timer.hpp"
 #include "io/mesh_io.hpp"
@@ -7,8 +7,11 @@
 #include "parallel/scotch_partition.hpp"
 #include "parallel/seam_normals.hpp"
 
-namespace strata::parallel {
+namespace strata::insitu {
 namespace {
+
+using parallel::LocalPiece;
+using parallel::kGlobalPointIds;
 
 bool is_pvtu(const std::string& path) { return path.size() > 5 && path.compare(path.size() - 5, 5, ".pvtu") == 0; }
 
@@ -23,16 +26,48 @@ void label(LocalPiece& piece, int rank) {
 
 }  // namespace
 
-DistributedInputs::DistributedInputs(const Communicator& comm, DistributeOptions options)
+Sources::Sources(const parallel::Communicator& comm, DistributeOptions options)
     : comm_(comm), options_(std::move(options)) {}
 
-const LocalPiece& DistributedInputs::piece(const std::string& path) {
-  auto it = pieces_.find(path);
-  if (it == pieces_.end()) it = pieces_.emplace(path, load(path)).first;
+void Sources::publish(const std::string& name, mesh::Mesh mesh, bool same_topology) {
+  auto it = published_.find(name);
+  const bool keep = same_topology && it != published_.end() &&
+                    it->second.piece.global_cells.size() == mesh.cell_count() &&
+                    it->second.piece.interface_points.size() == mesh.point_count();
+  if (comm_.size() == 1) {
+    // No seams to find: the mesh is the source as it is.
+    published_[name].piece.mesh = std::move(mesh);
+    return;
+  }
+  if (keep) {
+    Published& kept = it->second;
+    mesh.add_field({kGlobalPointIds, mesh::Association::Point, kept.global_ids});
+    if (!mesh.fields().find("PartitionId", mesh::Association::Cell))
+      mesh.add_field({"PartitionId", mesh::Association::Cell, kept.partition_ids});
+    kept.piece.mesh = std::move(mesh);
+    return;
+  }
+  Stopwatch clock;
+  Published fresh;
+  fresh.piece = parallel::collectively(comm_, [&] { return parallel::identify_in_place(comm_, std::move(mesh)); });
+  fresh.global_ids = DataArray::owned(fresh.piece.global_points);
+  fresh.partition_ids = DataArray::owned(std::vector<std::int32_t>(fresh.piece.mesh.cell_count(), comm_.rank()));
+  fresh.piece.mesh.add_field({kGlobalPointIds, mesh::Association::Point, fresh.global_ids});
+  if (!fresh.piece.mesh.fields().find("PartitionId", mesh::Association::Cell))
+    fresh.piece.mesh.add_field({"PartitionId", mesh::Association::Cell, fresh.partition_ids});
+  published_[name] = std::move(fresh);
+  ++seam_searches_;
+  times_.seams_s += clock.seconds();
+}
+
+const LocalPiece& Sources::piece(const std::string& name) {
+  if (auto p = published_.find(name); p != published_.end()) return p->second.piece;
+  auto it = files_.find(name);
+  if (it == files_.end()) it = files_.emplace(name, load(name)).first;
   return it->second;
 }
 
-LocalPiece DistributedInputs::load(const std::string& path) {
+LocalPiece Sources::load(const std::string& path) {
   Stopwatch clock;
   const int p = comm_.size(), rank = comm_.rank();
   if (p == 1 && !is_pvtu(path)) {
@@ -56,7 +91,7 @@ LocalPiece DistributedInputs::load(const std::string& path) {
     times_.distribute_s += clock.seconds();
     if (options_.repartition && p > 1) {
       clock.restart();
-      PartitionOptions po = options_.partition;
+      parallel::PartitionOptions po = options_.partition;
       po.parts = p;
       last_partition_ = partition_distributed(comm_, piece, po);
       times_.partition_s += clock.seconds();
@@ -67,13 +102,13 @@ LocalPiece DistributedInputs::load(const std::string& path) {
   } else {
     // Rank 0 reads and partitions; a failure there reaches every rank before the scatter.
     mesh::Mesh whole;
-    Partition partition;
+    parallel::Partition partition;
     collectively(comm_, [&] {
       if (!comm_.is_root()) return;
       whole = io::read_mesh(path);
       times_.read_s += clock.seconds();
       clock.restart();
-      PartitionOptions po = options_.partition;
+      parallel::PartitionOptions po = options_.partition;
       po.parts = p;
       partition = partition_mesh(whole, po);
       times_.partition_s += clock.seconds();
@@ -87,20 +122,20 @@ LocalPiece DistributedInputs::load(const std::string& path) {
   return piece;
 }
 
-render::SceneContext DistributedInputs::context() {
-  render::SceneContext c;
-  c.read_input = [this](const std::string& path) { return piece(path).mesh; };  // shares the arrays
+SceneContext Sources::context() {
+  SceneContext c;
+  c.source = [this](const std::string& name) { return piece(name).mesh; };  // shares the arrays
   if (comm_.size() == 1) return c;
   c.min_max = [this](std::span<double> lo, std::span<double> hi) {
     comm_.agree("");  // a rank that failed earlier in build_scene meets the others here
     for (double& v : lo) v = -v;  // one reduction: max of -lo and of hi
     std::vector<double> both(lo.begin(), lo.end());
     both.insert(both.end(), hi.begin(), hi.end());
-    comm_.allreduce(both, ReduceOp::Max);
+    comm_.allreduce(both, parallel::ReduceOp::Max);
     for (std::size_t i = 0; i < lo.size(); ++i) lo[i] = -both[i];
     for (std::size_t i = 0; i < hi.size(); ++i) hi[i] = both[lo.size() + i];
   };
-  c.finish_surface = [this](mesh::Mesh& surface, render::SurfaceOrigin origin, const std::string& path) {
+  c.finish_surface = [this](mesh::Mesh& surface, SurfaceOrigin origin, const std::string& path) {
     comm_.agree("");
     const LocalPiece& local = piece(path);
     finish_seam_normals(comm_, surface, origin, {&local.global_points, &local.interface_points});
@@ -111,4 +146,4 @@ render::SceneContext DistributedInputs::context() {
   return c;
 }
 
-}  // namespace strata::parallel
+}  // namespace strata::insitu

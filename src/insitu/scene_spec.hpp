@@ -20,7 +20,7 @@
 #include "render/framebuffer.hpp"
 #include "render/scene.hpp"
 
-namespace strata::render {
+namespace strata::insitu {
 
 /// How an object's extracted surface is drawn (seed 000, figure 9).
 enum class ObjectMode : std::uint8_t {
@@ -32,10 +32,28 @@ enum class ObjectMode : std::uint8_t {
   Partition,         ///< surfaces coloured by a cell field of partition ids, one colour each
 };
 
+/// One filter of a pipeline (Ascent's pipelines) applied to the source before the object's
+/// own extraction: the chain's result is drawn as a source would be — a volume by its
+/// boundary, a surface as it is. Filters that keep cells (Threshold, Clip) give volumes;
+/// Contour and slices give surfaces.
+struct PipelineStep {
+  enum class Kind : std::uint8_t { Contour, Slice, ThreeSlice, Threshold, Clip } kind = Kind::Contour;
+  std::string name;                    ///< for messages: "pipelines/pl1/f1"
+  std::string field;                   ///< Contour, Threshold: a point field (Threshold: or cell)
+  std::vector<double> values;          ///< Contour: isovalues
+  int levels = 0;                      ///< Contour: this many values evenly inside the field's range
+  std::vector<filters::Plane> planes;  ///< Slice; Clip (kept: where every distance is >= 0)
+  bool inside_out = false;             ///< Clip: keep the other side
+  Vec3d offsets{};                     ///< ThreeSlice: per axis, in [-1, 1] of the half extent from the centre
+  double min = 0, max = 0;             ///< Threshold: the kept range
+};
+
 /// One thing to draw: a filter applied to an input mesh, and its style.
 struct ObjectSpec {
   std::string name;   ///< how messages call it: "objects[2]", "--contour gauss=0.3"
-  std::string input;  ///< mesh file (.vtu, .vtp, .vtk, .msh)
+  /// The source it draws (sources.hpp): a name published to the Session, else a mesh file
+  /// (.vtu, .pvtu, .vtp, .vtk, .msh) read on first use.
+  std::string input;
   /// What to extract. Auto: a volume mesh gives its boundary, a surface mesh itself.
   /// TextureSlice: the planes drawn without geometry, coloured per pixel by the color_by
   /// point field located in the volume (texture_slice.hpp).
@@ -43,6 +61,8 @@ struct ObjectSpec {
   std::string contour_field;           ///< Contour: a point field
   std::vector<double> contour_values;  ///< Contour: isovalues
   std::vector<filters::Plane> slices;  ///< Slice, TextureSlice: planes (unit normals)
+  /// Filters applied in order to the source before the extraction (Ascent's pipelines).
+  std::vector<PipelineStep> pipeline;
   /// Clipping planes: the kept side is where every plane's distance is >= 0 (or the
   /// complement with inside_out). For a boundary they clip the volume, so the cut shows its
   /// interior (element mode: whole cells); for other sources they clip the extracted surface.
@@ -58,11 +78,11 @@ struct ObjectSpec {
   int component = 0;                               ///< of a vector field; -1 for the magnitude
   std::string colormap = "viridis";                ///< a built-in name or a ParaView .json path
   std::optional<std::pair<double, double>> range;  ///< default: the input field's range
-  Rgba8 color{255, 255, 255, 255};
-  Rgba8 edge_color{0, 0, 0, 255};
+  render::Rgba8 color{255, 255, 255, 255};
+  render::Rgba8 edge_color{0, 0, 0, 255};
   float line_width = 1;
   float opacity = 1;  ///< in (0, 1]; below 1 the surface is transparent (edges stay opaque)
-  Shading shading = Shading::Phong;
+  render::Shading shading = render::Shading::Phong;
   bool cull_back_faces = false;  ///< skip triangles facing away (closed, outward-wound surfaces)
 };
 
@@ -94,11 +114,11 @@ struct SceneSpec {
   std::vector<ObjectSpec> objects;
   CameraSpec camera;
   int width = 1280, height = 1024;
-  Rgba8 background{82, 87, 110, 255};  ///< ParaView's default (0.32, 0.34, 0.43)
+  render::Rgba8 background{82, 87, 110, 255};  ///< ParaView's default (0.32, 0.34, 0.43)
   bool ssaa = false;
-  Annotations annotations;    ///< scalar bar and axes triad (overlays)
+  render::Annotations annotations;    ///< scalar bar and axes triad (overlays)
   bool bounding_box = false;  ///< the drawn bounds' edges, as depth-tested white lines
   ParallelSpec parallel;
 };
 
-}  // namespace strata::render
+}  // namespace strata::insitu

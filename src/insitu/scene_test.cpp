@@ -12,11 +12,13 @@
 #include "io/mesh_io.hpp"
 #include "mesh/generate.hpp"
 #include "mesh/topology.hpp"
-#include "render/scene_builder.hpp"
-#include "render/scene_json.hpp"
+#include "insitu/scene_builder.hpp"
+#include "insitu/scene_json.hpp"
 
-namespace strata::render {
+namespace strata::insitu {
 namespace scene_test {
+
+using namespace render;  // (only inside this test's namespace)
 
 using namespace ::testing;
 
@@ -239,4 +241,4 @@ TEST_F(SceneBuild, SceneFileBuildsLikeTheFlags) {
 }
 
 }  // namespace scene_test
-}  // namespace strata::render
+}  // namespace strata::insitu

@@ -1,4 +1,4 @@
-#include "render/scene_builder.hpp"
+#include "insitu/scene_builder.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,11 +12,12 @@
 #include "filters/edges.hpp"
 #include "filters/shrink.hpp"
 #include "filters/slice.hpp"
+#include "filters/threshold.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/point_locator.hpp"
 #include "render/annotations.hpp"
 
-namespace strata::render {
+namespace strata::insitu {
 namespace {
 
 /// Runs the filters and accumulates their time and warnings.
@@ -25,10 +26,13 @@ struct FilterRun {
   const SceneContext& context;
   filters::FilterReport report;
   std::string path;  ///< the input being filtered
+  /// Whether the mesh being filtered is the source itself (not a pipeline's result), whose
+  /// seams with other ranks the context knows.
+  bool original = true;
 
   /// Hands a boundary or contour surface to the context (distributed runs) to finish it.
   void finish(mesh::Mesh& surface, SurfaceOrigin origin) const {
-    if (!context.finish_surface) return;
+    if (!context.finish_surface || !original) return;
     Stopwatch clock;
     context.finish_surface(surface, origin, path);
     out.filter_s += clock.seconds();
@@ -47,7 +51,7 @@ struct FilterRun {
 /// The boundary of `input` itself: on a distributed input, without the faces between ranks.
 filters::BoundaryOptions boundary_options(const FilterRun& run) {
   filters::BoundaryOptions b;
-  if (run.context.interior_faces) b.interior_faces = run.context.interior_faces(run.path);
+  if (run.context.interior_faces && run.original) b.interior_faces = run.context.interior_faces(run.path);
   return b;
 }
 
@@ -121,7 +125,7 @@ Extracted extract_surface(const mesh::Mesh& input, const ObjectSpec& o, FilterRu
       c.field = o.contour_field;
       c.values = o.contour_values;
       c.carry = carried(input, o);
-      c.seam_keys = static_cast<bool>(run.context.finish_surface);
+      c.seam_keys = static_cast<bool>(run.context.finish_surface) && run.original;
       x.surface = run([&](auto* r) { return filters::contour(input, c, r); });
       run.finish(x.surface, SurfaceOrigin::Contour);
       break;
@@ -143,15 +147,97 @@ Extracted extract_surface(const mesh::Mesh& input, const ObjectSpec& o, FilterRu
   return x;
 }
 
-DrawMode draw_mode(ObjectMode mode) {
+/// The bounds of `m` over every rank.
+Aabb global_bounds(const SceneContext& context, const mesh::Mesh& m) {
+  Aabb b = m.bounds();
+  if (!context.min_max) return b;
+  double lo[3] = {b.lo.x, b.lo.y, b.lo.z}, hi[3] = {b.hi.x, b.hi.y, b.hi.z};
+  if (b.empty()) std::fill(lo, lo + 3, HUGE_VAL), std::fill(hi, hi + 3, -HUGE_VAL);
+  context.min_max(lo, hi);
+  return Aabb{{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}};
+}
+
+/// The isovalues of a contour step: its values, or `levels` values evenly inside the
+/// field's range over every rank (VTK-h's spacing: range / (levels + 1) apart).
+std::vector<double> step_isovalues(const mesh::Mesh& m, const PipelineStep& step, const SceneContext& context) {
+  if (step.levels <= 0) return step.values;
+  const mesh::Field* f = m.fields().find(step.field, mesh::Association::Point);
+  if (!f) fail("no point field '{}' to contour (present: {})", step.field, m.fields().describe());
+  auto range = f->data.size() > 0 ? mesh::value_range(f->data, 0) : std::make_pair(HUGE_VAL, -HUGE_VAL);
+  range = global_range(context, range);
+  std::vector<double> values;
+  const double step_size = (range.second - range.first) / (step.levels + 1);
+  for (int i = 1; i <= step.levels; ++i) values.push_back(range.first + i * step_size);
+  return values;
+}
+
+/// Three axis-aligned planes through the centre of the bounds, each moved by its offset
+/// times the half extent (Ascent's three_slice).
+std::vector<filters::Plane> three_planes(const Aabb& b, const Vec3d& offsets) {
+  const Vec3d c = (b.lo + b.hi) * 0.5, half = (b.hi - b.lo) * 0.5;
+  return {filters::Plane{{c.x + offsets.x * half.x, c.y, c.z}, {1, 0, 0}},
+          filters::Plane{{c.x, c.y + offsets.y * half.y, c.z}, {0, 1, 0}},
+          filters::Plane{{c.x, c.y, c.z + offsets.z * half.z}, {0, 0, 1}}};
+}
+
+/// One step of a pipeline: its input's every field goes through (ParaView's default).
+mesh::Mesh run_step(const mesh::Mesh& m, const PipelineStep& step, FilterRun& run) {
+  using Kind = PipelineStep::Kind;
+  switch (step.kind) {
+    case Kind::Contour: {
+      filters::ContourOptions c;
+      c.field = step.field;
+      c.values = step_isovalues(m, step, run.context);
+      c.carry = {"*"};
+      return run([&](auto* r) { return filters::contour(m, c, r); });
+    }
+    case Kind::Slice:
+    case Kind::ThreeSlice: {
+      filters::SliceOptions s;
+      s.planes = step.kind == Kind::Slice ? step.planes : three_planes(global_bounds(run.context, m), step.offsets);
+      return run([&](auto* r) { return filters::slice(m, s, r); });
+    }
+    case Kind::Threshold: {
+      filters::ThresholdOptions t;
+      t.field = step.field;
+      t.lo = step.min;
+      t.hi = step.max;
+      return run([&](auto* r) { return filters::threshold_cells(m, t, r); });
+    }
+    case Kind::Clip: {
+      filters::ClipOptions c;
+      c.planes = step.planes;
+      c.inside_out = step.inside_out;
+      return run([&](auto* r) { return filters::clip_cells(m, c, r); });
+    }
+  }
+  fail("unknown pipeline step");
+}
+
+/// The source after the object's pipeline (the source itself when it has none).
+mesh::Mesh run_pipeline(const mesh::Mesh& source, const ObjectSpec& o, FilterRun& run) {
+  mesh::Mesh m = source;  // shares the arrays
+  for (const PipelineStep& step : o.pipeline) {
+    try {
+      m = run_step(m, step, run);
+    } catch (const Error& e) {
+      if (step.name.empty()) throw;
+      throw Error(fmt::format("{}: {}", step.name, e.what()));
+    }
+    run.original = false;
+  }
+  return m;
+}
+
+render::DrawMode draw_mode(ObjectMode mode) {
   switch (mode) {
     case ObjectMode::SurfaceWithEdges:
-      return DrawMode::SurfaceWithEdges;
+      return render::DrawMode::SurfaceWithEdges;
     case ObjectMode::Wireframe:
     case ObjectMode::ElementEdges:
-      return DrawMode::Wireframe;
+      return render::DrawMode::Wireframe;
     default:
-      return DrawMode::Surface;
+      return render::DrawMode::Surface;
   }
 }
 
@@ -170,9 +256,9 @@ int partition_count(const mesh::Mesh& input, const ObjectSpec& o, const std::str
   return static_cast<int>(all_hi) + 1;
 }
 
-Drawable make_drawable(const mesh::Mesh& input, const ObjectSpec& o, Extracted x, const SceneSpec& spec,
+render::Drawable make_drawable(const mesh::Mesh& input, const ObjectSpec& o, Extracted x, const SceneSpec& spec,
                        BuiltScene& out, const SceneContext& context) {
-  Drawable d;
+  render::Drawable d;
   d.mesh = std::move(x.surface);
   d.edges = std::move(x.edges);
   d.mode = draw_mode(o.mode);
@@ -183,14 +269,14 @@ Drawable make_drawable(const mesh::Mesh& input, const ObjectSpec& o, Extracted x
   d.shading = o.shading;
   d.cull_back_faces = o.cull_back_faces;
   // Loaded even when unused, so that a misspelt map is reported, not ignored.
-  ColorMap color_map = ColorMap::from_name_or_file(o.colormap);
+  render::ColorMap color_map = render::ColorMap::from_name_or_file(o.colormap);
   if (o.mode == ObjectMode::Partition) {
     const int count = partition_count(input, o, spec.syntax == SceneSpec::Syntax::Flags ? "--partition" : "partition_field",
                                       context);
     d.color_by = o.partition_field;
     d.color_map = categorical_map(count);
     d.range = std::make_pair(-0.5, count - 0.5);
-    d.shading = Shading::Phong;
+    d.shading = render::Shading::Phong;
   } else if (!o.color_by.empty()) {
     const mesh::Field* f = input.fields().find(o.color_by);
     if (!f)
@@ -237,12 +323,12 @@ void add_texture_slices(const mesh::Mesh& input, const ObjectSpec& o, const Scen
     volume.locator = std::make_shared<const mesh::PointLocator>(*volume.mesh);
     out.filter_s += clock.seconds();
   }
-  const ColorMap color_map = ColorMap::from_name_or_file(o.colormap);
+  const render::ColorMap color_map = render::ColorMap::from_name_or_file(o.colormap);
   const auto range =
       o.range ? *o.range : global_range(context, mesh::value_range(f->data, f->data.components() > 1 ? o.component : 0));
   for (const filters::Plane& plane : o.slices) {
-    Drawable d;
-    d.texture_slice = TextureSlice{plane.origin, plane.normal, volume.mesh, volume.locator};
+    render::Drawable d;
+    d.texture_slice = render::TextureSlice{plane.origin, plane.normal, volume.mesh, volume.locator};
     d.color_by = o.color_by;
     d.component = o.component;
     d.color_map = color_map;
@@ -261,25 +347,25 @@ std::string SceneSpec::key(std::string_view name) const {
   return flag;
 }
 
-ColorMap categorical_map(int count) {
+render::ColorMap categorical_map(int count) {
   // ColorBrewer's "Paired" palette: 12 colours that stay distinct side by side.
   static constexpr unsigned char kPalette[12][3] = {{166, 206, 227}, {31, 120, 180}, {178, 223, 138}, {51, 160, 44},
                                                     {251, 154, 153}, {227, 26, 28},  {253, 191, 111}, {255, 127, 0},
                                                     {202, 178, 214}, {106, 61, 154}, {255, 255, 153}, {177, 89, 40}};
   if (count < 1) count = 1;
   // Steps: id k covers [k - 0.5, k + 0.5) of the range, i.e. t in [k / count, (k + 1) / count).
-  std::vector<ColorPoint> points;
+  std::vector<render::ColorPoint> points;
   for (int k = 0; k < count; ++k) {
     const auto* c = kPalette[k % 12];
     const double r = c[0] / 255.0, g = c[1] / 255.0, b = c[2] / 255.0;
     points.push_back({static_cast<double>(k) / count, r, g, b});
     points.push_back({std::nextafter(static_cast<double>(k + 1) / count, 0.0), r, g, b});
   }
-  return ColorMap("partition", std::move(points));
+  return render::ColorMap("partition", std::move(points));
 }
 
-Camera place_camera(const CameraSpec& spec, const Aabb& bounds, int width, int height) {
-  Camera camera;
+render::Camera place_camera(const CameraSpec& spec, const Aabb& bounds, int width, int height) {
+  render::Camera camera;
   camera.parallel = spec.parallel;
   if (spec.view_angle) camera.view_angle = *spec.view_angle;
   if (!(camera.view_angle > 0 && camera.view_angle < 180))
@@ -296,7 +382,7 @@ Camera place_camera(const CameraSpec& spec, const Aabb& bounds, int width, int h
     if (!(length(cross(camera.direction(), camera.view_up)) > 1e-9))
       fail("camera view-up is parallel to the view direction");
     // The parallel scale that fitting would give, so parallel projection works with explicit cameras.
-    Camera fitted = camera;
+    render::Camera fitted = camera;
     fitted.fit(bounds, aspect);
     camera.parallel_scale = fitted.parallel_scale;
   } else {
@@ -331,11 +417,12 @@ BuiltScene build_scene(const SceneSpec& spec, const SceneContext& context) {
       auto it = inputs.find(o.input);
       if (it == inputs.end()) {
         Stopwatch clock;
-        it = inputs.emplace(o.input, context.read_input ? context.read_input(o.input) : io::read_mesh(o.input)).first;
+        it = inputs.emplace(o.input, context.source ? context.source(o.input) : io::read_mesh(o.input)).first;
         out.read_s += clock.seconds();
       }
-      const mesh::Mesh& input = it->second;
       run.path = o.input;
+      run.original = true;
+      const mesh::Mesh input = run_pipeline(it->second, o, run);
       // The dimension over every rank: a rank without cells must take the path the others take.
       double local_dimension = input.dimension(), dimension = local_dimension;
       if (context.min_max) context.min_max(std::span<double>(&local_dimension, 1), std::span<double>(&dimension, 1));
@@ -366,7 +453,7 @@ BuiltScene build_scene(const SceneSpec& spec, const SceneContext& context) {
   if (context.min_max) context.min_max(std::span<double>(&triangles, 1), std::span<double>(&most, 1));
   if (most == 0 && spec.objects.size() > 0)
     out.warnings.push_back("nothing to draw (the surfaces are empty); the image is the background");
-  if (spec.bounding_box) add_bounding_box(out.scene, bounds);
+  if (spec.bounding_box) render::add_bounding_box(out.scene, bounds);
   out.annotations = spec.annotations;
   if (spec.annotations.scalar_bar) {
     bool coloured = false;
@@ -378,4 +465,4 @@ BuiltScene build_scene(const SceneSpec& spec, const SceneContext& context) {
   return out;
 }
 
-}  // namespace strata::render
+}  // namespace strata::insitu

@@ -10,28 +10,29 @@
 #include "render/camera.hpp"
 #include "render/renderer.hpp"
 #include "render/scene.hpp"
-#include "render/scene_spec.hpp"
+#include "insitu/scene_spec.hpp"
+#include "parallel/seam_normals.hpp"
 
-namespace strata::render {
+namespace strata::insitu {
 
 struct BuiltScene {
-  Scene scene;
-  Camera camera;
-  RenderOptions options;
-  Annotations annotations;            ///< to draw over the frame (draw_annotations)
+  render::Scene scene;
+  render::Camera camera;
+  render::RenderOptions options;
+  render::Annotations annotations;            ///< to draw over the frame (draw_annotations)
   double read_s = 0, filter_s = 0;    ///< time reading inputs, and inside the filters
   std::vector<std::string> warnings;  ///< e.g. isovalues outside the field's range
 };
 
-/// Where a surface came from, for SceneContext::finish_surface.
-enum class SurfaceOrigin { Boundary, Contour };
+using parallel::SurfaceOrigin;
 
-/// How build_scene reaches its inputs and the other ranks of a distributed scene. The
-/// defaults read each file whole and see no other rank; parallel/ supplies a context whose
-/// inputs are this rank's cells and whose reductions span the job (render knows no MPI).
+/// How build_scene reaches its sources and the other ranks of a distributed scene. The
+/// defaults read each file whole and see no other rank; Sources (sources.hpp) supplies a
+/// context whose sources are this rank's cells and whose reductions span the job.
 struct SceneContext {
-  /// This rank's part of input `path` (read once per path); default: io::read_mesh.
-  std::function<mesh::Mesh(const std::string& path)> read_input{};
+  /// This rank's part of source `name` (ObjectSpec::input; asked once per name); default:
+  /// the file of that name, read with io::read_mesh.
+  std::function<mesh::Mesh(const std::string& name)> source{};
   /// In place: lo[i] becomes the minimum of lo[i] over the ranks, hi[i] the maximum. Field
   /// ranges, partition ids and the scene bounds go through it, so that every rank colours
   /// and frames alike. Default: nothing (one rank).
@@ -50,10 +51,10 @@ struct SceneContext {
 BuiltScene build_scene(const SceneSpec& spec, const SceneContext& context = {});
 
 /// The camera of `spec` for a scene with these bounds (see CameraSpec).
-Camera place_camera(const CameraSpec& spec, const Aabb& bounds, int width, int height);
+render::Camera place_camera(const CameraSpec& spec, const Aabb& bounds, int width, int height);
 
 /// A categorical colour map for integer ids 0..count-1 over the range [-0.5, count - 0.5]:
 /// one distinct colour per id (12 colours, repeating), for partition ids.
-ColorMap categorical_map(int count);
+render::ColorMap categorical_map(int count);
 
-}  // namespace strata::render
+}  // namespace strata::insitu

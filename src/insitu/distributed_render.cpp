@@ -1,4 +1,4 @@
-#include "parallel/parallel_render.hpp"
+#include "insitu/distributed_render.hpp"
 
 #include <algorithm>
 #include <map>
@@ -10,7 +10,7 @@
 #include "render/annotations.hpp"
 #include "render/geometry_stage.hpp"
 
-namespace strata::parallel {
+namespace strata::insitu {
 namespace {
 
 /// What this rank's scene holds that decides how a frame is put together.
@@ -52,7 +52,7 @@ double projected_fraction(const render::Scene& scene, const render::Camera& came
 
 /// The warnings every rank gave (on rank 0): a warning of one rank only ("isovalue outside
 /// the field's range", of that rank's cells) says nothing about the whole mesh.
-std::vector<std::string> common_warnings(const Communicator& comm, const std::vector<std::string>& mine) {
+std::vector<std::string> common_warnings(const parallel::Communicator& comm, const std::vector<std::string>& mine) {
   if (comm.size() == 1) return mine;
   std::string joined;
   for (const auto& w : mine) joined += w + '\n';
@@ -71,7 +71,7 @@ std::vector<std::string> common_warnings(const Communicator& comm, const std::ve
   return out;
 }
 
-double median(std::vector<double> v) {
+double median_of(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -79,13 +79,18 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-ParallelFrame render_distributed(const Communicator& comm, const render::SceneSpec& spec,
+ParallelFrame render_distributed(const parallel::Communicator& comm, const SceneSpec& spec,
                                  const ParallelRenderOptions& options) {
+  Sources sources(comm, options.distribute);
+  return render_distributed(sources, spec, options);
+}
+
+ParallelFrame render_distributed(Sources& inputs, const SceneSpec& spec, const ParallelRenderOptions& options) {
   ParallelFrame out;
+  const parallel::Communicator& comm = inputs.communicator();
   const int p = comm.size();
   if (options.frames < 1) fail("frames {} must be at least 1", options.frames);
-  DistributedInputs inputs(comm, options.distribute);
-  out.built = collectively(comm, [&] { return render::build_scene(spec, inputs.context()); });
+  out.built = collectively(comm, [&] { return build_scene(spec, inputs.context()); });
   out.built.warnings = common_warnings(comm, out.built.warnings);
   out.filter_s = comm.max(out.built.filter_s);
   out.inputs = inputs.times();
@@ -100,11 +105,11 @@ ParallelFrame render_distributed(const Communicator& comm, const render::SceneSp
   const int scale = out.built.options.ssaa ? 2 : 1;
   const int width = out.built.options.width * scale, height = out.built.options.height * scale;
   double active = projected_fraction(scene, camera, width, height);
-  comm.allreduce(maxes, ReduceOp::Max);
+  comm.allreduce(maxes, parallel::ReduceOp::Max);
   active = comm.max(active);
   out.triangles = static_cast<std::size_t>(triangles);
   const bool transparent = maxes[0] > 0, lines = maxes[1] > 0;
-  FrameLoad load;
+  parallel::FrameLoad load;
   load.ranks = p;
   load.pixels = static_cast<std::int64_t>(width) * height;
   load.active = active;
@@ -118,7 +123,7 @@ ParallelFrame render_distributed(const Communicator& comm, const render::SceneSp
   render::RenderOptions ro = out.built.options;
   ro.polygon_offset = lines;  // alike on every rank, whatever its own scene holds
   ro.resolve_ssaa = p == 1;
-  CompositeOptions co;
+  parallel::CompositeOptions co;
   co.strategy = out.choice.strategy;
   co.radix_k = options.radix_k;
   co.rle = options.rle;
@@ -134,7 +139,7 @@ ParallelFrame render_distributed(const Communicator& comm, const render::SceneSp
     if (p == 1) {
       out.image = renderer.render(scene, camera, ro, &out.stats);
       t.render_s = out.stats.seconds;  // the frame as one rank renders it, without the copy
-    } else if (out.choice.mode == FrameMode::SortLast) {
+    } else if (out.choice.mode == parallel::FrameMode::SortLast) {
       if (transparent) ro.transparent_out = &fragments;
       collectively(comm, [&] { work = renderer.render(scene, camera, ro, &out.stats); });
       t.render_s = clock.seconds();
@@ -147,7 +152,7 @@ ParallelFrame render_distributed(const Communicator& comm, const render::SceneSp
       t.gather_s = out.composite.gather_s;
     } else {
       comm.agree("");
-      SortMiddleStats sm;
+      parallel::SortMiddleStats sm;
       render_sort_middle(comm, scene, camera, ro, work, options.depth, &sm);
       t.render_s = sm.raster_s;
       out.stats = sm.render;
@@ -171,7 +176,7 @@ ParallelFrame render_distributed(const Communicator& comm, const render::SceneSp
   // Steady state: the frames after the first (which also allocates).
   auto steady = [](std::vector<double> v) {
     if (v.size() > 1) v.erase(v.begin());
-    return median(std::move(v));
+    return median_of(std::move(v));
   };
   out.median = {steady(renders), steady(composites), steady(gathers), out.last.resolve_s, steady(totals)};
   if (comm.is_root() && out.built.annotations.any())
@@ -179,4 +184,4 @@ ParallelFrame render_distributed(const Communicator& comm, const render::SceneSp
   return out;
 }
 
-}  // namespace strata::parallel
+}  // namespace strata::insitu

@@ -10,9 +10,9 @@
 #include <string>
 #include <string_view>
 
-#include "render/scene_spec.hpp"
+#include "insitu/scene_spec.hpp"
 
-namespace strata::render {
+namespace strata::insitu {
 
 /// Parses a scene; `what` names it in errors, `base_dir` resolves relative input paths.
 SceneSpec parse_scene_json(std::string_view text, const std::string& what, const std::string& base_dir = "");
@@ -20,4 +20,4 @@ SceneSpec parse_scene_json(std::string_view text, const std::string& what, const
 /// Reads and parses a scene file.
 SceneSpec read_scene_json(const std::string& path);
 
-}  // namespace strata::render
+}  // namespace strata::insitu
