@@ -194,7 +194,17 @@ mesh::Mesh run_step(const mesh::Mesh& m, const PipelineStep& step, FilterRun& ru
     case Kind::Slice:
     case Kind::ThreeSlice: {
       filters::SliceOptions s;
-      s.planes = step.kind == Kind::Slice ? step.planes : three_planes(global_bounds(run.context, m), step.offsets);
+      if (step.kind == Kind::ThreeSlice) {
+        s.planes = three_planes(global_bounds(run.context, m), step.offsets);
+      } else {
+        s.planes = step.planes;
+        if (step.relative && !s.planes.empty()) {
+          const Aabb b = global_bounds(run.context, m);
+          const Vec3d c = (b.lo + b.hi) * 0.5, half = (b.hi - b.lo) * 0.5;
+          s.planes[0].origin = {c.x + step.offsets.x * half.x, c.y + step.offsets.y * half.y,
+                                c.z + step.offsets.z * half.z};
+        }
+      }
       return run([&](auto* r) { return filters::slice(m, s, r); });
     }
     case Kind::Threshold: {
@@ -398,6 +408,17 @@ render::Camera place_camera(const CameraSpec& spec, const Aabb& bounds, int widt
   camera.fit_clipping_range(bounds);
   camera.validate();
   return camera;
+}
+
+mesh::Mesh apply_pipeline(const mesh::Mesh& source, const std::vector<PipelineStep>& steps,
+                          const SceneContext& context, std::vector<std::string>* warnings) {
+  BuiltScene out;
+  FilterRun run{out, context, {}, {}};
+  ObjectSpec o;
+  o.pipeline = steps;
+  mesh::Mesh m = run_pipeline(source, o, run);
+  if (warnings) warnings->insert(warnings->end(), out.warnings.begin(), out.warnings.end());
+  return m;
 }
 
 BuiltScene build_scene(const SceneSpec& spec, const SceneContext& context) {

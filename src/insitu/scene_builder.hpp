@@ -50,6 +50,11 @@ struct SceneContext {
 /// present) or an impossible camera; an object's errors start with its ObjectSpec::name.
 BuiltScene build_scene(const SceneSpec& spec, const SceneContext& context = {});
 
+/// The source after `steps` (what an extract writes); the filters' warnings are appended to
+/// `warnings`. Collective on a distributed context, as build_scene is.
+mesh::Mesh apply_pipeline(const mesh::Mesh& source, const std::vector<PipelineStep>& steps,
+                          const SceneContext& context, std::vector<std::string>* warnings = nullptr);
+
 /// The camera of `spec` for a scene with these bounds (see CameraSpec).
 render::Camera place_camera(const CameraSpec& spec, const Aabb& bounds, int width, int height);
 

@@ -44,7 +44,10 @@ struct PipelineStep {
   int levels = 0;                      ///< Contour: this many values evenly inside the field's range
   std::vector<filters::Plane> planes;  ///< Slice; Clip (kept: where every distance is >= 0)
   bool inside_out = false;             ///< Clip: keep the other side
-  Vec3d offsets{};                     ///< ThreeSlice: per axis, in [-1, 1] of the half extent from the centre
+  /// ThreeSlice: per axis, in [-1, 1] of the half extent from the centre (over every rank).
+  /// Slice with `relative`: where the one plane's origin lies in the bounds, likewise.
+  Vec3d offsets{};
+  bool relative = false;
   double min = 0, max = 0;             ///< Threshold: the kept range
 };
 

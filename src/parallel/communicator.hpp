@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <cstring>
 #include <exception>
+#include <new>
 #include <span>
 #include <string>
 #include <type_traits>
@@ -131,6 +132,8 @@ auto collectively(const Communicator& comm, Stage&& stage) -> decltype(stage()) 
       stage();
     } catch (const RemoteError&) {
       throw;  // agreed already, inside the stage: every rank throws it
+    } catch (const std::bad_alloc&) {
+      error = "out of memory";
     } catch (const std::exception& e) {
       error = e.what();
       if (error.empty()) error = "unknown error";
@@ -142,6 +145,8 @@ auto collectively(const Communicator& comm, Stage&& stage) -> decltype(stage()) 
       result = stage();
     } catch (const RemoteError&) {
       throw;
+    } catch (const std::bad_alloc&) {
+      error = "out of memory";
     } catch (const std::exception& e) {
       error = e.what();
       if (error.empty()) error = "unknown error";

@@ -1,0 +1,311 @@
+#include "insitu/session.hpp"
+
+#include <sched.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+#include "core/timer.hpp"
+#include "insitu/action_scenes.hpp"
+#include "insitu/actions.hpp"
+#include "insitu/blueprint.hpp"
+#include "insitu/distributed_render.hpp"
+#include "insitu/extracts.hpp"
+#include "insitu/sources.hpp"
+#include "strata/strata.h"
+
+namespace strata::insitu {
+namespace {
+
+/// Triggers may fire actions whose triggers fire actions: this deep at most.
+constexpr int kMaxTriggerDepth = 8;
+
+/// The cores this process may run on (its affinity mask: under mpiexec, the cores the
+/// rank is bound to), at least 1.
+int cores_for_this_rank() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+bool option_flag(const Node& n) {
+  if (n.is_int64()) {
+    if (n.as_int64() == 0 || n.as_int64() == 1) return n.as_int64() == 1;
+  } else if (n.is_string()) {
+    if (n.as_string() == "true" || n.as_string() == "false") return n.as_string() == "true";
+  }
+  fail("{}: expected true or false (or 1 or 0), got {}", n.path(), n.is_string() ? n.as_string() : n.to_json(-1));
+}
+
+std::string option_string(const Node& n) {
+  if (!n.is_string()) fail("{}: expected a string, got {}", n.path(), n.kind_name());
+  return n.as_string();
+}
+
+/// A topology's identity, to tell a republished one from a new one: its kind, sizes and the
+/// address of its connectivity (a solver that keeps its arrays keeps the address).
+struct TopologyKey {
+  std::size_t kind = 0, cells = 0, points = 0;
+  const void* connectivity = nullptr;
+  bool operator==(const TopologyKey&) const = default;
+};
+
+TopologyKey key_of(const mesh::Mesh& m) {
+  TopologyKey k{m.geometry().index(), m.cell_count(), m.point_count(), nullptr};
+  if (const auto* u = std::get_if<mesh::UnstructuredMesh>(&m.geometry())) k.connectivity = u->connectivity().layout().base[0];
+  return k;
+}
+
+int status_of(const std::string& message) {
+  return message.find("out of memory") != std::string::npos ? STRATA_ERROR_OUT_OF_MEMORY : STRATA_ERROR_INPUT;
+}
+
+}  // namespace
+
+SessionOptions SessionOptions::from_node(const Node& options) {
+  SessionOptions o;
+  if (options.is_empty()) return o;
+  if (!options.is_object()) fail("options: expected an object, got {}", options.kind_name());
+  for (const Node& n : options.children()) {
+    const std::string& key = n.name();
+    if (key == "mpi_comm") {
+      if (!n.is_int64()) fail("{}: expected the Fortran handle of a communicator (MPI_Comm_c2f), got {}", n.path(), n.kind_name());
+      o.comm = MPI_Comm_f2c(static_cast<MPI_Fint>(n.as_int64()));
+    } else if (key == "actions_file") {
+      o.actions_file = option_string(n);
+    } else if (key == "default_dir") {
+      o.default_dir = option_string(n);
+      if (o.default_dir.empty()) fail("{}: an empty folder name", n.path());
+    } else if (key == "exceptions") {
+      const std::string v = option_string(n);
+      if (v != "catch" && v != "forward") fail("{}: '{}' is not \"catch\" or \"forward\"", n.path(), v);
+      o.exceptions = v == "catch" ? Exceptions::Catch : Exceptions::Forward;
+    } else if (key == "threads") {
+      if (!n.is_int64() || n.as_int64() < 0 || n.as_int64() > 1024)
+        fail("{}: expected a thread count in 0..1024 (0: the cores this rank may use)", n.path());
+      o.threads = static_cast<int>(n.as_int64());
+    } else if (key == "static_topology") {
+      o.static_topology = option_flag(n);
+    } else {
+      fail("{}: unknown option (known: mpi_comm, actions_file, default_dir, exceptions, threads, static_topology)",
+           n.path());
+    }
+  }
+  return o;
+}
+
+struct Session::State {
+  SessionOptions options;
+  parallel::Communicator comm;
+  std::unique_ptr<Sources> sources;
+  std::unique_ptr<ThreadLimit> threads;
+  std::string source;  ///< the topology published last: what plots draw by default
+  std::map<std::string, TopologyKey> topologies;
+  std::map<std::string, ExtractSeries> series;
+  std::int64_t cycle = 0;
+  double time = 0;
+  bool published = false, closed = false;
+  StepReport step;
+
+  void run_actions(const Actions& actions, int depth);
+  void render(const PlannedRender& planned);
+  void extract(const Actions& actions, const ExtractAction& e);
+  bool holds(const TriggerAction& t);
+  double reduce(std::string_view field, Reduction reduction);
+};
+
+Session::Session(SessionOptions options) : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  s.options = std::move(options);
+  s.comm = s.options.comm ? parallel::Communicator::duplicate(*s.options.comm) : parallel::Communicator::single();
+  try {
+    s.threads = std::make_unique<ThreadLimit>(s.options.threads > 0 ? s.options.threads : cores_for_this_rank());
+    s.sources = std::make_unique<Sources>(s.comm);
+    parallel::collectively(s.comm, [&] {
+      if (s.comm.is_root()) std::filesystem::create_directories(s.options.default_dir);
+    });
+  } catch (...) {
+    s.comm.release();
+    throw;
+  }
+}
+
+Session::~Session() { close(); }
+
+const StepReport& Session::last_step() const { return state_->step; }
+const SessionOptions& Session::options() const { return state_->options; }
+int Session::rank() const { return state_->comm.rank(); }
+int Session::size() const { return state_->comm.size(); }
+
+Status Session::run(const char* what, const std::function<void()>& body) {
+  State& s = *state_;
+  try {
+    if (s.closed) fail("the session is closed");
+    parallel::collectively(s.comm, body);
+    return {};
+  } catch (const Error& e) {
+    if (s.options.exceptions == SessionOptions::Exceptions::Forward) throw;
+    Status status{status_of(e.what()), e.what()};
+    if (s.comm.is_root()) {
+      const std::string line = fmt::format("strata: {}: {}", what, status.message);
+      if (s.options.log)
+        s.options.log(line);
+      else
+        fmt::print(stderr, "{}\n", line);
+    }
+    return status;
+  }
+}
+
+Status Session::publish(const Node& mesh) {
+  State& s = *state_;
+  return run("publish", [&] {
+    Stopwatch clock;
+    // Converted inside the agreement: a rank whose mesh is wrong stops every rank here.
+    Published p = parallel::collectively(s.comm, [&] { return from_blueprint(mesh); });
+    const TopologyKey key = key_of(p.mesh);
+    auto known = s.topologies.find(p.topology);
+    const bool same_here = known != s.topologies.end() && (s.options.static_topology || known->second == key);
+    const bool same = s.comm.min(same_here ? 1.0 : 0.0) > 0;  // the seams are found by all ranks or none
+    s.sources->publish(p.topology, std::move(p.mesh), same);
+    s.topologies[p.topology] = key;
+    s.source = p.topology;
+    s.cycle = p.cycle;
+    s.time = p.time;
+    s.published = true;
+    s.step.publish_s = clock.seconds();
+  });
+}
+
+Status Session::execute(const Node& actions) {
+  State& s = *state_;
+  return run("execute", [&] {
+    Stopwatch clock;
+    const double publish_s = s.step.publish_s;
+    s.step = {};
+    s.step.publish_s = publish_s;
+    s.step.cycle = s.cycle;
+    s.step.time = s.time;
+    if (!s.published) fail("execute before the first publish: there is no mesh to draw");
+    const Actions parsed = parallel::collectively(s.comm, [&] {
+      if (!actions.is_empty()) return parse_actions(actions);
+      if (s.options.actions_file.empty()) fail("no actions given, and no actions_file at open");
+      return read_actions_file(s.options.actions_file);
+    });
+    s.run_actions(parsed, 0);
+    s.step.execute_s = clock.seconds();
+  });
+}
+
+Status Session::close() {
+  State& s = *state_;
+  if (s.closed) return {};
+  s.sources.reset();
+  s.threads.reset();
+  s.comm.release();
+  s.closed = true;
+  return {};
+}
+
+void Session::State::run_actions(const Actions& actions, int depth) {
+  if (actions.reset) series.clear();
+  const std::vector<PlannedRender> renders =
+      parallel::collectively(comm, [&] { return plan_renders(actions, source, cycle, options.default_dir); });
+  for (const PlannedRender& r : renders) render(r);
+  for (const ExtractAction& e : actions.extracts) extract(actions, e);
+  for (const TriggerAction& t : actions.triggers) {
+    if (!holds(t)) continue;
+    step.triggers.push_back(t.name);
+    if (depth + 1 >= kMaxTriggerDepth) fail("{}: triggers nest more than {} deep", t.path, kMaxTriggerDepth);
+    if (t.actions) {
+      run_actions(*t.actions, depth + 1);
+    } else {
+      const Actions file = parallel::collectively(comm, [&] { return read_actions_file(t.actions_file); });
+      run_actions(file, depth + 1);
+    }
+  }
+}
+
+void Session::State::render(const PlannedRender& planned) {
+  Stopwatch clock;
+  ParallelFrame frame;
+  try {
+    frame = render_distributed(*sources, planned.spec);
+  } catch (const Error& e) {
+    throw Error(fmt::format("{}: {}", planned.name, e.what()));
+  }
+  parallel::collectively(comm, [&] {
+    if (!comm.is_root()) return;
+    const std::filesystem::path parent = std::filesystem::path(planned.file).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
+    frame.image.write_png(planned.file);
+  });
+  if (comm.is_root()) step.images.push_back(planned.file);
+  for (auto& w : frame.built.warnings) step.warnings.push_back(fmt::format("{}: {}", planned.name, w));
+  step.filter_s += frame.filter_s;
+  step.render_s += clock.seconds() - frame.filter_s;
+  step.triangles = frame.triangles;
+}
+
+void Session::State::extract(const Actions& actions, const ExtractAction& e) {
+  const std::vector<PipelineStep> steps =
+      parallel::collectively(comm, [&] { return pipeline_steps(actions, e.pipeline); });
+  mesh::Mesh result = apply_pipeline(sources->piece(source).mesh, steps, sources->context(), &step.warnings);
+  std::filesystem::path base = e.output_path.empty() ? e.name : e.output_path;
+  if (!base.is_absolute()) base = std::filesystem::path(options.default_dir) / base;
+  auto it = series.find(e.path);
+  if (it == series.end()) it = series.emplace(e.path, ExtractSeries(base.string())).first;
+  const std::string file = it->second.write(comm, std::move(result), cycle, time, e.fields);
+  if (comm.is_root()) step.extracts.push_back(file);
+}
+
+double Session::State::reduce(std::string_view name, Reduction reduction) {
+  // Local part inside the agreement (the field may be missing on one rank only).
+  std::array<double, 3> local = parallel::collectively(comm, [&] {
+    const mesh::Mesh& m = sources->piece(source).mesh;
+    const mesh::Field* f = m.fields().find(std::string(name));
+    if (!f) fail("field('{}'): no such field on the published mesh (present: {})", name, m.fields().describe());
+    std::array<double, 3> v{HUGE_VAL, -HUGE_VAL, 0};  // min, max, sum
+    for (std::size_t i = 0; i < f->data.size(); ++i) {
+      const double x = f->data.as_double(i);
+      v[0] = std::min(v[0], x), v[1] = std::max(v[1], x), v[2] += x;
+    }
+    return v;
+  });
+  const double lo = comm.min(local[0]), hi = comm.max(local[1]);
+  const double count = comm.sum(static_cast<double>(sources->piece(source).mesh.fields().find(std::string(name))->data.size()));
+  const double sum = comm.sum(local[2]);
+  switch (reduction) {
+    case Reduction::Min:
+      return lo;
+    case Reduction::Max:
+      return hi;
+    default:
+      return count > 0 ? sum / count : std::nan("");
+  }
+}
+
+bool Session::State::holds(const TriggerAction& t) {
+  ExpressionContext context;
+  context.cycle = cycle;
+  context.time = time;
+  context.reduce = [this](std::string_view field, Reduction r) { return reduce(field, r); };
+  try {
+    return t.expression->evaluate(context);
+  } catch (const parallel::RemoteError&) {
+    throw;
+  } catch (const Error& e) {
+    // Evaluated alike on every rank (the reductions are global): the error is everyone's.
+    throw Error(fmt::format("{}/params/condition: {}", t.path, e.what()));
+  }
+}
+
+}  // namespace strata::insitu
