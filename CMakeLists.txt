@@ -34,8 +34,12 @@ foreach(layer IN LISTS STRATA_LAYERS)
   endforeach()
   add_library(strata_${layer} STATIC ${sources})
   add_library(strata::${layer} ALIAS strata_${layer})
-  target_include_directories(strata_${layer} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(strata_${layer} PRIVATE strata_warnings)
+  set_target_properties(strata_${layer} PROPERTIES EXPORT_NAME ${layer})
+  # Installed, src/ is include/strata/detail (cmake/install.cmake): the same include lines work.
+  target_include_directories(strata_${layer} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+                             $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                             $<INSTALL_INTERFACE:include/strata/detail> $<INSTALL_INTERFACE:include>)
+  target_link_libraries(strata_${layer} PRIVATE $<BUILD_INTERFACE:strata_warnings>)
   if(previous_layer)
     target_link_libraries(strata_${layer} PUBLIC strata_${previous_layer})
   endif()
@@ -51,14 +55,16 @@ target_link_libraries(strata_io PRIVATE ZLIB::ZLIB PNG::PNG pugixml::pugixml)
 target_link_libraries(strata_filters PRIVATE TBB::tbb)  # parallel_sort
 target_link_libraries(strata_render PRIVATE TBB::tbb nlohmann_json::nlohmann_json Freetype::Freetype)
 # parallel/: MPI is public (communicator.hpp includes mpi.h); the partitioners are private.
-target_link_libraries(strata_parallel PUBLIC MPI::MPI_C PRIVATE TBB::tbb ZLIB::ZLIB ${METIS_LIBRARY} ${PTSCOTCH_LIBRARY}
-                      ${PTSCOTCHERR_LIBRARY} ${SCOTCH_LIBRARY} ${SCOTCHERR_LIBRARY})
-target_include_directories(strata_parallel PRIVATE ${METIS_INCLUDE_DIR} ${PTSCOTCH_INCLUDE_DIR})
+# The partitioners are plain libraries (no imported targets); installed, strata-config.cmake
+# finds them again as strata::partitioners (cmake/strata-config.cmake.in).
+target_link_libraries(strata_parallel PUBLIC MPI::MPI_C PRIVATE TBB::tbb ZLIB::ZLIB $<BUILD_INTERFACE:strata_partitioners>
+                      $<INSTALL_INTERFACE:strata::partitioners>)
 target_compile_definitions(strata_parallel PUBLIC OMPI_SKIP_MPICXX=1)  # the C API only; no MPI C++ bindings
 target_link_libraries(strata_insitu PRIVATE nlohmann_json::nlohmann_json)
 
 # `strata`: every layer, for the programs, tests and benchmarks that use them all.
 add_library(strata INTERFACE)
+add_library(strata::strata ALIAS strata)
 target_link_libraries(strata INTERFACE ${STRATA_LIBRARIES})
 add_library(strata_cli_includes INTERFACE)
 target_include_directories(strata_cli_includes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
