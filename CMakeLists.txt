@@ -11,6 +11,19 @@ option(STRATA_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer
 option(STRATA_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(STRATA_TESTS "Build the tests" ON)
 option(STRATA_BENCH "Build the benchmarks" ON)
+# The Fortran module (include/strata/strata.f90): on where a Fortran compiler is found, so a
+# machine without gfortran still builds everything else.
+include(CheckLanguage)
+check_language(Fortran)
+if(CMAKE_Fortran_COMPILER)
+  set(strata_fortran_default ON)
+else()
+  set(strata_fortran_default OFF)
+endif()
+option(STRATA_FORTRAN "Build the Fortran module strata (strata_fortran)" ${strata_fortran_default})
+if(STRATA_FORTRAN)
+  enable_language(Fortran)
+endif()
 
 include(cmake/dependencies.cmake)
 include(cmake/warnings.cmake)
@@ -66,6 +79,19 @@ target_link_libraries(strata_insitu PRIVATE nlohmann_json::nlohmann_json)
 add_library(strata INTERFACE)
 add_library(strata::strata ALIAS strata)
 target_link_libraries(strata INTERFACE ${STRATA_LIBRARIES})
+
+# The Fortran module `strata` over the C API; its strata.mod goes to build/fortran (installed
+# to include/strata/fortran).
+if(STRATA_FORTRAN)
+  add_library(strata_fortran STATIC include/strata/strata.f90 include/strata/strata_tree.f90)
+  add_library(strata::fortran ALIAS strata_fortran)
+  set_target_properties(strata_fortran PROPERTIES EXPORT_NAME fortran Fortran_MODULE_DIRECTORY ${CMAKE_BINARY_DIR}/fortran)
+  target_include_directories(strata_fortran PUBLIC $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/fortran>
+                             $<INSTALL_INTERFACE:include/strata/fortran>)
+  target_compile_options(strata_fortran PRIVATE -Wall -Wextra $<$<BOOL:${STRATA_WERROR}>:-Werror>)
+  target_link_libraries(strata_fortran PUBLIC strata)
+endif()
+
 add_library(strata_cli_includes INTERFACE)
 target_include_directories(strata_cli_includes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -58,9 +58,12 @@ if(TARGET strata_parallel_test)
   endforeach()
 endif()
 
-# Tests that cross processes or check strata against its peers (VTK, Gmsh), and the C API
-# compiled as C.
+# Tests that cross processes or check strata against its peers (VTK, Gmsh), the C API
+# compiled as C, the Fortran module, and the installed package used from outside the tree.
 add_subdirectory(c_api)
+if(STRATA_FORTRAN)
+  add_subdirectory(fortran)
+endif()
 add_subdirectory(interop)
 add_subdirectory(cli)
 add_subdirectory(docs)
