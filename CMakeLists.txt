@@ -92,6 +92,7 @@ if(STRATA_FORTRAN)
   target_link_libraries(strata_fortran PUBLIC strata)
 endif()
 
+include(cmake/install.cmake)
 add_library(strata_cli_includes INTERFACE)
 target_include_directories(strata_cli_includes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
