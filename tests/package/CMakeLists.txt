@@ -1,0 +1,13 @@
+# The installed package used from outside the tree: cmake --install to a temporary prefix,
+# then C, C++ and Fortran programs built against it with find_package and pkg-config
+# (install_test.sh; docs/install.md shows the same command lines). It installs what the
+# build holds, so it needs the libraries (and strata_fortran) built: a full build has them.
+set(package_fortran_compiler "")
+if(STRATA_FORTRAN)
+  set(package_fortran_compiler ${CMAKE_Fortran_COMPILER})
+endif()
+add_test(NAME package_install
+         COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_COMMAND} ${CMAKE_C_COMPILER} ${CMAKE_CXX_COMPILER} ${package_fortran_compiler})
+# (COST: one of the longer tests, started early; see tests/interop.)
+set_tests_properties(package_install PROPERTIES LABELS "package;insitu" TIMEOUT 300 COST 20)

@@ -1,0 +1,24 @@
+# An out-of-tree project that uses an installed strata through find_package
+# (tests/package/install_test.sh configures it with CMAKE_PREFIX_PATH=<prefix>).
+# C is enabled with C++ in every case: FindMPI's C component needs C, and the libraries are
+# C++, so CMake links with the C++ driver. STRATA_EXAMPLE_FORTRAN adds the Fortran example.
+cmake_minimum_required(VERSION 3.20)
+project(strata_consumer LANGUAGES C CXX)
+option(STRATA_EXAMPLE_FORTRAN "Build the Fortran example too" OFF)
+set(STRATA_EXAMPLES "${CMAKE_CURRENT_SOURCE_DIR}/../.." CACHE PATH "strata's tests/ directory")
+
+find_package(strata 0.1 REQUIRED)
+
+add_executable(c_example ${STRATA_EXAMPLES}/c_api/node_example.c)
+set_target_properties(c_example PROPERTIES C_STANDARD 11)
+target_link_libraries(c_example PRIVATE strata::strata)
+
+add_executable(cpp_example ${STRATA_EXAMPLES}/package/example.cpp)
+target_compile_features(cpp_example PRIVATE cxx_std_20)
+target_link_libraries(cpp_example PRIVATE strata::strata)
+
+if(STRATA_EXAMPLE_FORTRAN)
+  enable_language(Fortran)
+  add_executable(fortran_example ${STRATA_EXAMPLES}/fortran/node_test.f90)
+  target_link_libraries(fortran_example PRIVATE strata::fortran)
+endif()
