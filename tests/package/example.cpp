@@ -15,11 +15,15 @@ int main() {
   if (mesh == nullptr) return 1;
   int status = strata_node_parse_json(mesh, R"({"coordsets": {"coords": {"type": "explicit"}},
       "topologies": {"mesh": {"type": "unstructured", "coordset": "coords", "elements": {"shape": "tet"}}}})");
-  if (status == STRATA_OK) status = strata_node_set_path_external_float64_ptr_detailed(mesh, "coordsets/coords/values/x", x, 4, 0, 0);
-  if (status == STRATA_OK) status = strata_node_set_path_external_float64_ptr_detailed(mesh, "coordsets/coords/values/y", y, 4, 0, 0);
-  if (status == STRATA_OK) status = strata_node_set_path_external_float64_ptr_detailed(mesh, "coordsets/coords/values/z", z, 4, 0, 0);
   if (status == STRATA_OK)
-    status = strata_node_set_path_external_int32_ptr_detailed(mesh, "topologies/mesh/elements/connectivity", tet, 4, 0, 0);
+    status = strata_node_set_path_external_float64_ptr_detailed(mesh, "coordsets/coords/values/x", x, 4, 0, 0);
+  if (status == STRATA_OK)
+    status = strata_node_set_path_external_float64_ptr_detailed(mesh, "coordsets/coords/values/y", y, 4, 0, 0);
+  if (status == STRATA_OK)
+    status = strata_node_set_path_external_float64_ptr_detailed(mesh, "coordsets/coords/values/z", z, 4, 0, 0);
+  if (status == STRATA_OK)
+    status =
+        strata_node_set_path_external_int32_ptr_detailed(mesh, "topologies/mesh/elements/connectivity", tet, 4, 0, 0);
   if (status == STRATA_OK) status = strata_blueprint_verify(mesh, nullptr);
   strata_node_destroy(mesh);
   if (status != STRATA_OK) {
