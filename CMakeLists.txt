@@ -11,6 +11,19 @@ option(STRATA_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer
 option(STRATA_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(STRATA_TESTS "Build the tests" ON)
 option(STRATA_BENCH "Build the benchmarks" ON)
+# The Fortran module (include/strata/strata.f90): on where a Fortran compiler is found, so a
+# machine without gfortran still builds everything else.
+include(CheckLanguage)
+check_language(Fortran)
+if(CMAKE_Fortran_COMPILER)
+  set(strata_fortran_default ON)
+else()
+  set(strata_fortran_default OFF)
+endif()
+option(STRATA_FORTRAN "Build the Fortran module strata (strata_fortran)" ${strata_fortran_default})
+if(STRATA_FORTRAN)
+  enable_language(Fortran)
+endif()
 
 include(cmake/dependencies.cmake)
 include(cmake/warnings.cmake)
@@ -34,8 +47,12 @@ foreach(layer IN LISTS STRATA_LAYERS)
   endforeach()
   add_library(strata_${layer} STATIC ${sources})
   add_library(strata::${layer} ALIAS strata_${layer})
-  target_include_directories(strata_${layer} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(strata_${layer} PRIVATE strata_warnings)
+  set_target_properties(strata_${layer} PROPERTIES EXPORT_NAME ${layer})
+  # Installed, src/ is include/strata/detail (cmake/install.cmake): the same include lines work.
+  target_include_directories(strata_${layer} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+                             $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                             $<INSTALL_INTERFACE:include/strata/detail> $<INSTALL_INTERFACE:include>)
+  target_link_libraries(strata_${layer} PRIVATE $<BUILD_INTERFACE:strata_warnings>)
   if(previous_layer)
     target_link_libraries(strata_${layer} PUBLIC strata_${previous_layer})
   endif()
@@ -51,15 +68,31 @@ target_link_libraries(strata_io PRIVATE ZLIB::ZLIB PNG::PNG pugixml::pugixml)
 target_link_libraries(strata_filters PRIVATE TBB::tbb)  # parallel_sort
 target_link_libraries(strata_render PRIVATE TBB::tbb nlohmann_json::nlohmann_json Freetype::Freetype)
 # parallel/: MPI is public (communicator.hpp includes mpi.h); the partitioners are private.
-target_link_libraries(strata_parallel PUBLIC MPI::MPI_C PRIVATE TBB::tbb ZLIB::ZLIB ${METIS_LIBRARY} ${PTSCOTCH_LIBRARY}
-                      ${PTSCOTCHERR_LIBRARY} ${SCOTCH_LIBRARY} ${SCOTCHERR_LIBRARY})
-target_include_directories(strata_parallel PRIVATE ${METIS_INCLUDE_DIR} ${PTSCOTCH_INCLUDE_DIR})
+# The partitioners are plain libraries (no imported targets); installed, strata-config.cmake
+# finds them again as strata::partitioners (cmake/strata-config.cmake.in).
+target_link_libraries(strata_parallel PUBLIC MPI::MPI_C PRIVATE TBB::tbb ZLIB::ZLIB $<BUILD_INTERFACE:strata_partitioners>
+                      $<INSTALL_INTERFACE:strata::partitioners>)
 target_compile_definitions(strata_parallel PUBLIC OMPI_SKIP_MPICXX=1)  # the C API only; no MPI C++ bindings
 target_link_libraries(strata_insitu PRIVATE nlohmann_json::nlohmann_json)
 
 # `strata`: every layer, for the programs, tests and benchmarks that use them all.
 add_library(strata INTERFACE)
+add_library(strata::strata ALIAS strata)
 target_link_libraries(strata INTERFACE ${STRATA_LIBRARIES})
+
+# The Fortran module `strata` over the C API; its strata.mod goes to build/fortran (installed
+# to include/strata/fortran).
+if(STRATA_FORTRAN)
+  add_library(strata_fortran STATIC include/strata/strata.f90 include/strata/strata_tree.f90)
+  add_library(strata::fortran ALIAS strata_fortran)
+  set_target_properties(strata_fortran PROPERTIES EXPORT_NAME fortran Fortran_MODULE_DIRECTORY ${CMAKE_BINARY_DIR}/fortran)
+  target_include_directories(strata_fortran PUBLIC $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/fortran>
+                             $<INSTALL_INTERFACE:include/strata/fortran>)
+  target_compile_options(strata_fortran PRIVATE -Wall -Wextra $<$<BOOL:${STRATA_WERROR}>:-Werror>)
+  target_link_libraries(strata_fortran PUBLIC strata)
+endif()
+
+include(cmake/install.cmake)
 add_library(strata_cli_includes INTERFACE)
 target_include_directories(strata_cli_includes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
