@@ -41,7 +41,8 @@ typedef enum strata_status {
   STRATA_ERROR_INTERNAL = 4          /* anything else: a bug in strata (please report it with the message) */
 } strata_status;
 
-/* A node of a tree: empty, an object (named children in insertion order) or a leaf. */
+/* A node of a tree: empty, an object (named children in insertion order), a list (unnamed
+ * children in order, as Ascent's action lists) or a leaf. */
 typedef struct strata_node strata_node;
 
 /* An in-situ session: opened once by every rank of the solver, closed before MPI_Finalize. */
@@ -105,6 +106,19 @@ int strata_node_set_path_external_int32_ptr_detailed(strata_node* node, const ch
 /* Sets the leaf at path to an external int64 array (zero copy; offset and stride in bytes). */
 int strata_node_set_path_external_int64_ptr_detailed(strata_node* node, const char* path, int64_t* data, size_t count,
                                                      size_t offset, size_t stride);
+
+/* Child handles (from strata_node_append and strata_node_fetch) belong to the tree: valid until
+ * that child, or a node above it, is removed, replaced (set or parsed again) or destroyed;
+ * never pass them to strata_node_destroy. */
+
+/* Appends an empty child to a list (an empty node becomes a list) and returns it; NULL on failure. */
+strata_node* strata_node_append(strata_node* node);
+
+/* The descendant at path, created (empty, with objects on the way) when missing; NULL on failure. */
+strata_node* strata_node_fetch(strata_node* node, const char* path);
+
+/* The number of children of an object or a list (0 for a leaf); 0 on a NULL node (which sets the last error). */
+size_t strata_node_number_of_children(const strata_node* node);
 
 /* 1 when the node has a descendant at path, 0 when not or on a NULL argument (which sets the last error). */
 int strata_node_has_path(const strata_node* node, const char* path);

@@ -118,6 +118,18 @@ int strata_node_set_path_external_int64_ptr_detailed(strata_node* node, const ch
   return guard(__func__, [&] { set_external_at<std::int64_t>(node, path, data, count, offset, stride); });
 }
 
+strata_node* strata_node_append(strata_node* node) {
+  return guard_value(__func__, static_cast<strata_node*>(nullptr), [&] { return handle_of(&node_of(node).append()); });
+}
+
+strata_node* strata_node_fetch(strata_node* node, const char* path) {
+  return guard_value(__func__, static_cast<strata_node*>(nullptr), [&] { return handle_of(&path_of(node, path)); });
+}
+
+size_t strata_node_number_of_children(const strata_node* node) {
+  return guard_value(__func__, std::size_t{0}, [&] { return node_of(node).child_count(); });
+}
+
 int strata_node_has_path(const strata_node* node, const char* path) {
   return guard_value(__func__, 0, [&] {
     const Node& root = node_of(node);

@@ -147,8 +147,9 @@ TEST(CApiNode, BadJsonNamesThePositionAndLeavesTheNodeUnchanged) {
   EXPECT_THAT(strata_last_error(), HasSubstr("line 2, column 7"));
   EXPECT_EQ(json_of(node), R"({"kept":1})");
   // JSON that parses but is not a node tree: the message names the path.
-  EXPECT_EQ(strata_node_parse_json(node, R"({"fields": {"a": {"values": [1, "x"]}}})"), STRATA_ERROR_INPUT);
-  EXPECT_THAT(strata_last_error(), HasSubstr("fields/a/values: element 1 of the list is a string"));
+  EXPECT_EQ(strata_node_parse_json(node, R"({"fields": {"a": {"values": [1, 18446744073709551615]}}})"),
+            STRATA_ERROR_INPUT);
+  EXPECT_THAT(strata_last_error(), HasSubstr("fields/a/values: element 1 of the list does not fit an int64"));
 }
 
 TEST(CApiNode, AWrongTypeAtAPathIsAnInputErrorNamingThePath) {
@@ -165,6 +166,52 @@ TEST(CApiNode, AWrongTypeAtAPathIsAnInputErrorNamingThePath) {
   EXPECT_STREQ(strata_last_error(), "strata_node_fetch_path_as_char8_str: state/cycle: expected a string, got int64");
   EXPECT_EQ(strata_node_fetch_path_as_int64(node, "state/none", &integer), STRATA_ERROR_INPUT);
   EXPECT_STREQ(strata_last_error(), "strata_node_fetch_path_as_int64: state/none: missing");
+}
+
+TEST(CApiNode, BuildsAnActionListWithAppendAndFetch) {
+  OwnedNode actions;
+  strata_node* add = strata_node_append(actions);
+  ASSERT_NE(add, nullptr) << strata_last_error();
+  EXPECT_EQ(strata_node_set_path_char8_str(add, "action", "add_scenes"), STRATA_OK);
+  strata_node* plot = strata_node_fetch(add, "scenes/s1/plots/p1");
+  ASSERT_NE(plot, nullptr) << strata_last_error();
+  EXPECT_EQ(strata_node_set_path_char8_str(plot, "type", "pseudocolor"), STRATA_OK);
+  EXPECT_EQ(strata_node_set_path_char8_str(plot, "field", "braid"), STRATA_OK);
+  // fetch returns the existing child when there is one.
+  EXPECT_EQ(strata_node_fetch(add, "scenes/s1/plots/p1"), plot);
+  EXPECT_EQ(strata_node_fetch(add, ""), add);
+  strata_node* execute = strata_node_append(actions);
+  ASSERT_NE(execute, nullptr);
+  EXPECT_EQ(strata_node_set_path_char8_str(execute, "action", "execute"), STRATA_OK);
+  EXPECT_EQ(json_of(actions), R"([{"action":"add_scenes","scenes":{"s1":{"plots":{"p1":{"type":"pseudocolor",)"
+                              R"("field":"braid"}}}}},{"action":"execute"}])");
+  EXPECT_EQ(strata_node_number_of_children(actions), 2u);
+  EXPECT_EQ(strata_node_number_of_children(plot), 2u);
+  EXPECT_EQ(strata_node_number_of_children(strata_node_fetch(plot, "type")), 0u);
+  EXPECT_STREQ(strata_last_error(), "");
+  // Appending to an object, or fetching through a leaf or a list, is an input error naming the path.
+  EXPECT_EQ(strata_node_append(plot), nullptr);
+  EXPECT_STREQ(strata_last_error(),
+               "strata_node_append: [0]/scenes/s1/plots/p1: cannot append to object (only to a list or an empty node)");
+  EXPECT_EQ(strata_node_fetch(plot, "type/x"), nullptr);
+  EXPECT_STREQ(strata_last_error(), "strata_node_fetch: [0]/scenes/s1/plots/p1/type: a leaf (string) has no child 'x'");
+  EXPECT_EQ(strata_node_fetch(actions, "x"), nullptr);
+  EXPECT_THAT(strata_last_error(), StartsWith("strata_node_fetch: (root): a list has no child named 'x'"));
+  // NULL arguments.
+  EXPECT_EQ(strata_node_append(nullptr), nullptr);
+  EXPECT_STREQ(strata_last_error(), "strata_node_append: node is NULL");
+  EXPECT_EQ(strata_node_fetch(nullptr, "a"), nullptr);
+  EXPECT_STREQ(strata_last_error(), "strata_node_fetch: node is NULL");
+  EXPECT_EQ(strata_node_fetch(actions, nullptr), nullptr);
+  EXPECT_STREQ(strata_last_error(), "strata_node_fetch: path is NULL");
+  EXPECT_EQ(strata_node_number_of_children(nullptr), 0u);
+  EXPECT_STREQ(strata_last_error(), "strata_node_number_of_children: node is NULL");
+  // A JSON list of objects parses into the same tree.
+  OwnedNode parsed;
+  ASSERT_EQ(strata_node_parse_json(parsed, R"([{"action": "add_scenes", "on": true}, {"action": "execute"}])"),
+            STRATA_OK);
+  EXPECT_EQ(strata_node_number_of_children(parsed), 2u);
+  EXPECT_EQ(json_of(parsed), R"([{"action":"add_scenes","on":"true"},{"action":"execute"}])");
 }
 
 TEST(CApiNode, NullArgumentsAreInvalidArguments) {

@@ -1,6 +1,7 @@
 #include "insitu/node.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -25,23 +26,6 @@ using Json = nlohmann::ordered_json;  // keeps the keys in the order the text ha
 // Doubles hold every integer up to 2^53 exactly.
 constexpr double kExactIntegerLimit = 9007199254740992.0;
 
-std::string_view json_type_name(const Json& value) {
-  switch (value.type()) {
-    case Json::value_t::null:
-      return "null";
-    case Json::value_t::boolean:
-      return "a boolean";
-    case Json::value_t::string:
-      return "a string";
-    case Json::value_t::array:
-      return "a list";
-    case Json::value_t::object:
-      return "an object";
-    default:
-      return "a number";
-  }
-}
-
 std::string join_path(const std::string& parent, std::string_view name) {
   return parent.empty() ? std::string(name) : parent + "/" + std::string(name);
 }
@@ -52,8 +36,9 @@ void fill_from_json(const Json& value, Node& node, const std::string& path) {
   switch (value.type()) {
     case Json::value_t::null:
       return;
-    case Json::value_t::boolean:
-      fail("{}: booleans are not supported (use 0 or 1)", where);
+    case Json::value_t::boolean:  // (as Conduit: "true" and "false", which readers accept)
+      node.set(value.get<bool>() ? "true" : "false");
+      return;
     case Json::value_t::string:
       node.set(value.get_ref<const std::string&>());
       return;
@@ -75,11 +60,17 @@ void fill_from_json(const Json& value, Node& node, const std::string& path) {
       }
       return;
     case Json::value_t::array: {
+      bool numbers = true;
+      for (const Json& element : value) numbers = numbers && element.is_number();
+      if (!numbers) {  // a list node: one child per element, in order
+        node.set_list();
+        for (std::size_t i = 0; i < value.size(); ++i)
+          fill_from_json(value[i], node.append(), fmt::format("{}[{}]", path, i));
+        return;
+      }
       bool integers = true;
       for (std::size_t i = 0; i < value.size(); ++i) {
         const Json& element = value[i];
-        if (!element.is_number())
-          fail("{}: element {} of the list is {}; lists must hold numbers only", where, i, json_type_name(element));
         if (element.is_number_unsigned() && element.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))
           fail("{}: element {} of the list does not fit an int64", where, i);
         integers = integers && element.is_number_integer();
@@ -120,6 +111,11 @@ Json to_json_value(const Node& node) {
         else
           list.push_back(array.as_double(i));
       }
+      return list;
+    }
+    case Node::Kind::List: {
+      Json list = Json::array();
+      for (const Node& child : node.children()) list.push_back(to_json_value(child));
       return list;
     }
     case Node::Kind::Object:
@@ -207,6 +203,11 @@ void Node::adopt_children() {
 
 std::string Node::path() const {
   if (parent_ == nullptr) return {};
+  if (parent_->kind_ == Kind::List) {
+    std::size_t index = 0;
+    while (parent_->children_[index].get() != this) ++index;
+    return fmt::format("{}[{}]", parent_->path(), index);
+  }
   return join_path(parent_->path(), name_);
 }
 
@@ -216,7 +217,7 @@ std::string Node::where() const {
 }
 
 std::string_view Node::kind_name() const {
-  static constexpr std::string_view names[] = {"empty", "object", "string", "int64", "float64", "array"};
+  static constexpr std::string_view names[] = {"empty", "object", "string", "int64", "float64", "array", "list"};
   return names[static_cast<int>(kind_)];
 }
 
@@ -230,6 +231,8 @@ Node& Node::fetch(std::string_view path) {
   Node* node = this;
   for (const std::string_view name : path_names(path)) {
     if (node->kind_ == Kind::Empty) node->kind_ = Kind::Object;
+    if (node->kind_ == Kind::List)
+      node->fail_here("a list has no child named '{}' (a list's children have places, not names)", name);
     if (node->kind_ != Kind::Object) node->fail_here("a leaf ({}) has no child '{}'", node->kind_name(), name);
     Node* next = node->child(name);
     if (next == nullptr) {
@@ -242,6 +245,25 @@ Node& Node::fetch(std::string_view path) {
   }
   return *node;
 }
+
+Node& Node::append() {
+  if (kind_ == Kind::Empty) kind_ = Kind::List;
+  if (kind_ != Kind::List) fail_here("cannot append to {} (only to a list or an empty node)", kind_name());
+  children_.push_back(std::make_unique<Node>());
+  children_.back()->parent_ = this;
+  return *children_.back();
+}
+
+void Node::set_list() { reset(Kind::List); }
+
+const Node& Node::child_at(std::size_t index) const {
+  if (index >= children_.size())
+    fail_here("no child {} ({} has {} {})", index, kind_name(), children_.size(),
+              children_.size() == 1 ? "child" : "children");
+  return *children_[index];
+}
+
+Node& Node::child_at(std::size_t index) { return const_cast<Node&>(std::as_const(*this).child_at(index)); }
 
 const Node* Node::find(std::string_view path) const {
   const Node* node = this;
@@ -258,6 +280,7 @@ bool Node::remove(std::string_view path) {
   if (slash != std::string_view::npos) parent = const_cast<Node*>(find(path.substr(0, slash)));
   if (parent == nullptr) return false;
   const std::string_view name = slash == std::string_view::npos ? path : path.substr(slash + 1);
+  if (name.empty()) return false;  // (a list's children have no names)
   for (auto it = parent->children_.begin(); it != parent->children_.end(); ++it)
     if ((*it)->name_ == name) {
       parent->children_.erase(it);

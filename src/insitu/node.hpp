@@ -1,15 +1,18 @@
 // Node: a small Conduit-like tree, the form in which a solver describes what it publishes.
 //
-// A node is empty, an object (named children, kept in insertion order) or a leaf holding one
-// of: a string, an int64, a float64, an array. Arrays are either
+// A node is empty, an object (named children, kept in insertion order), a list (unnamed
+// children in order, as Conduit's list nodes: Ascent's action lists are lists of objects) or a
+// leaf holding one of: a string, an int64, a float64, an array. Arrays are either
 //  - external: the caller's memory (set_external), described by element type (Float32,
 //    Float64, Int32, Int64), base pointer, count, byte offset and byte stride (0 = packed);
 //    never copied, never owned: the caller keeps it alive as long as anything views it;
 //  - owned: a std::vector the node holds (set(std::vector<T>), or a JSON list), shared by
 //    every copy of the node and by every DataArray made from it (to_data_array).
 // Paths join names with '/': root["coordsets/coords/values/x"] creates the intermediate
-// objects on the way. Errors throw strata::Error with a message that starts with the path
-// of the node concerned ("state/cycle: expected an integer, got string").
+// objects on the way; paths name object children only (a list's children are reached with
+// append(), children() and child_at()). A path shown in a message writes a list child's place
+// as [i]: "actions[1]/scenes/s1/plots/p1/type". Errors throw strata::Error with a message that
+// starts with the path of the node concerned ("state/cycle: expected an integer, got string").
 //
 // Copying a node copies the tree (deeply) but not external arrays (the copy views the same
 // memory) nor owned ones (the copy shares them; arrays are immutable once set).
@@ -35,7 +38,7 @@ concept NodeElement =
 
 class Node {
  public:
-  enum class Kind : std::uint8_t { Empty, Object, String, Int64, Float64, Array };
+  enum class Kind : std::uint8_t { Empty, Object, String, Int64, Float64, Array, List };
 
   Node() = default;
   Node(const Node& other);
@@ -63,9 +66,16 @@ class Node {
   /// Removes the child (or descendant) at `path`; false when there was none.
   bool remove(std::string_view path);
 
-  /// This node's name in its parent ("" for a root).
+  /// Appends an empty child to a list (an empty node becomes an empty list first) and
+  /// returns it; throws for any other kind. References to earlier children stay valid.
+  Node& append();
+  /// Makes this an empty list (dropping what it held).
+  void set_list();
+
+  /// This node's name in its parent ("" for a root and for a list's children).
   const std::string& name() const { return name_; }
-  /// The names from the root down to this node, joined by '/' ("" for a root).
+  /// The names from the root down to this node, joined by '/', a list child's place written
+  /// as [i] ("actions[1]/scenes"); "" for a root.
   std::string path() const;
 
   // --- Setting ------------------------------------------------------------------------
@@ -98,7 +108,7 @@ class Node {
 
   // --- Reading ------------------------------------------------------------------------
   Kind kind() const { return kind_; }
-  /// "empty", "object", "string", "int64", "float64" or "array" (for messages).
+  /// "empty", "object", "string", "int64", "float64", "array" or "list" (for messages).
   std::string_view kind_name() const;
   bool is_empty() const { return kind_ == Kind::Empty; }
   bool is_object() const { return kind_ == Kind::Object; }
@@ -107,8 +117,9 @@ class Node {
   bool is_double() const { return kind_ == Kind::Float64; }
   bool is_number() const { return is_int64() || is_double(); }
   bool is_array() const { return kind_ == Kind::Array; }
+  bool is_list() const { return kind_ == Kind::List; }
 
-  /// The children of an object, in insertion order, as `const Node&` (nothing for a leaf).
+  /// The children of an object or a list, in order, as `const Node&` (nothing for a leaf).
   /// (A small range of its own: clang 14 cannot compile libstdc++ 12's views::transform.)
   class Children {
    public:
@@ -134,6 +145,9 @@ class Node {
   };
   Children children() const { return Children(children_); }
   std::size_t child_count() const { return children_.size(); }
+  /// The child at `index` (of an object or a list); throws, naming the path, when out of range.
+  const Node& child_at(std::size_t index) const;
+  Node& child_at(std::size_t index);
 
   /// The string of a string leaf; throws for any other kind.
   const std::string& as_string() const;
@@ -154,14 +168,15 @@ class Node {
 
   // --- JSON ---------------------------------------------------------------------------
   /// Parses JSON: objects become objects (key order kept), strings strings, integers int64,
-  /// other numbers float64, null and {} an empty node. A list of numbers becomes an owned array,
-  /// of int64 when every element is an integer and of float64 otherwise (an empty list:
-  /// an empty float64 array). Booleans, and lists holding anything but numbers, are errors
-  /// naming the path ("fields/a/values: element 1 of the list is a string; lists must hold
-  /// numbers only").
+  /// other numbers float64, null and {} an empty node, booleans the strings "true" and
+  /// "false" (as Conduit does, so readers accept both `true` and `"true"`). A list of numbers
+  /// becomes an owned array, of int64 when every element is an integer and of float64
+  /// otherwise (an empty list: an empty float64 array); a list holding anything else
+  /// (objects, strings, lists, booleans, a mix) becomes a list node. Errors name the path
+  /// ("fields/a/values: element 1 of the list does not fit an int64").
   static Node parse_json(std::string_view text);
-  /// The tree as JSON (arrays as lists of numbers); `indent` < 0 writes one line. A name or
-  /// string that is not UTF-8 throws strata::Error naming its path.
+  /// The tree as JSON (arrays and lists as JSON lists); `indent` < 0 writes one line. A name
+  /// or string that is not UTF-8 throws strata::Error naming its path.
   std::string to_json(int indent = 2) const;
 
  private:

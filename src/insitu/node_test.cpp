@@ -232,13 +232,95 @@ TEST(NodeJson, RoundTrips) {
 
 TEST(NodeJson, ErrorsNameThePath) {
   auto parse_error = [](std::string_view text) { return error_of([&] { Node::parse_json(text); }); };
-  EXPECT_THAT(parse_error(R"({"fields": {"a": {"values": [1, "2"]}}})"),
-              HasSubstr("fields/a/values: element 1 of the list is a string; lists must hold numbers only"));
-  EXPECT_THAT(parse_error(R"({"list": [{"a": 1}]})"), HasSubstr("list: element 0 of the list is an object"));
-  EXPECT_THAT(parse_error(R"({"nested": [[1, 2]]})"), HasSubstr("nested: element 0 of the list is a list"));
-  EXPECT_THAT(parse_error(R"({"flag": true})"), HasSubstr("flag: booleans are not supported"));
   EXPECT_THAT(parse_error(R"({"a/b": 1})"), HasSubstr("(root): key 'a/b' cannot be a node name"));
+  EXPECT_THAT(parse_error(R"({"list": [{"ok": 1}, {"a/b": 1}]})"), HasSubstr("list[1]: key 'a/b' cannot be a node name"));
+  EXPECT_THAT(parse_error(R"({"big": [1, 18446744073709551615]})"),
+              HasSubstr("big: element 1 of the list does not fit an int64"));
   EXPECT_THAT(parse_error(R"({"a": )"), HasSubstr("JSON: "));
+}
+
+TEST(NodeJson, BooleansBecomeTheStringsTrueAndFalse) {
+  const Node root = Node::parse_json(R"({"on": true, "off": false, "flags": [true, "false"]})");
+  EXPECT_EQ(root.find("on")->as_string(), "true");
+  EXPECT_EQ(root.find("off")->as_string(), "false");
+  EXPECT_TRUE(root.find("flags")->is_list());
+  EXPECT_EQ(root.find("flags")->child_at(0).as_string(), "true");
+  EXPECT_EQ(root.to_json(-1), R"({"on":"true","off":"false","flags":["true","false"]})");
+}
+
+TEST(NodeJson, AListOfAnythingButNumbersIsAListNode) {
+  const Node root = Node::parse_json(R"([
+    {"action": "add_scenes", "scenes": {"s1": {"plots": {"p1": {"type": "mesh"}}}}},
+    {"action": "execute"},
+    "text", [1, 2], [[1], "x"], null, 3
+  ])");
+  ASSERT_TRUE(root.is_list());
+  EXPECT_EQ(root.kind_name(), "list");
+  ASSERT_EQ(root.child_count(), 7u);
+  EXPECT_EQ(root.child_at(0).find("scenes/s1/plots/p1/type")->as_string(), "mesh");
+  EXPECT_EQ(root.child_at(0).find("scenes/s1/plots/p1/type")->path(), "[0]/scenes/s1/plots/p1/type");
+  EXPECT_EQ(root.child_at(1).find("action")->as_string(), "execute");
+  EXPECT_EQ(root.child_at(2).as_string(), "text");
+  EXPECT_TRUE(root.child_at(3).is_array());  // a list of numbers stays an owned array
+  EXPECT_EQ(root.child_at(3).dtype(), DType::Int64);
+  EXPECT_TRUE(root.child_at(4).is_list());
+  EXPECT_TRUE(root.child_at(4).child_at(0).is_array());
+  EXPECT_EQ(root.child_at(4).child_at(1).path(), "[4][1]");
+  EXPECT_TRUE(root.child_at(5).is_empty());
+  EXPECT_EQ(root.child_at(6).as_int64(), 3);
+  std::vector<std::string> kinds;
+  for (const Node& child : root.children()) kinds.emplace_back(child.kind_name());
+  EXPECT_EQ(kinds, (std::vector<std::string>{"object", "object", "string", "array", "list", "empty", "int64"}));
+  EXPECT_EQ(root.child_at(0).name(), "");
+  EXPECT_THAT(error_of([&] { (void)root.child_at(7); }), HasSubstr("(root): no child 7 (list has 7 children)"));
+}
+
+TEST(NodeJson, ListsRoundTrip) {
+  const std::string text = R"({"actions":[{"action":"add_pipelines","values":[0.5,1.5]},{"action":"execute"}],)"
+                           R"("names":["a","b"],"empty":[]})";
+  EXPECT_EQ(Node::parse_json(text).to_json(-1), text);
+}
+
+TEST(NodeList, AppendBuildsAListInOrder) {
+  Node root;
+  Node& actions = root["actions"];
+  Node& first = actions.append();
+  first["action"] = "add_pipelines";
+  for (int i = 0; i < 50; ++i) actions.append()["action"] = "execute";
+  first["pipelines/pl1/f1/type"] = "contour";  // (earlier references stay valid)
+  EXPECT_TRUE(actions.is_list());
+  EXPECT_EQ(actions.child_count(), 51u);
+  EXPECT_EQ(actions.child_at(0).find("pipelines/pl1/f1/type")->path(), "actions[0]/pipelines/pl1/f1/type");
+  EXPECT_EQ(actions.child_at(50).find("action")->path(), "actions[50]/action");
+  EXPECT_EQ(root.find("actions")->child_count(), 51u);
+  // Copies keep the order and the places.
+  const Node copy = root;
+  EXPECT_EQ(copy.find("actions")->child_at(0).find("pipelines/pl1/f1/type")->as_string(), "contour");
+  EXPECT_EQ(copy.find("actions")->child_at(1).find("action")->path(), "actions[1]/action");
+  // A list child may itself be a list.
+  Node& nested = actions.append().append();
+  nested = 7;
+  EXPECT_EQ(nested.path(), "actions[51][0]");
+}
+
+TEST(NodeList, AppendAndPathsRefuseTheWrongKind) {
+  Node root;
+  root["leaf"] = 1;
+  root["object/a"] = 1;
+  EXPECT_THAT(error_of([&] { root["leaf"].append(); }), HasSubstr("leaf: cannot append to int64"));
+  EXPECT_THAT(error_of([&] { root["object"].append(); }), HasSubstr("object: cannot append to object"));
+  Node& list = root["list"];
+  list.append() = "x";
+  EXPECT_THAT(error_of([&] { list["name"] = 1; }), HasSubstr("list: a list has no child named 'name'"));
+  EXPECT_EQ(root.find("list/x"), nullptr);
+  EXPECT_FALSE(root.remove("list/"));
+  EXPECT_EQ(list.child_count(), 1u);
+  // Setting a value replaces the list; set_list empties it.
+  list.set_list();
+  EXPECT_TRUE(list.is_list());
+  EXPECT_EQ(list.child_count(), 0u);
+  list = 2.5;
+  EXPECT_TRUE(list.is_double());
 }
 
 TEST(NodeJson, WritingAStringThatIsNotUtf8NamesItsPath) {
