@@ -57,6 +57,9 @@ int fail_with_current_exception(const char* function) noexcept {
   } catch (const InvalidArgument& e) {
     status = STRATA_ERROR_INVALID_ARGUMENT;
     store_last_error(function, e.what());
+  } catch (const StatusError& e) {
+    status = e.status();
+    store_last_error(function, e.what());
   } catch (const Error& e) {
     status = STRATA_ERROR_INPUT;
     store_last_error(function, e.what());

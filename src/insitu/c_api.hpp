@@ -6,13 +6,14 @@
 //   c_api::InvalidArgument   STRATA_ERROR_INVALID_ARGUMENT  (a NULL handle, path or value)
 //   strata::Error            STRATA_ERROR_INPUT             (bad input; the message names the path)
 //   std::bad_alloc           STRATA_ERROR_OUT_OF_MEMORY
+//   c_api::StatusError       its own status (a Session call's, agreed by every rank)
 //   anything else            STRATA_ERROR_INTERNAL
 // — and its message, prefixed with the entry point's name, becomes the thread's last error
 // (a thread_local string) before the error function, if one is set, is called. A body that
 // returns clears the last error. Nothing is thrown across the C boundary.
 //
 // A strata_node handle is the insitu::Node itself: node_of() and handle_of() convert.
-// The Session's entry points (later) use the same guard.
+// The Session's entry points (c_api_session.cpp) use the same guard.
 #pragma once
 
 #include <stdexcept>
@@ -27,6 +28,16 @@ namespace strata::insitu::c_api {
 class InvalidArgument : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
+};
+
+/// A failure that already has its status (a Session's Status): reported with that code.
+class StatusError : public std::runtime_error {
+ public:
+  StatusError(int status, const std::string& message) : std::runtime_error(message), status_(status) {}
+  int status() const { return status_; }
+
+ private:
+  int status_;
 };
 
 /// Throws InvalidArgument "'name' is NULL" when `pointer` is null.

@@ -16,7 +16,7 @@ namespace {
 /// Drops the fields not asked for, and the distributed pipeline's own helper fields.
 void keep_fields(mesh::Mesh& m, const std::vector<std::string>& fields) {
   std::vector<std::pair<std::string, mesh::Association>> drop;
-  for (const mesh::Field& f : m.fields()) {
+  for (const mesh::Field& f : m.fields().all()) {
     const bool helper = f.name == parallel::kGlobalPointIds || f.name == "EdgeEnds" || f.name == "NormalSums";
     const bool unwanted = !fields.empty() && std::find(fields.begin(), fields.end(), f.name) == fields.end();
     if (helper || unwanted) drop.emplace_back(f.name, f.association);

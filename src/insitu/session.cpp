@@ -50,6 +50,14 @@ std::string option_string(const Node& n) {
   return n.as_string();
 }
 
+int status_of(const std::string& message) {
+  return message.find("out of memory") != std::string::npos ? STRATA_ERROR_OUT_OF_MEMORY : STRATA_ERROR_INPUT;
+}
+
+}  // namespace
+
+namespace session_detail {
+
 /// A topology's identity, to tell a republished one from a new one: its kind, sizes and the
 /// address of its connectivity (a solver that keeps its arrays keeps the address).
 struct TopologyKey {
@@ -64,11 +72,10 @@ TopologyKey key_of(const mesh::Mesh& m) {
   return k;
 }
 
-int status_of(const std::string& message) {
-  return message.find("out of memory") != std::string::npos ? STRATA_ERROR_OUT_OF_MEMORY : STRATA_ERROR_INPUT;
-}
+}  // namespace session_detail
 
-}  // namespace
+using session_detail::TopologyKey;
+using session_detail::key_of;
 
 SessionOptions SessionOptions::from_node(const Node& options) {
   SessionOptions o;
@@ -104,7 +111,7 @@ SessionOptions SessionOptions::from_node(const Node& options) {
 
 struct Session::State {
   SessionOptions options;
-  parallel::Communicator comm;
+  parallel::Communicator comm = parallel::Communicator::single();
   std::unique_ptr<Sources> sources;
   std::unique_ptr<ThreadLimit> threads;
   std::string source;  ///< the topology published last: what plots draw by default
@@ -141,6 +148,12 @@ Session::Session(SessionOptions options) : state_(std::make_unique<State>()) {
 Session::~Session() { close(); }
 
 const StepReport& Session::last_step() const { return state_->step; }
+const mesh::Mesh* Session::source(const std::string& name) const {
+  const State& s = *state_;
+  if (!s.sources || !s.sources->published(name)) return nullptr;
+  return &s.sources->piece(name).mesh;
+}
+int Session::seam_searches() const { return state_->sources ? state_->sources->seam_searches() : 0; }
 const SessionOptions& Session::options() const { return state_->options; }
 int Session::rank() const { return state_->comm.rank(); }
 int Session::size() const { return state_->comm.size(); }

@@ -37,6 +37,7 @@
 #include <mpi.h>
 
 #include "insitu/node.hpp"
+#include "mesh/mesh.hpp"
 
 namespace strata::insitu {
 
@@ -99,6 +100,11 @@ class Session {
   Status close();
 
   const StepReport& last_step() const;
+  /// This rank's cells of published source `name` (a topology's name) as the pipeline reads
+  /// them; null when nothing was published under that name.
+  const mesh::Mesh* source(const std::string& name) const;
+  /// How many times the seams between ranks were searched for (once per new topology).
+  int seam_searches() const;
   const SessionOptions& options() const;
   int rank() const;
   int size() const;

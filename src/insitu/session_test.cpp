@@ -1,0 +1,246 @@
+// The Session on one rank, as a solver uses it: publish arrays in place, execute Ascent
+// actions, get images, extracts and trigger firings; errors come back as a Status and the
+// next call works. (Several ranks: tests/insitu/.)
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "core/error.hpp"
+#include "insitu/session.hpp"
+#include "io/png_reader.hpp"
+#include "io/pvtu.hpp"
+#include "strata/strata.h"
+
+namespace strata::insitu {
+namespace session_test {
+
+namespace fs = std::filesystem;
+
+/// A solver's state: a 9^3 uniform grid and a temperature it owns.
+struct Solver {
+  static constexpr int n = 9;
+  std::vector<double> temperature = std::vector<double>(n * n * n);
+  Node mesh;
+
+  Solver() {
+    mesh["coordsets/coords/type"].set("uniform");
+    for (const char* d : {"i", "j", "k"}) mesh["coordsets/coords/dims"][d].set(std::int64_t{n});
+    for (const char* d : {"dx", "dy", "dz"}) mesh["coordsets/coords/spacing"][d].set(1.0 / (n - 1));
+    mesh["topologies/mesh/type"].set("uniform");
+    mesh["topologies/mesh/coordset"].set("coords");
+    mesh["fields/temperature/association"].set("vertex");
+    mesh["fields/temperature/topology"].set("mesh");
+    mesh["fields/temperature/values"].set_external(temperature.data(), temperature.size());
+    step(0);
+  }
+  /// A warm blob that moves along x with the cycle.
+  void step(int cycle) {
+    mesh["state/cycle"].set(std::int64_t{cycle});
+    mesh["state/time"].set(0.5 * cycle);
+    const double cx = 0.3 + 0.1 * cycle;
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const double x = i / (n - 1.0) - cx, y = j / (n - 1.0) - 0.5, z = k / (n - 1.0) - 0.5;
+          temperature[(k * n + j) * n + i] = std::exp(-4 * (x * x + y * y + z * z));
+        }
+  }
+};
+
+class SessionTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / fmt::format("strata_session_{}_{}", getpid(), counter_++);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  SessionOptions options() {
+    SessionOptions o;
+    o.default_dir = dir_.string();
+    o.log = [this](const std::string& line) { log_.push_back(line); };
+    return o;
+  }
+  static Node actions(const std::string& json) { return Node::parse_json(json); }
+
+  static std::string bytes(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+  }
+
+  fs::path dir_;
+  std::vector<std::string> log_;
+  static inline int counter_ = 0;
+};
+
+constexpr const char* kContourScene = R"([
+  {"action": "add_pipelines", "pipelines": {"pl1": {"f1": {"type": "contour",
+      "params": {"field": "temperature", "iso_values": [0.5, 0.8]}}}}},
+  {"action": "add_scenes", "scenes": {"s1": {"plots": {"p1": {"type": "pseudocolor",
+      "pipeline": "pl1", "field": "temperature"}},
+      "renders": {"r1": {"image_prefix": "iso_%04d", "image_width": 64, "image_height": 48}}}}}
+])";
+
+TEST_F(SessionTest, PublishReadsTheSolversArraysInPlace) {
+  Solver solver;
+  Session session(options());
+  ASSERT_TRUE(session.publish(solver.mesh));
+  const mesh::Mesh* published = session.source("mesh");
+  ASSERT_NE(published, nullptr);
+  const mesh::Field* t = published->fields().find("temperature");
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->data.layout().base[0], reinterpret_cast<const std::byte*>(solver.temperature.data()));
+  EXPECT_FALSE(t->data.owns_memory());
+}
+
+TEST_F(SessionTest, ExecuteRendersEveryCycleAndSeesTheSolversChanges) {
+  Solver solver;
+  Session session(options());
+  solver.step(3);
+  ASSERT_TRUE(session.publish(solver.mesh));
+  const Status first = session.execute(actions(kContourScene));
+  ASSERT_TRUE(first) << first.message;
+  EXPECT_EQ(session.last_step().images, std::vector<std::string>{(dir_ / "iso_0003.png").string()});
+  EXPECT_GT(session.last_step().triangles, 0u);
+  const io::RgbaImage image = io::read_png((dir_ / "iso_0003.png").string());
+  EXPECT_EQ(image.width, 64);
+  EXPECT_EQ(image.height, 48);
+
+  // The solver changes its array (same address); the next publish and execute draw the change.
+  solver.step(4);
+  ASSERT_TRUE(session.publish(solver.mesh));
+  ASSERT_TRUE(session.execute(actions(kContourScene)));
+  ASSERT_TRUE(fs::exists(dir_ / "iso_0004.png"));
+  EXPECT_NE(bytes(dir_ / "iso_0003.png"), bytes(dir_ / "iso_0004.png"));
+  EXPECT_TRUE(log_.empty());
+}
+
+TEST_F(SessionTest, ActionsFileIsRunWhenExecuteGetsNone) {
+  Solver solver;
+  {
+    std::ofstream((dir_ / "actions.json").string()) << kContourScene;
+  }
+  SessionOptions o = options();
+  o.actions_file = (dir_ / "actions.json").string();
+  Session session(o);
+  ASSERT_TRUE(session.publish(solver.mesh));
+  const Status status = session.execute(Node{});
+  ASSERT_TRUE(status) << status.message;
+  EXPECT_TRUE(fs::exists(dir_ / "iso_0000.png"));
+}
+
+TEST_F(SessionTest, RelayExtractWritesAPvtuPerCycleAndASeries) {
+  Solver solver;
+  Session session(options());
+  const Node extract = actions(R"([
+    {"action": "add_pipelines", "pipelines": {"hot": {"f1": {"type": "threshold",
+        "params": {"field": "temperature", "min_value": 0.5, "max_value": 1.0}}}}},
+    {"action": "add_extracts", "extracts": {"e1": {"type": "relay", "pipeline": "hot",
+        "params": {"path": "hot", "protocol": "vtk"}}}}
+  ])");
+  for (int cycle : {1, 2}) {
+    solver.step(cycle);
+    ASSERT_TRUE(session.publish(solver.mesh));
+    const Status status = session.execute(extract);
+    ASSERT_TRUE(status) << status.message;
+  }
+  const mesh::Mesh hot = io::read_pvtu((dir_ / "hot_000002.pvtu").string());
+  EXPECT_GT(hot.cell_count(), 0u);
+  EXPECT_LT(hot.cell_count(), 8u * 8 * 8);  // only the warm cells
+  EXPECT_NE(hot.fields().find("temperature"), nullptr);
+  const std::string pvd = bytes(dir_ / "hot.pvd");
+  EXPECT_NE(pvd.find("file=\"hot_000001.pvtu\""), std::string::npos);
+  EXPECT_NE(pvd.find("timestep=\"1\" part=\"0\" file=\"hot_000002.pvtu\""), std::string::npos);
+}
+
+TEST_F(SessionTest, TriggerRunsItsActionsWhenTheConditionHolds) {
+  Solver solver;
+  Session session(options());
+  const Node triggered = actions(R"([{"action": "add_triggers", "triggers": {"t1": {"params": {
+      "condition": "cycle() % 2 == 0 and max(field('temperature')) > 0.9",
+      "actions": [{"action": "add_scenes", "scenes": {"s1": {"plots": {"p1": {"type": "mesh"}},
+          "renders": {"r1": {"image_prefix": "mesh_%d", "image_width": 32, "image_height": 32}}}}}]}}}}])");
+  for (int cycle : {3, 4}) {
+    solver.step(cycle);
+    ASSERT_TRUE(session.publish(solver.mesh));
+    const Status status = session.execute(triggered);
+    ASSERT_TRUE(status) << status.message;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "mesh_3.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "mesh_4.png"));
+  EXPECT_EQ(session.last_step().triggers, std::vector<std::string>{"t1"});
+}
+
+TEST_F(SessionTest, AFailureIsAStatusAndOneLogLineAndTheNextCallWorks) {
+  Solver solver;
+  Session session(options());
+  ASSERT_TRUE(session.publish(solver.mesh));
+  const Status missing = session.execute(actions(R"([{"action": "add_scenes", "scenes": {"s1": {"plots":
+      {"p1": {"type": "pseudocolor", "field": "pressure"}}, "renders": {"r1": {"image_prefix": "p"}}}}}])"));
+  EXPECT_EQ(missing.code, STRATA_ERROR_INPUT);
+  EXPECT_NE(missing.message.find("pressure"), std::string::npos) << missing.message;
+  EXPECT_NE(missing.message.find("temperature"), std::string::npos) << missing.message;  // the fields present
+  const Status malformed = session.execute(actions(R"([{"action": "add_scenes", "scenes": 3}])"));
+  EXPECT_EQ(malformed.code, STRATA_ERROR_INPUT);
+  EXPECT_NE(malformed.message.find("scenes"), std::string::npos) << malformed.message;
+  ASSERT_EQ(log_.size(), 2u);
+  EXPECT_TRUE(log_[0].starts_with("strata: execute: ")) << log_[0];
+  const Status good = session.execute(actions(kContourScene));
+  EXPECT_TRUE(good) << good.message;
+}
+
+TEST_F(SessionTest, ForwardThrowsInstead) {
+  Solver solver;
+  SessionOptions o = options();
+  o.exceptions = SessionOptions::Exceptions::Forward;
+  Session session(o);
+  EXPECT_THROW(session.execute(actions(kContourScene)), Error);  // before any publish
+  ASSERT_TRUE(session.publish(solver.mesh));
+  EXPECT_TRUE(session.execute(actions(kContourScene)));
+}
+
+TEST_F(SessionTest, ABadMeshNamesItsPathAndKeepsTheSessionUsable) {
+  Solver solver;
+  Session session(options());
+  Node bad = Node::parse_json(solver.mesh.to_json());
+  bad["fields/temperature/values"].set_external(solver.temperature.data(), 10);
+  const Status status = session.publish(bad);
+  EXPECT_EQ(status.code, STRATA_ERROR_INPUT);
+  EXPECT_NE(status.message.find("fields/temperature/values"), std::string::npos) << status.message;
+  EXPECT_TRUE(session.publish(solver.mesh));
+}
+
+TEST_F(SessionTest, OptionsUseAscentsNamesAndRefuseOthers) {
+  const SessionOptions o = SessionOptions::from_node(Node::parse_json(
+      R"({"default_dir": "out", "exceptions": "forward", "threads": 2, "static_topology": true,
+          "actions_file": "a.json"})"));
+  EXPECT_EQ(o.default_dir, "out");
+  EXPECT_EQ(o.exceptions, SessionOptions::Exceptions::Forward);
+  EXPECT_EQ(o.threads, 2);
+  EXPECT_TRUE(o.static_topology);
+  EXPECT_EQ(o.actions_file, "a.json");
+  EXPECT_FALSE(o.comm.has_value());
+  try {
+    SessionOptions::from_node(Node::parse_json(R"({"default_dri": "out"})"));
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("default_dri: unknown option"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(SessionOptions::from_node(Node::parse_json(R"({"exceptions": "ignore"})")), Error);
+  EXPECT_THROW(SessionOptions::from_node(Node::parse_json(R"({"threads": -1})")), Error);
+}
+
+TEST_F(SessionTest, AClosedSessionRefusesCalls) {
+  Solver solver;
+  Session session(options());
+  ASSERT_TRUE(session.close());
+  EXPECT_FALSE(session.publish(solver.mesh));
+  EXPECT_TRUE(session.close());  // closing twice is harmless
+}
+
+}  // namespace session_test
+}  // namespace strata::insitu
