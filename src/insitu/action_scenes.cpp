@@ -75,8 +75,8 @@ std::vector<ObjectSpec> plot_objects(const Actions& actions, const PlotAction& p
   const std::vector<PipelineStep> steps = pipeline_steps(actions, plot.pipeline);
   const std::string input = plot.topology.empty() ? source : plot.topology;
   if (plot.type == PlotAction::Type::StrataScene) {
-    SceneSpec scene = plot.scene_file.empty() ? parse_scene_json(plot.scene_json, plot.path)
-                                              : read_scene_json(plot.scene_file);
+    SceneSpec scene =
+        plot.scene_file.empty() ? parse_scene_json(plot.scene_json, plot.path) : read_scene_json(plot.scene_file);
     for (ObjectSpec& o : scene.objects) {
       o.name = fmt::format("{}/{}", plot.path, o.name);
       o.pipeline.insert(o.pipeline.begin(), steps.begin(), steps.end());
@@ -125,7 +125,8 @@ std::vector<PipelineStep> pipeline_steps(const Actions& actions, const std::stri
 
 std::string colormap_for_table(const std::string& table, const std::string& path) {
   std::string key;
-  for (char c : table) key += c == ' ' || c == '_' ? '-' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (char c : table)
+    key += c == ' ' || c == '_' ? '-' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (key == "cool-to-warm" || key == "coolwarm") key = "cool-warm";
   if (key == "gray" || key == "grey" || key == "greyscale") key = "grayscale";
   const auto names = render::ColorMap::builtin_names();

@@ -77,7 +77,8 @@ int integer_in(const Node& node, const std::string& path, int lo, int hi) {
 
 /// Ascent's booleans are the strings "true" and "false" (JSON's true and false read as those).
 bool flag_of(const Node& node, const std::string& path) {
-  if (node.is_string() && (node.as_string() == "true" || node.as_string() == "false")) return node.as_string() == "true";
+  if (node.is_string() && (node.as_string() == "true" || node.as_string() == "false"))
+    return node.as_string() == "true";
   fail("{}: expected \"true\" or \"false\", got {}", path, describe(node));
 }
 
@@ -94,7 +95,8 @@ std::vector<double> numbers_of(const Node& node, const std::string& path) {
 
 /// [x, y, z] (Ascent's camera vectors and colors).
 Vec3d triple_of(const Node& node, const std::string& path) {
-  if (!node.is_array() || node.array_size() != 3) fail("{}: expected a list of 3 numbers, got {}", path, describe(node));
+  if (!node.is_array() || node.array_size() != 3)
+    fail("{}: expected a list of 3 numbers, got {}", path, describe(node));
   const DataArray array = node.to_data_array();
   return {array.as_double(0), array.as_double(1), array.as_double(2)};
 }
@@ -305,7 +307,8 @@ std::string_view plot_type_name(PlotAction::Type type) {
 }
 
 PlotAction parse_plot(const Node& node, const std::string& path) {
-  const Reader r(&node, path, {"type", "pipeline", "field", "topology", "color_table", "min_value", "max_value", "params"},
+  const Reader r(&node, path,
+                 {"type", "pipeline", "field", "topology", "color_table", "min_value", "max_value", "params"},
                  {"points", "samples", "overlay", "show_internal"});
   PlotAction plot;
   plot.name = node.name();
@@ -382,17 +385,18 @@ void parse_image_name(const Reader& r, RenderAction& render) {
 }
 
 RenderAction parse_render(const Node& node, const std::string& path) {
-  const Reader r(&node, path,
-                 {"image_prefix", "image_name", "image_width", "image_height", "camera", "annotations", "bg_color",
-                  "fg_color"},
-                 {"type", "scene_bounds", "render_bg", "world_annotations", "screen_annotations", "shading",
-                  "use_original_bounds", "dataset_bounds", "auto_camera", "color_bar_position", "db_name", "output_path",
-                  "phi", "theta", "axis_scale_x", "axis_scale_y", "axis_scale_z"});
+  const Reader r(
+      &node, path,
+      {"image_prefix", "image_name", "image_width", "image_height", "camera", "annotations", "bg_color", "fg_color"},
+      {"type", "scene_bounds", "render_bg", "world_annotations", "screen_annotations", "shading", "use_original_bounds",
+       "dataset_bounds", "auto_camera", "color_bar_position", "db_name", "output_path", "phi", "theta", "axis_scale_x",
+       "axis_scale_y", "axis_scale_z"});
   RenderAction render;
   render.name = node.name();
   render.path = path;
   parse_image_name(r, render);
-  if (render.image_prefix.empty() && render.image_name.empty()) fail("{}: missing 'image_prefix' or 'image_name'", path);
+  if (render.image_prefix.empty() && render.image_name.empty())
+    fail("{}: missing 'image_prefix' or 'image_name'", path);
   if (const Node* w = r.get("image_width")) render.width = integer_in(*w, r.path_of("image_width"), 1, 16384);
   if (const Node* h = r.get("image_height")) render.height = integer_in(*h, r.path_of("image_height"), 1, 16384);
   render.annotations = r.flag("annotations", true);
@@ -453,20 +457,31 @@ ExtractAction parse_extract(const Node& node, const std::string& path) {
   extract.name = node.name();
   extract.path = path;
   const std::string type = name_of(r.need("type"), r.path_of("type"));
-  if (type != "relay") fail("{}: extract type '{}' is not supported by strata (it writes relay extracts)", r.path_of("type"), type);
+  if (type != "relay")
+    fail("{}: extract type '{}' is not supported by strata (it writes relay extracts)", r.path_of("type"), type);
   extract.pipeline = r.optional_name("pipeline");
   const Reader p(&r.need("params", "(a relay extract needs params/path)"), r.path_of("params"),
                  {"path", "protocol", "fields"}, {"topologies", "num_files", "refinement_level", "hdf5_options"});
   extract.output_path = name_of(p.need("path"), p.path_of("path"));
   if (p.has("protocol")) {
     extract.protocol = name_of(p.need("protocol"), p.path_of("protocol"));
-    static constexpr std::string_view kProtocols[] = {
-        "vtk", "vtu", "vtp", "blueprint", "blueprint/mesh/hdf5", "hdf5", "blueprint/mesh/yaml", "yaml",
-        "blueprint/mesh/json", "json", "silo", "overlink"};
+    static constexpr std::string_view kProtocols[] = {"vtk",
+                                                      "vtu",
+                                                      "vtp",
+                                                      "blueprint",
+                                                      "blueprint/mesh/hdf5",
+                                                      "hdf5",
+                                                      "blueprint/mesh/yaml",
+                                                      "yaml",
+                                                      "blueprint/mesh/json",
+                                                      "json",
+                                                      "silo",
+                                                      "overlink"};
     if (std::find(std::begin(kProtocols), std::end(kProtocols), extract.protocol) == std::end(kProtocols))
-      fail("{}: unknown protocol '{}' (strata writes VTK: 'vtu', 'vtp' or 'vtk'; Ascent's blueprint, hdf5, yaml, "
-           "json, silo and overlink protocols are accepted and written as .vtu)",
-           p.path_of("protocol"), extract.protocol);
+      fail(
+          "{}: unknown protocol '{}' (strata writes VTK: 'vtu', 'vtp' or 'vtk'; Ascent's blueprint, hdf5, yaml, "
+          "json, silo and overlink protocols are accepted and written as .vtu)",
+          p.path_of("protocol"), extract.protocol);
   }
   extract.format = extract.protocol == "vtp" || extract.protocol == "vtk" ? extract.protocol : "vtu";
   if (const Node* fields = p.get("fields")) extract.fields = names_of(*fields, p.path_of("fields"));
@@ -529,7 +544,8 @@ void check_references(const Actions& actions) {
     }
   }
   for (const SceneAction& scene : actions.scenes)
-    for (const PlotAction& plot : scene.plots) check_pipeline_reference(actions, plot.pipeline, plot.path + "/pipeline");
+    for (const PlotAction& plot : scene.plots)
+      check_pipeline_reference(actions, plot.pipeline, plot.path + "/pipeline");
   for (const ExtractAction& extract : actions.extracts)
     check_pipeline_reference(actions, extract.pipeline, extract.path + "/pipeline");
 }
@@ -570,9 +586,10 @@ Actions parse_list(const Node& list, const std::string& path) {
     } else if (name == "add_queries" || name == "add_commands" || name == "save_info" || name == "save_session") {
       fail("{}/action: Ascent's '{}' is not supported by strata", item_path, name);
     } else {
-      fail("{}/action: unknown action '{}' (expected 'add_pipelines', 'add_scenes', 'add_extracts', 'add_triggers', "
-           "'execute' or 'reset')",
-           item_path, name);
+      fail(
+          "{}/action: unknown action '{}' (expected 'add_pipelines', 'add_scenes', 'add_extracts', 'add_triggers', "
+          "'execute' or 'reset')",
+          item_path, name);
     }
   }
   check_references(actions);
@@ -641,7 +658,8 @@ std::string expand_image_name(std::string_view prefix, std::int64_t cycle) {
     const bool zeros = i < prefix.size() && prefix[i] == '0';
     if (zeros) ++i;
     int width = 0;
-    while (i < prefix.size() && prefix[i] >= '0' && prefix[i] <= '9' && width < 100) width = width * 10 + (prefix[i++] - '0');
+    while (i < prefix.size() && prefix[i] >= '0' && prefix[i] <= '9' && width < 100)
+      width = width * 10 + (prefix[i++] - '0');
     if (i >= prefix.size() || (prefix[i] != 'd' && prefix[i] != 'i'))
       fail("image name '{}': '{}' is not an integer conversion (use %d, %06d or %%)", prefix,
            prefix.substr(start, std::min(prefix.size(), i + 1) - start));

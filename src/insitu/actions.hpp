@@ -83,9 +83,9 @@ struct PlotAction {
 
 struct CameraAction {
   std::optional<Vec3d> position, look_at, up;
-  std::optional<double> fov;  ///< degrees
+  std::optional<double> fov;          ///< degrees
   double azimuth = 0, elevation = 0;  ///< degrees, applied after the rest (as Ascent)
-  double zoom = 1;  ///< > 1 is closer
+  double zoom = 1;                    ///< > 1 is closer
 };
 
 struct RenderAction {
@@ -121,10 +121,10 @@ struct Actions;
 
 struct TriggerAction {
   std::string name, path;
-  std::string condition;  ///< as written
+  std::string condition;                                ///< as written
   std::shared_ptr<const TriggerExpression> expression;  ///< parsed and type-checked
-  std::shared_ptr<const Actions> actions;  ///< params/actions, checked as a list of its own; or null
-  std::string actions_file;                ///< params/actions_file (read when the trigger fires); or ""
+  std::shared_ptr<const Actions> actions;               ///< params/actions, checked as a list of its own; or null
+  std::string actions_file;                             ///< params/actions_file (read when the trigger fires); or ""
 };
 
 struct Actions {

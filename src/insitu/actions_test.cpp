@@ -208,20 +208,23 @@ std::string filter_error(std::string_view type, std::string_view params) {
 }
 
 TEST(Actions, FilterErrors) {
-  EXPECT_EQ(filter_error("contour", R"({"field": "p"})"), "actions[0]/pipelines/pl/f/params: missing 'iso_values' or 'levels'");
+  EXPECT_EQ(filter_error("contour", R"({"field": "p"})"),
+            "actions[0]/pipelines/pl/f/params: missing 'iso_values' or 'levels'");
   EXPECT_EQ(filter_error("contour", R"({"field": "p", "levels": 2, "iso_values": 1})"),
             "actions[0]/pipelines/pl/f/params: give 'iso_values' or 'levels', not both");
   EXPECT_EQ(filter_error("contour", R"({"field": "p", "levels": 2.5})"),
             "actions[0]/pipelines/pl/f/params/levels: expected an integer, got number 2.5");
   EXPECT_EQ(filter_error("contour", R"({"field": 3, "levels": 2})"),
             "actions[0]/pipelines/pl/f/params/field: expected a string, got number 3");
-  EXPECT_EQ(filter_error("contour", R"({"field": "p", "levels": 2, "use_contour_tree": "true"})"),
-            "actions[0]/pipelines/pl/f/params/use_contour_tree: Ascent's 'use_contour_tree' is not supported by strata");
+  EXPECT_EQ(
+      filter_error("contour", R"({"field": "p", "levels": 2, "use_contour_tree": "true"})"),
+      "actions[0]/pipelines/pl/f/params/use_contour_tree: Ascent's 'use_contour_tree' is not supported by strata");
   EXPECT_EQ(filter_error("slice", R"({"point": {"x": 0, "y": 0}, "normal": {"x": 0, "y": 0, "z": 1}})"),
             "actions[0]/pipelines/pl/f/params/point: missing 'z'");
   EXPECT_EQ(filter_error("slice", R"({"point": {"x": 0, "y": 0, "z": 0}, "normal": {"x": 0, "y": 0, "z": 0}})"),
             "actions[0]/pipelines/pl/f/params/normal: the normal is zero");
-  EXPECT_EQ(filter_error("3slice", R"({"x_offset": 2})"), "actions[0]/pipelines/pl/f/params/x_offset: 2 is outside [-1, 1]");
+  EXPECT_EQ(filter_error("3slice", R"({"x_offset": 2})"),
+            "actions[0]/pipelines/pl/f/params/x_offset: 2 is outside [-1, 1]");
   EXPECT_EQ(filter_error("threshold", R"({"field": "p", "min_value": 2, "max_value": 1})"),
             "actions[0]/pipelines/pl/f/params: min_value 2 is above max_value 1");
   EXPECT_EQ(filter_error("threshold", R"({"field": "p", "min_value": 0, "max_value": 1, "invert": "yes"})"),
@@ -229,14 +232,16 @@ TEST(Actions, FilterErrors) {
   EXPECT_EQ(filter_error("clip", R"({"sphere": {"radius": 1}})"),
             "actions[0]/pipelines/pl/f/params/sphere: Ascent's 'sphere' is not supported by strata (strata's clip cuts "
             "by a plane: use 'plane')");
-  EXPECT_EQ(filter_error("clip", R"({})"), "actions[0]/pipelines/pl/f/params: missing 'plane' (strata clips by a plane)");
+  EXPECT_EQ(filter_error("clip", R"({})"),
+            "actions[0]/pipelines/pl/f/params: missing 'plane' (strata clips by a plane)");
   EXPECT_EQ(filter_error("clip", R"({"plane": {"point": {"x": 0, "y": 0, "z": 0}, "normal": [1, 0, 0]}})"),
             "actions[0]/pipelines/pl/f/params/plane/normal: expected an object, got a list of 3 numbers");
   EXPECT_EQ(filter_error("isovolume", R"({})"),
             "actions[0]/pipelines/pl/f/type: filter type 'isovolume' is not supported by strata (it runs contour, "
             "slice, 3slice, threshold and clip)");
-  EXPECT_EQ(parse_error(R"([{"action": "add_pipelines", "pipelines": {"pl": {"type": "contour"}}}])"),
-            "actions[0]/pipelines/pl/type: a filter's 'type' goes inside a named filter (actions[0]/pipelines/pl/f1/type)");
+  EXPECT_EQ(
+      parse_error(R"([{"action": "add_pipelines", "pipelines": {"pl": {"type": "contour"}}}])"),
+      "actions[0]/pipelines/pl/type: a filter's 'type' goes inside a named filter (actions[0]/pipelines/pl/f1/type)");
   EXPECT_EQ(parse_error(R"([{"action": "add_pipelines", "pipelines": {"pl": {}}}])"),
             "actions[0]/pipelines/pl: the pipeline has no filters");
 }
@@ -249,7 +254,8 @@ std::string render_error(std::string_view render) {
 }
 
 TEST(Actions, SceneErrors) {
-  EXPECT_EQ(render_error(R"({"image_width": 10})"), "actions[0]/scenes/s/renders/r: missing 'image_prefix' or 'image_name'");
+  EXPECT_EQ(render_error(R"({"image_width": 10})"),
+            "actions[0]/scenes/s/renders/r: missing 'image_prefix' or 'image_name'");
   EXPECT_EQ(render_error(R"({"image_prefix": "a_%s"})"),
             "actions[0]/scenes/s/renders/r/image_prefix: image name 'a_%s': '%s' is not an integer conversion (use %d, "
             "%06d or %%)");
@@ -268,7 +274,8 @@ TEST(Actions, SceneErrors) {
   EXPECT_EQ(render_error(R"({"image_name": "a", "annotations": 1})"),
             "actions[0]/scenes/s/renders/r/annotations: expected \"true\" or \"false\", got number 1");
   const auto plot_error = [](std::string_view plot) {
-    return parse_error(fmt::format(R"([{{"action": "add_scenes", "scenes": {{"s": {{"plots": {{"p": {}}}}}}}}}])", plot));
+    return parse_error(
+        fmt::format(R"([{{"action": "add_scenes", "scenes": {{"s": {{"plots": {{"p": {}}}}}}}}}])", plot));
   };
   EXPECT_EQ(plot_error(R"({"type": "pseudocolor"})"),
             "actions[0]/scenes/s/plots/p: missing 'field' (a pseudocolor plot colors by a field)");
@@ -279,8 +286,9 @@ TEST(Actions, SceneErrors) {
   EXPECT_EQ(plot_error(R"({"type": "strata_scene"})"),
             "actions[0]/scenes/s/plots/p/params: a strata_scene plot needs one of 'scene' (a scene object) and 'file' "
             "(a scene file)");
-  EXPECT_EQ(plot_error(R"({"type": "pseudocolor", "field": "a", "color_table": {"control_points": []}})"),
-            "actions[0]/scenes/s/plots/p/color_table/control_points: Ascent's 'control_points' is not supported by strata");
+  EXPECT_EQ(
+      plot_error(R"({"type": "pseudocolor", "field": "a", "color_table": {"control_points": []}})"),
+      "actions[0]/scenes/s/plots/p/color_table/control_points: Ascent's 'control_points' is not supported by strata");
   EXPECT_EQ(plot_error(R"({"type": "pseudocolor", "field": "a", "min_value": 3, "max_value": 1})"),
             "actions[0]/scenes/s/plots/p: min_value 3 is above max_value 1");
   EXPECT_EQ(parse_error(R"([{"action": "add_scenes", "scenes": {"s": {"renders": {}}}}])"),
@@ -337,8 +345,10 @@ TEST(Actions, CrossReferencesAreChecked) {
                            "b": {"pipeline": "a", "f": {"type": "3slice"}}}}])"),
             "actions[0]/pipelines/a/pipeline: the pipeline's input leads back to itself");
   // References may point forward: the order of the actions does not matter.
-  const Actions a = parse(R"([{"action": "add_scenes", "scenes": {"s": {"plots": {"p": {"type": "mesh", "pipeline": "pl1"}}}}},
-                              )" + pipelines + "]");
+  const Actions a =
+      parse(R"([{"action": "add_scenes", "scenes": {"s": {"plots": {"p": {"type": "mesh", "pipeline": "pl1"}}}}},
+                              )" +
+            pipelines + "]");
   EXPECT_EQ(a.scenes[0].plots[0].pipeline, "pl1");
   EXPECT_NE(a.find_pipeline("pl2"), nullptr);
   EXPECT_EQ(a.find_pipeline("pl3"), nullptr);
@@ -365,7 +375,8 @@ TEST(Actions, ReadActionsFile) {
   EXPECT_EQ(read_actions_file(good).scenes.size(), 1u);
   const std::string bad = dir + "/actions_test_bad.json";
   std::ofstream(bad) << R"([{"action": "add_scenes", "scenes": {"s": {"plots": {"p": {"type": "mesh", "x": 1}}}}}])";
-  EXPECT_THAT(error_of([&] { (void)read_actions_file(bad); }), HasSubstr(bad + ": actions[0]/scenes/s/plots/p/x: unknown key"));
+  EXPECT_THAT(error_of([&] { (void)read_actions_file(bad); }),
+              HasSubstr(bad + ": actions[0]/scenes/s/plots/p/x: unknown key"));
   const std::string broken = dir + "/actions_test_broken.json";
   std::ofstream(broken) << "[{";
   EXPECT_THAT(error_of([&] { (void)read_actions_file(broken); }), HasSubstr(broken + ": JSON: "));

@@ -90,6 +90,7 @@ ParallelFrame render_distributed(Sources& inputs, const SceneSpec& spec, const P
   const parallel::Communicator& comm = inputs.communicator();
   const int p = comm.size();
   if (options.frames < 1) fail("frames {} must be at least 1", options.frames);
+  inputs.forget_derived();
   out.built = collectively(comm, [&] { return build_scene(spec, inputs.context()); });
   out.built.warnings = common_warnings(comm, out.built.warnings);
   out.filter_s = comm.max(out.built.filter_s);
@@ -172,7 +173,8 @@ ParallelFrame render_distributed(Sources& inputs, const SceneSpec& spec, const P
     totals.push_back(t.seconds), renders.push_back(t.render_s), composites.push_back(t.composite_s),
         gathers.push_back(t.gather_s);
   }
-  out.transparent_fragments = static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(out.stats.transparent_fragments)));
+  out.transparent_fragments =
+      static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(out.stats.transparent_fragments)));
   // Steady state: the frames after the first (which also allocates).
   auto steady = [](std::vector<double> v) {
     if (v.size() > 1) v.erase(v.begin());

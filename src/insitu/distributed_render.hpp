@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
+#include "insitu/scene_builder.hpp"
+#include "insitu/sources.hpp"
 #include "parallel/communicator.hpp"
 #include "parallel/composite.hpp"
 #include "parallel/cost_model.hpp"
-#include "insitu/scene_builder.hpp"
-#include "insitu/sources.hpp"
 
 namespace strata::insitu {
 
@@ -42,17 +42,17 @@ struct FrameTimes {
 };
 
 struct ParallelFrame {
-  render::Framebuffer image;  ///< rank 0: the finished image
-  BuiltScene built;   ///< this rank's scene
-  parallel::FrameChoice choice;         ///< how the frames were put together, and why
-  FrameTimes last, median;    ///< the last frame's stages; the median frame (after the first)
-  DistributeTimes inputs;     ///< reading and distributing the inputs, this rank
-  std::size_t triangles = 0;  ///< over all ranks
-  double filter_s = 0;        ///< the slowest rank's time in the filters
+  render::Framebuffer image;     ///< rank 0: the finished image
+  BuiltScene built;              ///< this rank's scene
+  parallel::FrameChoice choice;  ///< how the frames were put together, and why
+  FrameTimes last, median;       ///< the last frame's stages; the median frame (after the first)
+  DistributeTimes inputs;        ///< reading and distributing the inputs, this rank
+  std::size_t triangles = 0;     ///< over all ranks
+  double filter_s = 0;           ///< the slowest rank's time in the filters
   std::size_t transparent_fragments = 0;
-  render::RenderStats stats;  ///< this rank's last local render
-  parallel::CompositeStats composite;   ///< this rank's last composite
-  parallel::Partition partition;        ///< the partition computed (root), if any
+  render::RenderStats stats;           ///< this rank's last local render
+  parallel::CompositeStats composite;  ///< this rank's last composite
+  parallel::Partition partition;       ///< the partition computed (root), if any
 };
 
 /// Renders `spec` on every rank of `sources`' communicator (collective) from those sources;

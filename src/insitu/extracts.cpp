@@ -27,10 +27,14 @@ void keep_fields(mesh::Mesh& m, const std::vector<std::string>& fields) {
 std::string xml_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
@@ -45,13 +49,14 @@ std::string pvd_text(const std::vector<std::pair<double, std::string>>& steps) {
   return xml;
 }
 
-std::string ExtractSeries::write(const parallel::Communicator& comm, mesh::Mesh piece, std::int64_t cycle,
-                                 double time, const std::vector<std::string>& fields) {
+std::string ExtractSeries::write(const parallel::Communicator& comm, mesh::Mesh piece, std::int64_t cycle, double time,
+                                 const std::vector<std::string>& fields) {
   namespace fs = std::filesystem;
   keep_fields(piece, fields);
   const std::string pvtu = fmt::format("{}_{:06d}.pvtu", base_, cycle);
   parallel::collectively(comm, [&] {
-    if (comm.is_root()) fs::create_directories(fs::path(pvtu).parent_path().empty() ? "." : fs::path(pvtu).parent_path());
+    if (comm.is_root())
+      fs::create_directories(fs::path(pvtu).parent_path().empty() ? "." : fs::path(pvtu).parent_path());
   });
   parallel::collectively(comm, [&] { io::write_pvtu_piece(piece, pvtu, comm.rank()); });
   parallel::collectively(comm, [&] {

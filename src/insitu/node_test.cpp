@@ -233,7 +233,8 @@ TEST(NodeJson, RoundTrips) {
 TEST(NodeJson, ErrorsNameThePath) {
   auto parse_error = [](std::string_view text) { return error_of([&] { Node::parse_json(text); }); };
   EXPECT_THAT(parse_error(R"({"a/b": 1})"), HasSubstr("(root): key 'a/b' cannot be a node name"));
-  EXPECT_THAT(parse_error(R"({"list": [{"ok": 1}, {"a/b": 1}]})"), HasSubstr("list[1]: key 'a/b' cannot be a node name"));
+  EXPECT_THAT(parse_error(R"({"list": [{"ok": 1}, {"a/b": 1}]})"),
+              HasSubstr("list[1]: key 'a/b' cannot be a node name"));
   EXPECT_THAT(parse_error(R"({"big": [1, 18446744073709551615]})"),
               HasSubstr("big: element 1 of the list does not fit an int64"));
   EXPECT_THAT(parse_error(R"({"a": )"), HasSubstr("JSON: "));

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/error.hpp"
+#include "core/fault_injection.hpp"
 #include "core/timer.hpp"
 #include "filters/boundary.hpp"
 #include "filters/contour.hpp"
@@ -40,6 +41,7 @@ struct FilterRun {
 
   template <class F>
   mesh::Mesh operator()(F&& filter) {
+    inject_fault("filter");
     mesh::Mesh m = filter(&report);
     out.filter_s += report.seconds;
     for (auto& w : report.warnings) out.warnings.push_back(std::move(w));
@@ -230,6 +232,8 @@ mesh::Mesh run_pipeline(const mesh::Mesh& source, const ObjectSpec& o, FilterRun
   for (const PipelineStep& step : o.pipeline) {
     try {
       m = run_step(m, step, run);
+    } catch (const parallel::RemoteError&) {
+      throw;  // another rank's, agreed already: passed on as it is, or the ranks fall out of step
     } catch (const Error& e) {
       if (step.name.empty()) throw;
       throw Error(fmt::format("{}: {}", step.name, e.what()));
@@ -252,8 +256,7 @@ render::DrawMode draw_mode(ObjectMode mode) {
 }
 
 /// The largest integer id of a partition field, checked to be a cell field of integers.
-int partition_count(const mesh::Mesh& input, const ObjectSpec& o, const std::string& key,
-                    const SceneContext& context) {
+int partition_count(const mesh::Mesh& input, const ObjectSpec& o, const std::string& key, const SceneContext& context) {
   const mesh::Field* f = input.fields().find(o.partition_field);
   if (!f || f->association != mesh::Association::Cell)
     fail("{}: no cell field '{}' in {} (present: {})", key, o.partition_field, o.input, input.fields().describe());
@@ -261,13 +264,14 @@ int partition_count(const mesh::Mesh& input, const ObjectSpec& o, const std::str
   if (f->data.size() > 0 && (lo < 0 || hi > 1e6 || std::floor(lo) != lo || std::floor(hi) != hi))
     fail("{}: cell field '{}' holds {}..{}, not ids 0..1e6", key, o.partition_field, lo, hi);
   // Every rank needs the same palette: the largest id anywhere.
-  const auto [all_lo, all_hi] = global_range(context, f->data.size() > 0 ? std::make_pair(lo, hi) : std::make_pair(0.0, 0.0));
+  const auto [all_lo, all_hi] =
+      global_range(context, f->data.size() > 0 ? std::make_pair(lo, hi) : std::make_pair(0.0, 0.0));
   (void)all_lo;
   return static_cast<int>(all_hi) + 1;
 }
 
 render::Drawable make_drawable(const mesh::Mesh& input, const ObjectSpec& o, Extracted x, const SceneSpec& spec,
-                       BuiltScene& out, const SceneContext& context) {
+                               BuiltScene& out, const SceneContext& context) {
   render::Drawable d;
   d.mesh = std::move(x.surface);
   d.edges = std::move(x.edges);
@@ -281,8 +285,8 @@ render::Drawable make_drawable(const mesh::Mesh& input, const ObjectSpec& o, Ext
   // Loaded even when unused, so that a misspelt map is reported, not ignored.
   render::ColorMap color_map = render::ColorMap::from_name_or_file(o.colormap);
   if (o.mode == ObjectMode::Partition) {
-    const int count = partition_count(input, o, spec.syntax == SceneSpec::Syntax::Flags ? "--partition" : "partition_field",
-                                      context);
+    const int count =
+        partition_count(input, o, spec.syntax == SceneSpec::Syntax::Flags ? "--partition" : "partition_field", context);
     d.color_by = o.partition_field;
     d.color_map = categorical_map(count);
     d.range = std::make_pair(-0.5, count - 0.5);
@@ -335,7 +339,8 @@ void add_texture_slices(const mesh::Mesh& input, const ObjectSpec& o, const Scen
   }
   const render::ColorMap color_map = render::ColorMap::from_name_or_file(o.colormap);
   const auto range =
-      o.range ? *o.range : global_range(context, mesh::value_range(f->data, f->data.components() > 1 ? o.component : 0));
+      o.range ? *o.range
+              : global_range(context, mesh::value_range(f->data, f->data.components() > 1 ? o.component : 0));
   for (const filters::Plane& plane : o.slices) {
     render::Drawable d;
     d.texture_slice = render::TextureSlice{plane.origin, plane.normal, volume.mesh, volume.locator};
@@ -410,8 +415,8 @@ render::Camera place_camera(const CameraSpec& spec, const Aabb& bounds, int widt
   return camera;
 }
 
-mesh::Mesh apply_pipeline(const mesh::Mesh& source, const std::vector<PipelineStep>& steps,
-                          const SceneContext& context, std::vector<std::string>* warnings) {
+mesh::Mesh apply_pipeline(const mesh::Mesh& source, const std::vector<PipelineStep>& steps, const SceneContext& context,
+                          std::vector<std::string>* warnings) {
   BuiltScene out;
   FilterRun run{out, context, {}, {}};
   ObjectSpec o;
@@ -443,10 +448,18 @@ BuiltScene build_scene(const SceneSpec& spec, const SceneContext& context) {
       }
       run.path = o.input;
       run.original = true;
-      const mesh::Mesh input = run_pipeline(it->second, o, run);
+      mesh::Mesh input = run_pipeline(it->second, o, run);
       // The dimension over every rank: a rank without cells must take the path the others take.
       double local_dimension = input.dimension(), dimension = local_dimension;
       if (context.min_max) context.min_max(std::span<double>(&local_dimension, 1), std::span<double>(&dimension, 1));
+      // Cells a pipeline kept (clipped, thresholded) get seams of their own, so that their
+      // boundary shows no faces between ranks and its shading no seam.
+      if (!run.original && dimension == 3 && context.adopt_volume) {
+        Stopwatch clock;
+        run.path = context.adopt_volume(input, o.input);
+        run.original = true;
+        out.filter_s += clock.seconds();
+      }
       if (o.source == ObjectSpec::Source::Boundary && dimension != 3)
         fail("boundary of {} asked for, but it has no 3D cells", o.input);
       if (o.source == ObjectSpec::Source::TextureSlice) {
@@ -457,6 +470,8 @@ BuiltScene build_scene(const SceneSpec& spec, const SceneContext& context) {
           dimension == 3 && (o.source == ObjectSpec::Source::Auto || o.source == ObjectSpec::Source::Boundary);
       Extracted x = volume ? extract_volume(input, o, run) : extract_surface(input, o, run);
       out.scene.add(make_drawable(input, o, std::move(x), spec, out, context));
+    } catch (const parallel::RemoteError&) {
+      throw;  // another rank's, agreed already: passed on as it is, or the ranks fall out of step
     } catch (const Error& e) {
       if (o.name.empty()) throw;
       throw Error(fmt::format("{}: {}", o.name, e.what()));

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "insitu/scene_spec.hpp"
+#include "parallel/seam_normals.hpp"
 #include "render/camera.hpp"
 #include "render/renderer.hpp"
 #include "render/scene.hpp"
-#include "insitu/scene_spec.hpp"
-#include "parallel/seam_normals.hpp"
 
 namespace strata::insitu {
 
@@ -19,7 +19,7 @@ struct BuiltScene {
   render::Scene scene;
   render::Camera camera;
   render::RenderOptions options;
-  render::Annotations annotations;            ///< to draw over the frame (draw_annotations)
+  render::Annotations annotations;    ///< to draw over the frame (draw_annotations)
   double read_s = 0, filter_s = 0;    ///< time reading inputs, and inside the filters
   std::vector<std::string> warnings;  ///< e.g. isovalues outside the field's range
 };
@@ -44,6 +44,10 @@ struct SceneContext {
   /// Set: per cell of input `path`, the faces (bit f: the shape's face f) shared with cells on
   /// other ranks, which the boundary must not show (filters::BoundaryOptions::interior_faces).
   std::function<std::span<const std::uint8_t>(const std::string& path)> interior_faces{};
+  /// Set: a volume made on this rank by an object's pipeline from source `path` (the cells
+  /// a clip or threshold kept) gets its own seams with the other ranks, as a source has;
+  /// returns the name under which finish_surface and interior_faces then know it. Collective.
+  std::function<std::string(mesh::Mesh& volume, const std::string& path)> adopt_volume{};
 };
 
 /// Throws strata::Error for unreadable inputs, missing fields (the message lists those
@@ -52,8 +56,8 @@ BuiltScene build_scene(const SceneSpec& spec, const SceneContext& context = {});
 
 /// The source after `steps` (what an extract writes); the filters' warnings are appended to
 /// `warnings`. Collective on a distributed context, as build_scene is.
-mesh::Mesh apply_pipeline(const mesh::Mesh& source, const std::vector<PipelineStep>& steps,
-                          const SceneContext& context, std::vector<std::string>* warnings = nullptr);
+mesh::Mesh apply_pipeline(const mesh::Mesh& source, const std::vector<PipelineStep>& steps, const SceneContext& context,
+                          std::vector<std::string>* warnings = nullptr);
 
 /// The camera of `spec` for a scene with these bounds (see CameraSpec).
 render::Camera place_camera(const CameraSpec& spec, const Aabb& bounds, int width, int height);

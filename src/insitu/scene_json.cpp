@@ -215,7 +215,8 @@ void read_style(const SceneValue& n, ObjectSpec& o) {
     if (!(o.opacity > 0 && o.opacity <= 1)) n["opacity"].error("{} is not in (0, 1] (1 is opaque)", o.opacity);
   }
   if (n.has("cull_back_faces")) o.cull_back_faces = n["cull_back_faces"].boolean();
-  if (n.has("shading")) o.shading = n["shading"].choice({"phong", "gouraud"}) == 0 ? render::Shading::Phong : render::Shading::Gouraud;
+  if (n.has("shading"))
+    o.shading = n["shading"].choice({"phong", "gouraud"}) == 0 ? render::Shading::Phong : render::Shading::Gouraud;
 }
 
 ObjectSpec read_object(const SceneValue& n, const std::string& what, const std::string& base_dir) {
@@ -292,7 +293,6 @@ void read_parallel(const SceneValue& n, ParallelSpec& p) {
   if (n.has("weights")) p.weights = n["weights"].string();
 }
 
-
 }  // namespace
 
 SceneSpec parse_scene_json(std::string_view text, const std::string& what, const std::string& base_dir) {
@@ -305,7 +305,8 @@ SceneSpec parse_scene_json(std::string_view text, const std::string& what, const
   }
   const SceneValue root(doc, "", what);
   if (!doc.is_object()) fail("{}: expected a JSON object at the top, got {}", what, scene_type_name(doc));
-  root.expect_object({"objects", "camera", "size", "background", "ssaa", "scalar_bar", "axes", "bounding_box", "parallel"});
+  root.expect_object(
+      {"objects", "camera", "size", "background", "ssaa", "scalar_bar", "axes", "bounding_box", "parallel"});
   SceneSpec spec;
   if (!root.has("objects")) fail("{}: needs \"objects\": the list of things to draw", what);
   const SceneValue objects = root["objects"];

@@ -48,12 +48,12 @@ struct PipelineStep {
   /// Slice with `relative`: where the one plane's origin lies in the bounds, likewise.
   Vec3d offsets{};
   bool relative = false;
-  double min = 0, max = 0;             ///< Threshold: the kept range
+  double min = 0, max = 0;  ///< Threshold: the kept range
 };
 
 /// One thing to draw: a filter applied to an input mesh, and its style.
 struct ObjectSpec {
-  std::string name;   ///< how messages call it: "objects[2]", "--contour gauss=0.3"
+  std::string name;  ///< how messages call it: "objects[2]", "--contour gauss=0.3"
   /// The source it draws (sources.hpp): a name published to the Session, else a mesh file
   /// (.vtu, .pvtu, .vtp, .vtk, .msh) read on first use.
   std::string input;
@@ -119,8 +119,8 @@ struct SceneSpec {
   int width = 1280, height = 1024;
   render::Rgba8 background{82, 87, 110, 255};  ///< ParaView's default (0.32, 0.34, 0.43)
   bool ssaa = false;
-  render::Annotations annotations;    ///< scalar bar and axes triad (overlays)
-  bool bounding_box = false;  ///< the drawn bounds' edges, as depth-tested white lines
+  render::Annotations annotations;  ///< scalar bar and axes triad (overlays)
+  bool bounding_box = false;        ///< the drawn bounds' edges, as depth-tested white lines
   ParallelSpec parallel;
 };
 

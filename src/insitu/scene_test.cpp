@@ -9,11 +9,11 @@
 
 #include "core/error.hpp"
 #include "filters/measure.hpp"
+#include "insitu/scene_builder.hpp"
+#include "insitu/scene_json.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/generate.hpp"
 #include "mesh/topology.hpp"
-#include "insitu/scene_builder.hpp"
-#include "insitu/scene_json.hpp"
 
 namespace strata::insitu {
 namespace scene_test {

@@ -68,14 +68,15 @@ struct TopologyKey {
 
 TopologyKey key_of(const mesh::Mesh& m) {
   TopologyKey k{m.geometry().index(), m.cell_count(), m.point_count(), nullptr};
-  if (const auto* u = std::get_if<mesh::UnstructuredMesh>(&m.geometry())) k.connectivity = u->connectivity().layout().base[0];
+  if (const auto* u = std::get_if<mesh::UnstructuredMesh>(&m.geometry()))
+    k.connectivity = u->connectivity().layout().base[0];
   return k;
 }
 
 }  // namespace session_detail
 
-using session_detail::TopologyKey;
 using session_detail::key_of;
+using session_detail::TopologyKey;
 
 SessionOptions SessionOptions::from_node(const Node& options) {
   SessionOptions o;
@@ -84,7 +85,8 @@ SessionOptions SessionOptions::from_node(const Node& options) {
   for (const Node& n : options.children()) {
     const std::string& key = n.name();
     if (key == "mpi_comm") {
-      if (!n.is_int64()) fail("{}: expected the Fortran handle of a communicator (MPI_Comm_c2f), got {}", n.path(), n.kind_name());
+      if (!n.is_int64())
+        fail("{}: expected the Fortran handle of a communicator (MPI_Comm_c2f), got {}", n.path(), n.kind_name());
       o.comm = MPI_Comm_f2c(static_cast<MPI_Fint>(n.as_int64()));
     } else if (key == "actions_file") {
       o.actions_file = option_string(n);
@@ -252,6 +254,10 @@ void Session::State::render(const PlannedRender& planned) {
   ParallelFrame frame;
   try {
     frame = render_distributed(*sources, planned.spec);
+  } catch (const parallel::RemoteError& e) {
+    // Agreed already, and the same on every rank: named, but still a RemoteError, so that
+    // the enclosing agreement passes it on instead of agreeing a second time.
+    throw parallel::RemoteError(e.origin(), fmt::format("{}: {}", planned.name, e.what()));
   } catch (const Error& e) {
     throw Error(fmt::format("{}: {}", planned.name, e.what()));
   }
@@ -294,7 +300,8 @@ double Session::State::reduce(std::string_view name, Reduction reduction) {
     return v;
   });
   const double lo = comm.min(local[0]), hi = comm.max(local[1]);
-  const double count = comm.sum(static_cast<double>(sources->piece(source).mesh.fields().find(std::string(name))->data.size()));
+  const double count =
+      comm.sum(static_cast<double>(sources->piece(source).mesh.fields().find(std::string(name))->data.size()));
   const double sum = comm.sum(local[2]);
   switch (reduction) {
     case Reduction::Min:

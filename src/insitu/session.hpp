@@ -57,8 +57,8 @@ struct SessionOptions {
   std::string actions_file;       ///< actions run by an execute() given none (JSON)
   std::string default_dir = ".";  ///< where images and extracts go (relative names)
   Exceptions exceptions = Exceptions::Catch;
-  int threads = 0;                ///< worker threads per rank; 0: the cores this rank may use
-  bool static_topology = false;   ///< every publish keeps the first one's cells and connectivity
+  int threads = 0;               ///< worker threads per rank; 0: the cores this rank may use
+  bool static_topology = false;  ///< every publish keeps the first one's cells and connectivity
   /// Where the one log line per failure goes (rank 0 only); default: stderr.
   std::function<void(const std::string& line)> log{};
 
@@ -72,13 +72,13 @@ struct SessionOptions {
 struct StepReport {
   std::int64_t cycle = 0;
   double time = 0;
-  std::vector<std::string> images;     ///< PNG files written
-  std::vector<std::string> extracts;   ///< .pvtu files written
-  std::vector<std::string> triggers;   ///< triggers whose condition held
-  std::vector<std::string> warnings;   ///< e.g. isovalues outside the field's range
-  double publish_s = 0, execute_s = 0; ///< this rank's time in the last publish and execute
-  double filter_s = 0, render_s = 0;   ///< of execute_s: filters (slowest rank) and frames
-  std::size_t triangles = 0;           ///< drawn, over all ranks, in the last scene
+  std::vector<std::string> images;      ///< PNG files written
+  std::vector<std::string> extracts;    ///< .pvtu files written
+  std::vector<std::string> triggers;    ///< triggers whose condition held
+  std::vector<std::string> warnings;    ///< e.g. isovalues outside the field's range
+  double publish_s = 0, execute_s = 0;  ///< this rank's time in the last publish and execute
+  double filter_s = 0, render_s = 0;    ///< of execute_s: filters (slowest rank) and frames
+  std::size_t triangles = 0;            ///< drawn, over all ranks, in the last scene
 };
 
 class Session {

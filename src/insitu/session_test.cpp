@@ -121,9 +121,7 @@ TEST_F(SessionTest, ExecuteRendersEveryCycleAndSeesTheSolversChanges) {
 
 TEST_F(SessionTest, ActionsFileIsRunWhenExecuteGetsNone) {
   Solver solver;
-  {
-    std::ofstream((dir_ / "actions.json").string()) << kContourScene;
-  }
+  { std::ofstream((dir_ / "actions.json").string()) << kContourScene; }
   SessionOptions o = options();
   o.actions_file = (dir_ / "actions.json").string();
   Session session(o);

@@ -10,8 +10,8 @@
 namespace strata::insitu {
 namespace {
 
-using parallel::LocalPiece;
 using parallel::kGlobalPointIds;
+using parallel::LocalPiece;
 
 bool is_pvtu(const std::string& path) { return path.size() > 5 && path.compare(path.size() - 5, 5, ".pvtu") == 0; }
 
@@ -60,8 +60,20 @@ void Sources::publish(const std::string& name, mesh::Mesh mesh, bool same_topolo
   times_.seams_s += clock.seconds();
 }
 
+std::string Sources::adopt(mesh::Mesh& volume, const std::string& source) {
+  const std::string name = fmt::format("{} (pipeline {})", source, derived_.size() + 1);
+  Stopwatch clock;
+  LocalPiece piece = parallel::collectively(comm_, [&] { return parallel::identify_in_place(comm_, volume); });
+  piece.mesh.add_field({kGlobalPointIds, mesh::Association::Point, DataArray::owned(piece.global_points)});
+  volume = piece.mesh;  // shares the arrays, with the ids the seam normals need
+  derived_[name] = std::move(piece);
+  times_.seams_s += clock.seconds();
+  return name;
+}
+
 const LocalPiece& Sources::piece(const std::string& name) {
   if (auto p = published_.find(name); p != published_.end()) return p->second.piece;
+  if (auto d = derived_.find(name); d != derived_.end()) return d->second;
   auto it = files_.find(name);
   if (it == files_.end()) it = files_.emplace(name, load(name)).first;
   return it->second;
@@ -127,7 +139,7 @@ SceneContext Sources::context() {
   c.source = [this](const std::string& name) { return piece(name).mesh; };  // shares the arrays
   if (comm_.size() == 1) return c;
   c.min_max = [this](std::span<double> lo, std::span<double> hi) {
-    comm_.agree("");  // a rank that failed earlier in build_scene meets the others here
+    comm_.agree("");              // a rank that failed earlier in build_scene meets the others here
     for (double& v : lo) v = -v;  // one reduction: max of -lo and of hi
     std::vector<double> both(lo.begin(), lo.end());
     both.insert(both.end(), hi.begin(), hi.end());
@@ -142,6 +154,10 @@ SceneContext Sources::context() {
   };
   c.interior_faces = [this](const std::string& path) -> std::span<const std::uint8_t> {
     return piece(path).interface_faces;
+  };
+  c.adopt_volume = [this](mesh::Mesh& volume, const std::string& path) {
+    comm_.agree("");
+    return adopt(volume, path);
   };
   return c;
 }

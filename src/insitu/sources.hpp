@@ -56,6 +56,14 @@ class Sources {
   /// How many times the seams of published sources were found (not kept), for tests.
   int seam_searches() const { return seam_searches_; }
 
+  /// Gives `volume` (this rank's part of a volume a pipeline made from `source`) seams of its
+  /// own, matched by coordinates as a published mesh's are, and labels it with the
+  /// "GlobalPointIds" field; returns the name piece() then knows it by, until
+  /// forget_derived(). Collective.
+  std::string adopt(mesh::Mesh& volume, const std::string& source);
+  /// Drops the volumes adopt() made (render_distributed calls it before each scene).
+  void forget_derived() { derived_.clear(); }
+
   /// This rank's piece of `name`: a published source, else the file of that name
   /// (collective the first time a file is asked for).
   const parallel::LocalPiece& piece(const std::string& name);
@@ -82,6 +90,7 @@ class Sources {
   DistributeOptions options_;
   std::map<std::string, parallel::LocalPiece> files_;
   std::map<std::string, Published> published_;
+  std::map<std::string, parallel::LocalPiece> derived_;  ///< adopt()'s, by the names it gave
   DistributeTimes times_;
   parallel::Partition last_partition_;
   int seam_searches_ = 0;

@@ -12,7 +12,29 @@
 namespace strata::insitu {
 
 struct TriggerExpression::Term {
-  enum class Op { Integer, Float, Bool, Cycle, Time, Reduce, Neg, Add, Sub, Mul, Div, Mod, Eq, Ne, Lt, Le, Gt, Ge, And, Or, Not };
+  enum class Op {
+    Integer,
+    Float,
+    Bool,
+    Cycle,
+    Time,
+    Reduce,
+    Neg,
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Mod,
+    Eq,
+    Ne,
+    Lt,
+    Le,
+    Gt,
+    Ge,
+    And,
+    Or,
+    Not
+  };
   enum class Type { Integer, Float, Bool };
   Op op = Op::Integer;
   Type type = Type::Integer;
@@ -55,7 +77,8 @@ class Parser {
   TermPtr parse_condition() {
     if (token_.kind == Token::Kind::End) error(1, "the condition is empty");
     TermPtr root = parse_or();
-    if (token_.kind != Token::Kind::End) error(token_.column, "unexpected '{}' after the end of the condition", token_.text);
+    if (token_.kind != Token::Kind::End)
+      error(token_.column, "unexpected '{}' after the end of the condition", token_.text);
     if (root->type != Term::Type::Bool)
       error(1, "the condition must be true or false, got {} (compare it: cycle() % 10 == 0)", type_name(root->type));
     return root;
@@ -87,7 +110,8 @@ class Parser {
     if (at_ >= text_.size()) return;
     const char c = text_[at_];
     const auto next = [&](std::size_t k) { return at_ + k < text_.size() ? text_[at_ + k] : '\0'; };
-    if (std::isdigit(static_cast<unsigned char>(c)) || (c == '.' && std::isdigit(static_cast<unsigned char>(next(1))))) {
+    if (std::isdigit(static_cast<unsigned char>(c)) ||
+        (c == '.' && std::isdigit(static_cast<unsigned char>(next(1))))) {
       lex_number();
     } else if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
       const std::size_t start = at_;
@@ -103,7 +127,8 @@ class Parser {
     } else {
       const std::string_view two = text_.substr(at_, 2);
       if (two == "&&" || two == "||")
-        error(token_.column, "'{}' is not in Ascent's expression language: write '{}'", two, two == "&&" ? "and" : "or");
+        error(token_.column, "'{}' is not in Ascent's expression language: write '{}'", two,
+              two == "&&" ? "and" : "or");
       if (two == "==" || two == "!=" || two == "<=" || two == ">=") {
         token_.kind = Token::Kind::Symbol;
         token_.text = std::string(two);
@@ -151,7 +176,8 @@ class Parser {
   TermPtr logical(Term::Op op, std::size_t column, TermPtr left, TermPtr right, std::string_view spelling) const {
     for (const TermPtr& side : {left, right})
       if (side != nullptr && side->type != Term::Type::Bool)
-        error(column, "'{}' needs true or false on {}, got {}", spelling, right ? "both sides" : "its right", type_name(side->type));
+        error(column, "'{}' needs true or false on {}, got {}", spelling, right ? "both sides" : "its right",
+              type_name(side->type));
     Term term;
     term.op = op;
     term.type = Term::Type::Bool;
@@ -318,9 +344,12 @@ class Parser {
     if (name == "and" || name == "or" || name == "not") error(term.column, "expected a value, got '{}'", name);
     advance();
     if (!is_symbol("(")) {
-      if (name == "true" || name == "false") error(term.column, "write '{}' as Ascent does: {}", name, name == "true" ? "True" : "False");
-      error(term.column, "unknown name '{}' (strata's conditions read cycle(), time() and min/max/avg(field('name')); "
-            "queries are not supported)", name);
+      if (name == "true" || name == "false")
+        error(term.column, "write '{}' as Ascent does: {}", name, name == "true" ? "True" : "False");
+      error(term.column,
+            "unknown name '{}' (strata's conditions read cycle(), time() and min/max/avg(field('name')); "
+            "queries are not supported)",
+            name);
     }
     advance();
     if (name == "cycle" || name == "time") {
@@ -333,7 +362,8 @@ class Parser {
       if (!is_name("field")) error(token_.column, "{}() takes field('name'), got {}", name, describe(token_));
       advance();
       expect_symbol("(");
-      if (token_.kind != Token::Kind::String) error(token_.column, "expected a quoted field name, got {}", describe(token_));
+      if (token_.kind != Token::Kind::String)
+        error(token_.column, "expected a quoted field name, got {}", describe(token_));
       term.field = token_.text;
       if (term.field.empty()) error(token_.column, "the field name is empty");
       advance();
@@ -347,8 +377,8 @@ class Parser {
       if (!known) fields.push_back(term.field);
       return make(std::move(term));
     }
-    error(term.column, "unknown function '{}' (strata's conditions read cycle(), time() and min/max/avg(field('name')))",
-          name);
+    error(term.column,
+          "unknown function '{}' (strata's conditions read cycle(), time() and min/max/avg(field('name')))", name);
   }
 
   std::string_view text_;
@@ -389,7 +419,8 @@ class Evaluator {
         out.number = context_.time;
         return out;
       case Term::Op::Reduce:
-        if (!context_.reduce) error(term, "no field reductions here ({}(field('{}')))", reduction_name(term.reduction), term.field);
+        if (!context_.reduce)
+          error(term, "no field reductions here ({}(field('{}')))", reduction_name(term.reduction), term.field);
         out.number = context_.reduce(term.field, term.reduction);
         return out;
       case Term::Op::Not:

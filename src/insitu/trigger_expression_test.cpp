@@ -81,16 +81,16 @@ TEST(TriggerExpression, LogicUsesAscentsSpellings) {
   EXPECT_TRUE(eval("True and not False"));
   EXPECT_TRUE(eval("(1 == 1) and (3 <= 3)"));
   EXPECT_FALSE(eval("(2.3 != 2.3) or (3 > 3)"));
-  EXPECT_TRUE(eval("not (55 < 59) or 1 == 1"));   // not binds tighter than or
-  EXPECT_FALSE(eval("not 1 == 1 and True"));       // not applies to the comparison
-  EXPECT_TRUE(eval("False and False or True"));   // and binds tighter than or
+  EXPECT_TRUE(eval("not (55 < 59) or 1 == 1"));  // not binds tighter than or
+  EXPECT_FALSE(eval("not 1 == 1 and True"));     // not applies to the comparison
+  EXPECT_TRUE(eval("False and False or True"));  // and binds tighter than or
   EXPECT_TRUE(eval("(1 < 2) == True"));
 }
 
 TEST(TriggerExpression, ReductionsRunOnlyWhenReached) {
   FakeContext fake;
-  const TriggerExpression e = TriggerExpression::parse(
-      "cycle() % 10 == 0 and max(field('pressure')) > 3 or min(field(\"energy\")) < 0");
+  const TriggerExpression e =
+      TriggerExpression::parse("cycle() % 10 == 0 and max(field('pressure')) > 3 or min(field(\"energy\")) < 0");
   EXPECT_EQ(e.fields(), (std::vector<std::string>{"pressure", "energy"}));
   EXPECT_FALSE(e.evaluate(fake.context(5, 0)));  // the and fails first: only the min is asked
   EXPECT_EQ(fake.calls, (std::vector<std::string>{"min:energy"}));
@@ -110,19 +110,24 @@ TEST(TriggerExpression, ReductionsRunOnlyWhenReached) {
 TEST(TriggerExpression, ErrorsNameTheColumn) {
   EXPECT_EQ(parse_error("(cycle( > 3"), "condition: column 9: expected ')', got '>'");
   EXPECT_EQ(parse_error("(1 < 2"), "condition: column 7: expected ')', got the end");
-  EXPECT_EQ(parse_error("cycle()"), "condition: column 1: the condition must be true or false, got an integer "
-                                    "(compare it: cycle() % 10 == 0)");
-  EXPECT_EQ(parse_error("max(field('p'))"), "condition: column 1: the condition must be true or false, got a float "
-                                            "(compare it: cycle() % 10 == 0)");
+  EXPECT_EQ(parse_error("cycle()"),
+            "condition: column 1: the condition must be true or false, got an integer "
+            "(compare it: cycle() % 10 == 0)");
+  EXPECT_EQ(parse_error("max(field('p'))"),
+            "condition: column 1: the condition must be true or false, got a float "
+            "(compare it: cycle() % 10 == 0)");
   EXPECT_EQ(parse_error(""), "condition: column 1: the condition is empty");
-  EXPECT_THAT(parse_error("cycle() > 1 && True"), HasSubstr("column 13: '&&' is not in Ascent's expression language: write 'and'"));
-  EXPECT_THAT(parse_error("True || False"), HasSubstr("column 6: '||' is not in Ascent's expression language: write 'or'"));
+  EXPECT_THAT(parse_error("cycle() > 1 && True"),
+              HasSubstr("column 13: '&&' is not in Ascent's expression language: write 'and'"));
+  EXPECT_THAT(parse_error("True || False"),
+              HasSubstr("column 6: '||' is not in Ascent's expression language: write 'or'"));
   EXPECT_THAT(parse_error("!True"), HasSubstr("column 1: '!' is not in Ascent's expression language: write 'not'"));
   EXPECT_THAT(parse_error("cycle() = 1"), HasSubstr("column 9: '=' does not compare: write '=='"));
   EXPECT_THAT(parse_error("1 < cycle() < 3"), HasSubstr("column 13: comparisons do not chain"));
   EXPECT_THAT(parse_error("cycle() + True == 1"), HasSubstr("column 9: '+' needs numbers, got true or false"));
   EXPECT_THAT(parse_error("time() % 2 == 0"), HasSubstr("column 8: '%' needs integers, got a float"));
-  EXPECT_THAT(parse_error("1 and True"), HasSubstr("column 3: 'and' needs true or false on both sides, got an integer"));
+  EXPECT_THAT(parse_error("1 and True"),
+              HasSubstr("column 3: 'and' needs true or false on both sides, got an integer"));
   EXPECT_THAT(parse_error("not 3"), HasSubstr("column 1: 'not' needs true or false on its right, got an integer"));
   EXPECT_THAT(parse_error("True < False"), HasSubstr("column 6: '<' cannot compare true or false with true or false"));
   EXPECT_THAT(parse_error("max_pressure > 3"), HasSubstr("column 1: unknown name 'max_pressure'"));
@@ -132,7 +137,8 @@ TEST(TriggerExpression, ErrorsNameTheColumn) {
   EXPECT_THAT(parse_error("max(field('p) > 3"), HasSubstr("column 11: the string has no closing '"));
   EXPECT_THAT(parse_error("cycle() > 1 2"), HasSubstr("column 13: unexpected '2' after the end of the condition"));
   EXPECT_THAT(parse_error("true"), HasSubstr("column 1: write 'true' as Ascent does: True"));
-  EXPECT_THAT(parse_error("cycle() > 99999999999999999999"), HasSubstr("column 11: 99999999999999999999 does not fit an int64"));
+  EXPECT_THAT(parse_error("cycle() > 99999999999999999999"),
+              HasSubstr("column 11: 99999999999999999999 does not fit an int64"));
   EXPECT_THAT(parse_error("cycle() > 1 $"), HasSubstr("column 13: unexpected character '$'"));
   EXPECT_THAT(error_of([] { (void)TriggerExpression::parse("(", "triggers/t1/params/condition"); }),
               HasSubstr("triggers/t1/params/condition: column 2: expected a value, got the end"));

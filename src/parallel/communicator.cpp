@@ -89,7 +89,8 @@ void Communicator::barrier() const {
 }
 
 void Communicator::allreduce(std::span<double> values, ReduceOp op) const {
-  if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, mpi_op(op), comm_);
+  if (size_ > 1)
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, mpi_op(op), comm_);
 }
 
 void Communicator::allreduce(std::span<std::int64_t> values, ReduceOp op) const {

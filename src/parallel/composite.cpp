@@ -2,8 +2,10 @@
 
 #include <array>
 #include <limits>
+#include <new>
 
 #include "core/error.hpp"
+#include "core/fault_injection.hpp"
 #include "core/timer.hpp"
 #include "parallel/composite_schedule.hpp"
 #include "parallel/rle.hpp"
@@ -62,11 +64,18 @@ struct Exchange {
   std::vector<PixelRect> rect_in, rect_out;
 };
 
+/// Runs one exchange inside the ranks' fault agreement: a rank that fails (encoding, merging)
+/// still sends an empty message where its data was due and receives what is due to it, so
+/// that no rank waits forever; then every rank agrees, and all throw if any failed.
 void run_exchange(const Communicator& comm, const Exchange& x, int tag, render::Framebuffer& image, bool rle,
                   Decode mode, CompositeStats& s) {
   std::vector<MPI_Request> recv(x.from.size()), send(x.to.size());
   Buffers& rb = recv_buffers();
   Buffers& sb = send_buffers();
+  std::string error;
+  auto note = [&](const std::exception& e) {
+    if (error.empty()) error = dynamic_cast<const std::bad_alloc*>(&e) ? "out of memory" : e.what();
+  };
   // Every receive first, so that no send waits for its receiver to get there.
   for (std::size_t k = 0; k < x.from.size(); ++k) {
     const std::size_t cap = max_encoded_bytes(x.rect_in[k], rle);
@@ -76,21 +85,36 @@ void run_exchange(const Communicator& comm, const Exchange& x, int tag, render::
   }
   for (std::size_t k = 0; k < x.to.size(); ++k) {
     std::byte* out = sb.get(k, max_encoded_bytes(x.rect_out[k], rle));
-    const std::size_t n = encode_rect(image, x.rect_out[k], rle, out);
+    std::size_t n = 0;
+    try {
+      if (error.empty()) {
+        inject_fault("composite");
+        n = encode_rect(image, x.rect_out[k], rle, out);
+      }
+    } catch (const std::exception& e) {
+      note(e);
+    }
     MPI_Isend(out, static_cast<int>(n), MPI_BYTE, x.to[k], tag, comm.handle(), &send[k]);
     s.bytes_sent += n;
     ++s.messages;
   }
-  // Merge in arrival order: the merge rule makes the order irrelevant.
+  // Merge in arrival order: the merge rule makes the order irrelevant. (An empty message is
+  // a failed sender's: nothing to merge.)
   for (std::size_t done = 0; done < recv.size(); ++done) {
     int k = 0;
     MPI_Status status;
     MPI_Waitany(static_cast<int>(recv.size()), recv.data(), &k, &status);
     int bytes = 0;
     MPI_Get_count(&status, MPI_BYTE, &bytes);
-    decode_into({rb.slots[static_cast<std::size_t>(k)].data(), static_cast<std::size_t>(bytes)}, image, mode);
+    if (bytes == 0 || !error.empty()) continue;
+    try {
+      decode_into({rb.slots[static_cast<std::size_t>(k)].data(), static_cast<std::size_t>(bytes)}, image, mode);
+    } catch (const std::exception& e) {
+      note(e);
+    }
   }
   MPI_Waitall(static_cast<int>(send.size()), send.data(), MPI_STATUSES_IGNORE);
+  comm.agree(error);
 }
 
 }  // namespace

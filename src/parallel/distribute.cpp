@@ -203,8 +203,7 @@ PointIdentity identify_points(const Communicator& comm, const mesh::Mesh& local)
   std::vector<std::int64_t> rank_counts(static_cast<std::size_t>(p), 0);
   rank_counts[static_cast<std::size_t>(comm.rank())] = static_cast<std::int64_t>(ncells);
   comm.allreduce(rank_counts, ReduceOp::Sum);
-  id.cell_offset =
-      std::accumulate(rank_counts.begin(), rank_counts.begin() + comm.rank(), std::int64_t{0});
+  id.cell_offset = std::accumulate(rank_counts.begin(), rank_counts.begin() + comm.rank(), std::int64_t{0});
   if (p == 1) {
     std::iota(gid.begin(), gid.end(), 0);
   } else {
@@ -317,11 +316,7 @@ LocalPiece adopt_local_cells(const Communicator& comm, mesh::Mesh local) {
   std::vector<std::int64_t> all_cells(ncells);
   std::iota(all_cells.begin(), all_cells.end(), 0);
   piece.mesh = assemble_cells(
-      local, all_cells,
-      [&](std::int64_t q) {
-        return position[id.of(q)];
-      },
-      select_points(local, source_points));
+      local, all_cells, [&](std::int64_t q) { return position[id.of(q)]; }, select_points(local, source_points));
   copy_fields(local, source_points, all_cells, piece.mesh);
   piece.global_cells.resize(ncells);
   std::iota(piece.global_cells.begin(), piece.global_cells.end(), id.cell_offset);
@@ -330,7 +325,6 @@ LocalPiece adopt_local_cells(const Communicator& comm, mesh::Mesh local) {
     piece.interface_faces[f.cell] |= static_cast<std::uint8_t>(1u << f.local);
   return piece;
 }
-
 
 LocalPiece identify_in_place(const Communicator& comm, mesh::Mesh local) {
   const PointIdentity id = identify_points(comm, local);

@@ -7,6 +7,7 @@
 
 #include <zlib.h>
 
+#include "core/fault_injection.hpp"
 #include "core/timer.hpp"
 #include "render/geometry_stage.hpp"
 
@@ -186,7 +187,8 @@ void pack_piece(const PreparedDrawable& d, std::uint32_t k, const std::vector<st
 /// Appends a received piece to its drawable's assembly.
 void unpack_piece(BandReader& r, std::vector<Assembled>& drawables) {
   const auto h = r.get<PieceHeader>();
-  if (h.drawable >= drawables.size()) fail("sort-middle: rank {} sent drawable {} of {}", r.from, h.drawable, drawables.size());
+  if (h.drawable >= drawables.size())
+    fail("sort-middle: rank {} sent drawable {} of {}", r.from, h.drawable, drawables.size());
   Assembled& a = drawables[h.drawable];
   const auto base = static_cast<std::int32_t>(a.points.size() / 3);
   const auto line_base = static_cast<std::int32_t>(a.line_points.size() / 3);
@@ -231,7 +233,8 @@ render::Drawable style_of(const render::Drawable& source) {
 }
 
 mesh::Mesh cells_mesh(std::vector<float> points, mesh::CellShape shape, std::vector<std::int32_t> ids) {
-  return mesh::Mesh(mesh::UnstructuredMesh(DataArray::owned(std::move(points), 3), shape, DataArray::owned(std::move(ids))));
+  return mesh::Mesh(
+      mesh::UnstructuredMesh(DataArray::owned(std::move(points), 3), shape, DataArray::owned(std::move(ids))));
 }
 
 /// The band owner's scene: drawable k of every rank's scene becomes drawable k here.
@@ -246,7 +249,8 @@ render::Scene band_scene(const render::Scene& scene, std::vector<Assembled>& par
     } else {
       const std::size_t points = a.points.size() / 3;
       d.mesh = cells_mesh(std::move(a.points), mesh::CellShape::Triangle, std::move(a.triangles));
-      if (a.has_normals) d.mesh.add_field({"Normals", mesh::Association::Point, DataArray::owned(std::move(a.normals), 3)});
+      if (a.has_normals)
+        d.mesh.add_field({"Normals", mesh::Association::Point, DataArray::owned(std::move(a.normals), 3)});
       if (a.scalar_kind != 0 && !d.color_by.empty())
         d.mesh.add_field({d.color_by, a.scalar_kind == 1 ? mesh::Association::Point : mesh::Association::Cell,
                           DataArray::owned(std::move(a.scalars))});
@@ -332,21 +336,26 @@ void render_sort_middle(const Communicator& comm, const render::Scene& scene, co
   std::vector<std::vector<std::byte>> out(static_cast<std::size_t>(p));
   render::ScreenVertices sv;
   double pack_s = 0;
-  for (std::size_t k = 0; k < drawables.size(); ++k) {
-    const PreparedDrawable& d = drawables[k];
-    if (d.texture) fail("sort-middle: texture-mapped slices cannot travel to band owners (render them sort-last)");
-    std::vector<std::vector<std::uint32_t>> tris(static_cast<std::size_t>(p)), segs(static_cast<std::size_t>(p));
-    if (d.draws_surface()) sort_triangles(d, frame, tile_rows, p, sv, tris);
-    if (d.draws_lines() && d.line_count > 0) sort_segments(d, frame, tile_rows, p, segs);
-    Stopwatch pack_clock;
-    std::vector<std::uint32_t> remap(d.point_count);
-    std::vector<int> stamp(d.point_count, -1);
-    for (int o = 0; o < p; ++o) {
-      pack_piece(d, static_cast<std::uint32_t>(k), tris[o], segs[o], remap, stamp, o, out[o]);
-      if (o != comm.rank()) s.triangles_sent += tris[o].size();
+  // Each local stage runs inside the fault agreement, so that a rank failing in it stops
+  // every rank before the next exchange instead of leaving them waiting for its messages.
+  collectively(comm, [&] {
+    for (std::size_t k = 0; k < drawables.size(); ++k) {
+      const PreparedDrawable& d = drawables[k];
+      if (d.texture) fail("sort-middle: texture-mapped slices cannot travel to band owners (render them sort-last)");
+      std::vector<std::vector<std::uint32_t>> tris(static_cast<std::size_t>(p)), segs(static_cast<std::size_t>(p));
+      if (d.draws_surface()) sort_triangles(d, frame, tile_rows, p, sv, tris);
+      if (d.draws_lines() && d.line_count > 0) sort_segments(d, frame, tile_rows, p, segs);
+      Stopwatch pack_clock;
+      std::vector<std::uint32_t> remap(d.point_count);
+      std::vector<int> stamp(d.point_count, -1);
+      for (int o = 0; o < p; ++o) {
+        pack_piece(d, static_cast<std::uint32_t>(k), tris[o], segs[o], remap, stamp, o, out[o]);
+        if (o != comm.rank()) s.triangles_sent += tris[o].size();
+      }
+      pack_s += pack_clock.seconds();
     }
-    pack_s += pack_clock.seconds();
-  }
+    inject_fault("sort_middle");
+  });
   for (int o = 0; o < p; ++o)
     if (o != comm.rank()) s.bytes_sent += out[o].size();
   s.geometry_s = clock.seconds() - pack_s;
@@ -357,28 +366,32 @@ void render_sort_middle(const Communicator& comm, const render::Scene& scene, co
 
   // The band: every rank's primitives for these rows, in rank order, rasterized.
   clock.restart();
-  std::vector<Assembled> parts(drawables.size());
-  for (int r = 0; r < p; ++r) {
-    BandReader reader{in[r], r};
-    while (!reader.done()) unpack_piece(reader, parts);
-  }
-  const render::Scene band = band_scene(scene, parts);
   render::RenderOptions band_options = options;
   band_options.resolve_ssaa = false;
   band_options.tile_rows = band_rows(tile_rows, p, comm.rank());
-  render::Renderer renderer;
-  image = renderer.render(band, camera, band_options, &s.render);
+  std::vector<std::byte> mine;
+  collectively(comm, [&] {
+    std::vector<Assembled> parts(drawables.size());
+    for (int r = 0; r < p; ++r) {
+      BandReader reader{in[r], r};
+      while (!reader.done()) unpack_piece(reader, parts);
+    }
+    const render::Scene band = band_scene(scene, parts);
+    render::Renderer renderer;
+    image = renderer.render(band, camera, band_options, &s.render);
+    // Bands to rank 0, compressed by their owners in parallel.
+    if (p > 1 && !comm.is_root()) mine = pack_band(image, band_options.tile_rows, depth);
+  });
   s.raster_s = clock.seconds();
 
-  // Bands to rank 0, compressed by their owners in parallel.
   clock.restart();
   if (p > 1) {
-    std::vector<std::byte> mine;
-    if (!comm.is_root()) mine = pack_band(image, band_options.tile_rows, depth);
     s.band_bytes = mine.size();
     const auto bands = comm.gather(mine);
-    if (comm.is_root())
-      for (int r = 1; r < p; ++r) unpack_band(bands[r], r, band_rows(tile_rows, p, r), depth, image);
+    collectively(comm, [&] {
+      if (comm.is_root())
+        for (int r = 1; r < p; ++r) unpack_band(bands[r], r, band_rows(tile_rows, p, r), depth, image);
+    });
   }
   s.gather_s = clock.seconds();
   s.seconds = frame_clock.seconds();

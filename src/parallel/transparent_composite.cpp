@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/error.hpp"
+#include "core/fault_injection.hpp"
 #include "core/timer.hpp"
 #include "parallel/rle.hpp"
 
@@ -120,11 +121,15 @@ PixelRect composite_transparent(const Communicator& comm, render::Framebuffer& i
                                 CompositeStats* stats) {
   Stopwatch clock;
   const int p = comm.size(), me = comm.rank(), w = image.width();
-  if (layers < 1) fail("composite: {} transparent layers", layers);
-  if (!fragments.offsets.empty() && (fragments.width != image.width() || fragments.height != image.height() ||
-                                     fragments.offsets.size() != image.pixel_count() + 1))
-    fail("composite: fragments of a {}x{} image for a {}x{} one", fragments.width, fragments.height, image.width(),
-         image.height());
+  // Each local stage runs inside the fault agreement (communicator.hpp), so that a rank
+  // failing in it stops every rank before the next exchange.
+  collectively(comm, [&] {
+    if (layers < 1) fail("composite: {} transparent layers", layers);
+    if (!fragments.offsets.empty() && (fragments.width != image.width() || fragments.height != image.height() ||
+                                       fragments.offsets.size() != image.pixel_count() + 1))
+      fail("composite: fragments of a {}x{} image for a {}x{} one", fragments.width, fragments.height, image.width(),
+           image.height());
+  });
   Scratch& sc = scratch();
 
   // 1. The opaque surfaces, each rank keeping its finished band.
@@ -138,18 +143,21 @@ PixelRect composite_transparent(const Communicator& comm, render::Framebuffer& i
   sc.send.clear();
   sc.send_counts.assign(static_cast<std::size_t>(p), 0);
   sc.send_offsets.assign(static_cast<std::size_t>(p), 0);
-  for (int o = 0; o < p; ++o) {
-    const std::size_t before = sc.send.size();
-    const std::size_t n = append_fragments(fragments, regions[static_cast<std::size_t>(o)], w, sc.send);
-    if (sc.send.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-      fail("composite: too many fragments");
-    sc.send_offsets[static_cast<std::size_t>(o)] = static_cast<int>(before);
-    sc.send_counts[static_cast<std::size_t>(o)] = static_cast<int>(sc.send.size() - before);
-    if (o != me) {
-      s.bytes_sent += sc.send.size() - before;
-      s.fragments_sent += n;
+  collectively(comm, [&] {
+    inject_fault("transparent_composite");
+    for (int o = 0; o < p; ++o) {
+      const std::size_t before = sc.send.size();
+      const std::size_t n = append_fragments(fragments, regions[static_cast<std::size_t>(o)], w, sc.send);
+      if (sc.send.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+        fail("composite: too many fragments");
+      sc.send_offsets[static_cast<std::size_t>(o)] = static_cast<int>(before);
+      sc.send_counts[static_cast<std::size_t>(o)] = static_cast<int>(sc.send.size() - before);
+      if (o != me) {
+        s.bytes_sent += sc.send.size() - before;
+        s.fragments_sent += n;
+      }
     }
-  }
+  });
   if (p > 1) s.messages += static_cast<std::size_t>(p - 1);
   exchange(comm, sc);
   auto message = [&](int r) {
@@ -161,56 +169,58 @@ PixelRect composite_transparent(const Communicator& comm, render::Framebuffer& i
   // composited. First the band's lists gathered per pixel (counts, running sum, copy).
   const std::size_t area = region.area();
   const int rw = region.width();
-  auto local = [&](std::uint32_t i) {
-    const int y = static_cast<int>(i / static_cast<std::uint32_t>(w)),
-              x = static_cast<int>(i % static_cast<std::uint32_t>(w));
-    if (!region.contains(x, y)) fail("composite: a fragment for pixel ({}, {}) outside this rank's region", x, y);
-    return static_cast<std::size_t>(y - region.y0) * rw + static_cast<std::size_t>(x - region.x0);
-  };
-  std::vector<std::uint32_t>& offsets = sc.offsets;
-  offsets.assign(area + 1, 0);
-  std::size_t total = 0;
-  for (int r = 0; r < p; ++r)
-    for_each_pixel(message(r), [&](std::uint32_t pixel, std::uint32_t count, const std::byte*) {
-      offsets[local(pixel) + 1] += count;
-      total += count;
+  collectively(comm, [&] {
+    auto local = [&](std::uint32_t i) {
+      const int y = static_cast<int>(i / static_cast<std::uint32_t>(w)),
+                x = static_cast<int>(i % static_cast<std::uint32_t>(w));
+      if (!region.contains(x, y)) fail("composite: a fragment for pixel ({}, {}) outside this rank's region", x, y);
+      return static_cast<std::size_t>(y - region.y0) * rw + static_cast<std::size_t>(x - region.x0);
+    };
+    std::vector<std::uint32_t>& offsets = sc.offsets;
+    offsets.assign(area + 1, 0);
+    std::size_t total = 0;
+    for (int r = 0; r < p; ++r)
+      for_each_pixel(message(r), [&](std::uint32_t pixel, std::uint32_t count, const std::byte*) {
+        offsets[local(pixel) + 1] += count;
+        total += count;
+      });
+    for (std::size_t i = 0; i < area; ++i) offsets[i + 1] += offsets[i];
+    sc.merged.resize(total);
+    sc.cursor.assign(offsets.begin(), offsets.end() - 1);
+    for (int r = 0; r < p; ++r)
+      for_each_pixel(message(r), [&](std::uint32_t pixel, std::uint32_t count, const std::byte* body) {
+        std::uint32_t& c = sc.cursor[local(pixel)];
+        std::memcpy(sc.merged.data() + c, body, sizeof(ShadedFragment) * count);
+        c += count;
+      });
+    const std::vector<float>& opacity = fragments.opacity;
+    for (const ShadedFragment& f : sc.merged)
+      if (f.drawable >= opacity.size()) fail("composite: fragment of drawable {} of {}", f.drawable, opacity.size());
+    sc.touched.assign(area, 0);
+    std::atomic<std::size_t> dropped{0};
+    tbb::parallel_for(tbb::blocked_range<int>(region.y0, region.y1, 16), [&](const tbb::blocked_range<int>& rows) {
+      std::vector<ShadedFragment> list;
+      std::size_t rows_dropped = 0;
+      for (int y = rows.begin(); y < rows.end(); ++y)
+        for (int x = region.x0; x < region.x1; ++x) {
+          const std::size_t li = static_cast<std::size_t>(y - region.y0) * rw + static_cast<std::size_t>(x - region.x0);
+          if (offsets[li] == offsets[li + 1]) continue;
+          const std::size_t i = static_cast<std::size_t>(y) * w + x;
+          const float opaque_depth = image.depth()[i];
+          list.clear();
+          for (std::uint32_t k = offsets[li]; k < offsets[li + 1]; ++k)
+            if (sc.merged[k].depth < opaque_depth) list.push_back(sc.merged[k]);
+          if (list.empty()) continue;
+          std::sort(list.begin(), list.end(), render::composites_before);
+          const int n = static_cast<int>(std::min<std::size_t>(list.size(), static_cast<std::size_t>(layers)));
+          rows_dropped += list.size() - static_cast<std::size_t>(n);
+          render::composite_fragments(list.data(), n, opacity.data(), image.color() + 4 * i);
+          sc.touched[li] = 1;
+        }
+      dropped += rows_dropped;
     });
-  for (std::size_t i = 0; i < area; ++i) offsets[i + 1] += offsets[i];
-  sc.merged.resize(total);
-  sc.cursor.assign(offsets.begin(), offsets.end() - 1);
-  for (int r = 0; r < p; ++r)
-    for_each_pixel(message(r), [&](std::uint32_t pixel, std::uint32_t count, const std::byte* body) {
-      std::uint32_t& c = sc.cursor[local(pixel)];
-      std::memcpy(sc.merged.data() + c, body, sizeof(ShadedFragment) * count);
-      c += count;
-    });
-  const std::vector<float>& opacity = fragments.opacity;
-  for (const ShadedFragment& f : sc.merged)
-    if (f.drawable >= opacity.size()) fail("composite: fragment of drawable {} of {}", f.drawable, opacity.size());
-  sc.touched.assign(area, 0);
-  std::atomic<std::size_t> dropped{0};
-  tbb::parallel_for(tbb::blocked_range<int>(region.y0, region.y1, 16), [&](const tbb::blocked_range<int>& rows) {
-    std::vector<ShadedFragment> list;
-    std::size_t rows_dropped = 0;
-    for (int y = rows.begin(); y < rows.end(); ++y)
-      for (int x = region.x0; x < region.x1; ++x) {
-        const std::size_t li = static_cast<std::size_t>(y - region.y0) * rw + static_cast<std::size_t>(x - region.x0);
-        if (offsets[li] == offsets[li + 1]) continue;
-        const std::size_t i = static_cast<std::size_t>(y) * w + x;
-        const float opaque_depth = image.depth()[i];
-        list.clear();
-        for (std::uint32_t k = offsets[li]; k < offsets[li + 1]; ++k)
-          if (sc.merged[k].depth < opaque_depth) list.push_back(sc.merged[k]);
-        if (list.empty()) continue;
-        std::sort(list.begin(), list.end(), render::composites_before);
-        const int n = static_cast<int>(std::min<std::size_t>(list.size(), static_cast<std::size_t>(layers)));
-        rows_dropped += list.size() - static_cast<std::size_t>(n);
-        render::composite_fragments(list.data(), n, opacity.data(), image.color() + 4 * i);
-        sc.touched[li] = 1;
-      }
-    dropped += rows_dropped;
+    s.fragments_dropped = dropped;
   });
-  s.fragments_dropped = dropped;
 
   // 4. The finished bands to rank 0: pixels with something drawn or composited replace
   // rank 0's (the rest are the background there already, see composite()).
@@ -218,17 +228,19 @@ PixelRect composite_transparent(const Communicator& comm, render::Framebuffer& i
   if (options.gather && p > 1) {
     Stopwatch gather_clock;
     sc.send.clear();
-    if (me != 0 && !region.empty()) {
-      if (region.x0 != 0 || region.x1 != w) fail("composite: region not of whole rows");
-      sc.send.resize(max_encoded_bytes(region, options.rle));
-      const float* depth = image.depth();
-      const std::uint8_t* touched = sc.touched.data();
-      const std::size_t first = static_cast<std::size_t>(region.y0) * w;  // regions are whole rows
-      sc.send.resize(encode_rect(image, region, options.rle, sc.send.data(),
-                                 [&](std::size_t i) { return depth[i] < 1.0f || touched[i - first] != 0; }));
-      s.bytes_sent += sc.send.size();
-      ++s.messages;
-    }
+    collectively(comm, [&] {
+      if (me != 0 && !region.empty()) {
+        if (region.x0 != 0 || region.x1 != w) fail("composite: region not of whole rows");
+        sc.send.resize(max_encoded_bytes(region, options.rle));
+        const float* depth = image.depth();
+        const std::uint8_t* touched = sc.touched.data();
+        const std::size_t first = static_cast<std::size_t>(region.y0) * w;  // regions are whole rows
+        sc.send.resize(encode_rect(image, region, options.rle, sc.send.data(),
+                                   [&](std::size_t i) { return depth[i] < 1.0f || touched[i - first] != 0; }));
+        s.bytes_sent += sc.send.size();
+        ++s.messages;
+      }
+    });
     const int bytes = static_cast<int>(sc.send.size());
     sc.recv_counts.resize(static_cast<std::size_t>(p));
     sc.recv_offsets.resize(static_cast<std::size_t>(p));
@@ -242,9 +254,11 @@ PixelRect composite_transparent(const Communicator& comm, render::Framebuffer& i
     sc.recv.resize(all);
     MPI_Gatherv(sc.send.data(), bytes, MPI_BYTE, sc.recv.data(), sc.recv_counts.data(), sc.recv_offsets.data(),
                 MPI_BYTE, 0, comm.handle());
-    if (me == 0)
-      for (int r = 1; r < p; ++r)
-        if (!message(r).empty()) decode_into(message(r), image, Decode::Replace);  // empty: a rank without a region
+    collectively(comm, [&] {
+      if (me == 0)
+        for (int r = 1; r < p; ++r)
+          if (!message(r).empty()) decode_into(message(r), image, Decode::Replace);  // empty: a rank without a region
+    });
     held = me == 0 ? whole(image) : PixelRect{};
     s.gather_s = gather_clock.seconds();
   }
