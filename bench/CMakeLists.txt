@@ -1,6 +1,6 @@
 # Benchmarks: each prints JSON lines; the driver scripts beside them run the peer (VTK) on
 # the same data in the same invocation and report the ratio. Build with -O3 for figures.
-foreach(name io topology contour span_index raster texslice composite cost_model)
+foreach(name io topology contour span_index raster texslice composite cost_model insitu)
   add_executable(bench_${name} bench_${name}.cpp bench_common.hpp)
   target_link_libraries(bench_${name} PRIVATE strata strata_warnings nlohmann_json::nlohmann_json)
   # Outside build/bench (whose figures count) the benchmarks are only compile-checked, at

@@ -140,8 +140,9 @@ std::vector<PlannedRender> plan_renders(const Actions& actions, const std::strin
   std::vector<PlannedRender> out;
   for (const SceneAction& scene : actions.scenes) {
     std::vector<ObjectSpec> objects;
-    bool coloured = false;
+    bool coloured = false, strata_scene = false;
     for (const PlotAction& plot : scene.plots) {
+      strata_scene |= plot.type == PlotAction::Type::StrataScene;
       try {
         for (ObjectSpec& o : plot_objects(actions, plot, source)) {
           coloured |= !o.color_by.empty();
@@ -158,6 +159,8 @@ std::vector<PlannedRender> plan_renders(const Actions& actions, const std::strin
       const std::filesystem::path image = render_image_file(render, cycle);
       r.file = image.is_absolute() ? image.string() : (std::filesystem::path(default_dir) / image).string();
       r.spec.objects = objects;
+      // Messages name Ascent's keys, unless strata scenes (with their own keys) are mixed in.
+      if (!strata_scene) r.spec.syntax = SceneSpec::Syntax::Actions;
       r.spec.width = render.width;
       r.spec.height = render.height;
       r.spec.camera = camera_of(render.camera);

@@ -130,7 +130,8 @@ ParallelFrame render_distributed(Sources& inputs, const SceneSpec& spec, const P
   co.rle = options.rle;
   co.gather = true;
 
-  render::Renderer renderer;
+  render::Renderer own_renderer;
+  render::Renderer& renderer = options.renderer ? *options.renderer : own_renderer;
   render::Framebuffer work;
   render::TransparentFragments fragments;
   std::vector<double> totals, renders, composites, gathers;

@@ -30,6 +30,9 @@ struct ParallelRenderOptions {
   DistributeOptions distribute{};
   int frames = 1;      ///< render this many frames (timing: the median after the first)
   bool depth = false;  ///< rank 0 needs the depth buffer too (--depth)
+  /// A renderer the caller keeps across frames (a Session keeps one per render), so that its
+  /// framebuffers and bins are reused; none: one for this call.
+  render::Renderer* renderer = nullptr;
 };
 
 /// Seconds of one frame on this rank (the command reports rank 0's, and the maxima).

@@ -357,6 +357,8 @@ void add_texture_slices(const mesh::Mesh& input, const ObjectSpec& o, const Scen
 
 std::string SceneSpec::key(std::string_view name) const {
   if (syntax == Syntax::Json) return std::string(name);
+  if (syntax == Syntax::Actions)
+    return name == "color_by" ? "field" : name == "scalar_bar" ? "annotations" : std::string(name);
   std::string flag = "--" + std::string(name);
   std::replace(flag.begin(), flag.end(), '_', '-');
   return flag;

@@ -110,7 +110,8 @@ struct ParallelSpec {
 
 struct SceneSpec {
   /// Which front end wrote it, so that messages name its keys ("color_by" or "--color-by").
-  enum class Syntax : std::uint8_t { Json, Flags } syntax = Syntax::Json;
+  /// (Actions: Ascent's action lists, where a plot's color_by is its "field".)
+  enum class Syntax : std::uint8_t { Json, Flags, Actions } syntax = Syntax::Json;
   /// A key as this syntax spells it: "color_by" or "--color-by".
   std::string key(std::string_view name) const;
 

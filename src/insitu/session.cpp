@@ -119,6 +119,7 @@ struct Session::State {
   std::string source;  ///< the topology published last: what plots draw by default
   std::map<std::string, TopologyKey> topologies;
   std::map<std::string, ExtractSeries> series;
+  std::map<std::string, render::Renderer> renderers;  ///< per render: its buffers, reused every step
   std::int64_t cycle = 0;
   double time = 0;
   bool published = false, closed = false;
@@ -224,6 +225,7 @@ Status Session::close() {
   State& s = *state_;
   if (s.closed) return {};
   s.sources.reset();
+  s.renderers.clear();
   s.threads.reset();
   s.comm.release();
   s.closed = true;
@@ -253,7 +255,9 @@ void Session::State::render(const PlannedRender& planned) {
   Stopwatch clock;
   ParallelFrame frame;
   try {
-    frame = render_distributed(*sources, planned.spec);
+    ParallelRenderOptions po;
+    po.renderer = &renderers[planned.name];
+    frame = render_distributed(*sources, planned.spec, po);
   } catch (const parallel::RemoteError& e) {
     // Agreed already, and the same on every rank: named, but still a RemoteError, so that
     // the enclosing agreement passes it on instead of agreeing a second time.

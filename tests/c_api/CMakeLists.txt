@@ -15,3 +15,19 @@ add_test(NAME c_api_doc_example_matches
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_example_matches.py ${PROJECT_SOURCE_DIR}/docs/blueprint.md
                  ${CMAKE_CURRENT_SOURCE_DIR}/node_example.c)
 set_tests_properties(c_api_doc_example_matches PROPERTIES LABELS "insitu;c_api;docs")
+
+# The C solver of docs/insitu.md, instrumented with the session, under mpiexec on 2 ranks;
+# then its images and its extract series are where the page says.
+add_executable(c_api_session_example session_example.c)
+set_target_properties(c_api_session_example PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+                                                       LINKER_LANGUAGE CXX)
+target_link_libraries(c_api_session_example PRIVATE strata_insitu strata_warnings MPI::MPI_C m)
+add_test(NAME c_api_session_example_mpi_2
+         COMMAND /usr/bin/env ${STRATA_MPI_ENV} /bin/sh -c
+                 "rm -rf heat_out && ${MPIEXEC_PROGRAM} -n 2 --oversubscribe --timeout 120 $<TARGET_FILE:c_api_session_example> heat_out && test -f heat_out/heat_0010.png && test -f heat_out/heat_000010.pvtu && grep -q heat_000005.pvtu heat_out/heat.pvd"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(c_api_session_example_mpi_2 PROPERTIES LABELS "insitu;c_api;mpi" PROCESSORS 2)
+add_test(NAME c_api_doc_session_example_matches
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_example_matches.py ${PROJECT_SOURCE_DIR}/docs/insitu.md
+                 ${CMAKE_CURRENT_SOURCE_DIR}/session_example.c)
+set_tests_properties(c_api_doc_session_example_matches PROPERTIES LABELS "insitu;c_api;docs")

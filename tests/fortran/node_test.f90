@@ -110,6 +110,8 @@ program node_test
   call strata_node_destroy(options)
   call strata_node_destroy(info)
   call strata_node_destroy(mesh)
+  ! (The main program's allocatables live to the end otherwise, which LeakSanitizer reports.)
+  deallocate(text, json)
   print '(a)', "node_test: ok"
 
 contains

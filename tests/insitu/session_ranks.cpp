@@ -192,6 +192,7 @@ int main(int argc, char** argv) {
         expect(bad.message.find("rank " + std::to_string(ranks - 1)) != std::string::npos,
                "missing field: '" + bad.message + "' does not name the rank");
       expect(bad.message.find("temperature") != std::string::npos, "missing field: " + bad.message);
+      if (rank == 0) std::printf("missing field: %s\n", bad.message.c_str());
       expect(same_everywhere(bad.message), "missing field: ranks disagree: " + bad.message);
       expect(static_cast<bool>(session.publish(slab.mesh)), "publish after the odd mesh");
       expect(static_cast<bool>(session.execute(good)), "execute after the missing field");

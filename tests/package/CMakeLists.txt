@@ -2,6 +2,11 @@
 # then C, C++ and Fortran programs built against it with find_package and pkg-config
 # (install_test.sh; docs/install.md shows the same command lines). It installs what the
 # build holds, so it needs the libraries (and strata_fortran) built: a full build has them.
+# Not in the sanitizer build: its libraries need the sanitizers' runtime at every link, which
+# a user's build does not have (the release build runs this test).
+if(STRATA_SANITIZE)
+  return()
+endif()
 set(package_fortran_compiler "")
 if(STRATA_FORTRAN)
   set(package_fortran_compiler ${CMAKE_Fortran_COMPILER})
