@@ -159,7 +159,7 @@ int main(int argc, char** argv) {
         "type": "mesh"}}, "renders": {"r": {"image_prefix": "never"}}}}}]}}}}])");
     const Node figure = Node::parse_json(figure_actions());
 
-    std::vector<double> publish, execute_idle, cached, rebuilt;
+    std::vector<double> publish, execute_idle, cached, rebuilt, filters, frames;
     {
       strata::Session session(options);
       for (int cycle = 0; cycle <= steps; ++cycle) {
@@ -178,6 +178,7 @@ int main(int argc, char** argv) {
         const double f = clock.seconds();
         if (cycle == 0) continue;  // the first step finds the seams
         publish.push_back(p), execute_idle.push_back(e), cached.push_back(f);
+        filters.push_back(session.last_step().filter_s), frames.push_back(session.last_step().render_s);
       }
     }
     for (int cycle = 0; cycle < std::max(2, steps / 2); ++cycle) {
@@ -193,6 +194,8 @@ int main(int argc, char** argv) {
     report(rank, ranks, "execute_idle", execute_idle, 1e-3);
     report(rank, ranks, "pipeline_cached", cached, 0.1);
     report(rank, ranks, "pipeline_rebuilt", rebuilt, 0.1);
+    report(rank, ranks, "pipeline_cached_filters", filters, 0);  // of pipeline_cached: the filters
+    report(rank, ranks, "pipeline_cached_frame", frames, 0);     // and rendering, compositing, PNG
   }
   MPI_Finalize();
   return 0;

@@ -1,12 +1,11 @@
 // The strata command-line program: one subcommand per capability.
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
-#include <thread>
 #include <memory>
+#include <thread>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "apps/strata/commands.hpp"
 #include "core/error.hpp"
@@ -15,12 +14,12 @@
 
 namespace {
 
-/// Under mpiexec the ranks on one machine share its cores: each gets its share of threads.
+/// Under mpiexec the ranks on one machine share its cores: each gets the cores it is bound
+/// to, or its share (parallel::default_thread_count).
 std::unique_ptr<strata::ThreadLimit> share_of_cores() {
-  const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
-  const int ranks = local ? std::atoi(local) : 1;
-  if (ranks <= 1) return nullptr;
-  return std::make_unique<strata::ThreadLimit>(std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / ranks));
+  const int threads = strata::parallel::default_thread_count(strata::parallel::Communicator::world());
+  if (threads >= static_cast<int>(std::thread::hardware_concurrency())) return nullptr;
+  return std::make_unique<strata::ThreadLimit>(threads);
 }
 
 }  // namespace

@@ -172,4 +172,8 @@ class ThreadLimit {
 /// Number of worker threads strata will use now.
 int thread_count();
 
+/// The cores this process may run on: its CPU affinity (under mpiexec, the cores the rank is
+/// bound to), at least 1.
+int cores_available();
+
 }  // namespace strata

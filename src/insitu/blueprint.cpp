@@ -329,7 +329,8 @@ mesh::UnstructuredMesh mixed_cells(const Node& elements, DataArray points, const
                                 connectivity);
 }
 
-mesh::Mesh unstructured_topology(const Node& root, const Node& topology, std::vector<std::string>& copies) {
+mesh::Mesh unstructured_topology(const Node& root, const Node& topology, std::vector<std::string>& copies,
+                                 bool verify_cells) {
   const Node& coordset = coordset_of(root, topology);
   const std::string& coordset_type = require(coordset, "type").as_string();
   if (coordset_type != "explicit")
@@ -356,7 +357,7 @@ mesh::Mesh unstructured_topology(const Node& root, const Node& topology, std::ve
     cells = mesh::UnstructuredMesh(points, single, ids);
   }
   // Every id against the point count (and, for mixed, every size against its shape).
-  cells.verify(topology.path());
+  if (verify_cells) cells.verify(topology.path());
   return mesh::Mesh(std::move(cells));
 }
 
@@ -427,7 +428,7 @@ void add_fields(const Node& root, const Node& topology, mesh::Mesh& target, std:
 
 }  // namespace
 
-Published from_blueprint(const Node& root, std::string_view topology_name) {
+Published from_blueprint(const Node& root, std::string_view topology_name, bool verify_cells) {
   Published out;
   if (const Node* state = root.find("state"); state != nullptr && !state->is_empty()) {
     out.cycle = state->has("cycle") ? require(*state, "cycle").as_int64() : 0;
@@ -437,7 +438,7 @@ Published from_blueprint(const Node& root, std::string_view topology_name) {
   out.topology = topology.name();
   const std::string& type = require(topology, "type").as_string();
   if (type == "unstructured") {
-    out.mesh = unstructured_topology(root, topology, out.copies);
+    out.mesh = unstructured_topology(root, topology, out.copies, verify_cells);
   } else if (type == "uniform") {
     out.mesh = uniform_topology(root, topology, out.copies);
   } else if (type == "icosahedral_shell") {

@@ -51,8 +51,10 @@ struct Published {
 
 /// Converts topology `topology` (default: the first one) and the fields on it; throws
 /// strata::Error naming the path of the first problem. Also checks every connectivity id,
-/// so the mesh needs no further verify().
-Published from_blueprint(const Node& root, std::string_view topology = {});
+/// so the mesh needs no further verify() — unless `verify_cells` is false, for cells already
+/// verified once and declared unchanged (a Session's static topology: the check is O(cells),
+/// the rest of the conversion O(arrays)).
+Published from_blueprint(const Node& root, std::string_view topology = {}, bool verify_cells = true);
 
 /// Checks that `root` converts: true with a one-line summary in `report`, or false with the
 /// error message (naming the path) in `report`.

@@ -72,6 +72,10 @@ class SceneValue {
     return static_cast<int>(x);
   }
   bool boolean() const {
+    // (The strings too: a scene inside Ascent actions passed through a Node, which holds
+    // booleans as Conduit does, as "true" and "false".)
+    if (j_.is_string() && (j_.get<std::string>() == "true" || j_.get<std::string>() == "false"))
+      return j_.get<std::string>() == "true";
     if (!j_.is_boolean()) error("expected true or false, got {}", scene_type_name(j_));
     return j_.get<bool>();
   }

@@ -1,12 +1,9 @@
 #include "insitu/session.hpp"
 
-#include <sched.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <thread>
 
 #include <fmt/format.h>
 
@@ -26,15 +23,6 @@ namespace {
 
 /// Triggers may fire actions whose triggers fire actions: this deep at most.
 constexpr int kMaxTriggerDepth = 8;
-
-/// The cores this process may run on (its affinity mask: under mpiexec, the cores the
-/// rank is bound to), at least 1.
-int cores_for_this_rank() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  if (sched_getaffinity(0, sizeof(set), &set) == 0) return std::max(1, CPU_COUNT(&set));
-  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-}
 
 bool option_flag(const Node& n) {
   if (n.is_int64()) {
@@ -137,7 +125,8 @@ Session::Session(SessionOptions options) : state_(std::make_unique<State>()) {
   s.options = std::move(options);
   s.comm = s.options.comm ? parallel::Communicator::duplicate(*s.options.comm) : parallel::Communicator::single();
   try {
-    s.threads = std::make_unique<ThreadLimit>(s.options.threads > 0 ? s.options.threads : cores_for_this_rank());
+    s.threads = std::make_unique<ThreadLimit>(s.options.threads > 0 ? s.options.threads
+                                                                    : parallel::default_thread_count(s.comm));
     s.sources = std::make_unique<Sources>(s.comm);
     parallel::collectively(s.comm, [&] {
       if (s.comm.is_root()) std::filesystem::create_directories(s.options.default_dir);
@@ -186,7 +175,9 @@ Status Session::publish(const Node& mesh) {
   return run("publish", [&] {
     Stopwatch clock;
     // Converted inside the agreement: a rank whose mesh is wrong stops every rank here.
-    Published p = parallel::collectively(s.comm, [&] { return from_blueprint(mesh); });
+    // A static topology's cells were verified at its first publish.
+    const bool verify = !(s.options.static_topology && !s.topologies.empty());
+    Published p = parallel::collectively(s.comm, [&] { return from_blueprint(mesh, {}, verify); });
     const TopologyKey key = key_of(p.mesh);
     auto known = s.topologies.find(p.topology);
     const bool same_here = known != s.topologies.end() && (s.options.static_topology || known->second == key);

@@ -1,7 +1,11 @@
 #include "parallel/communicator.hpp"
 
+#include <algorithm>
 #include <climits>
 #include <cstdlib>
+#include <thread>
+
+#include "core/parallel.hpp"
 
 namespace strata::parallel {
 namespace {
@@ -82,6 +86,23 @@ void Communicator::release() {
   MPI_Finalized(&finalized);
   if (!finalized) MPI_Comm_free(&comm_);
   *this = single();
+}
+
+int Communicator::ranks_on_this_node() const {
+  if (size_ == 1) return 1;
+  MPI_Comm node = MPI_COMM_NULL;
+  MPI_Comm_split_type(comm_, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &node);
+  int local = 1;
+  MPI_Comm_size(node, &local);
+  MPI_Comm_free(&node);
+  return local;
+}
+
+int default_thread_count(const Communicator& comm) {
+  const int cores = cores_available(), local = comm.ranks_on_this_node();
+  const int machine = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  if (cores < machine) return cores;  // bound: its own cores
+  return std::max(1, machine / local);
 }
 
 void Communicator::barrier() const {

@@ -106,6 +106,9 @@ class Communicator {
   void send(int to, int tag, std::span<const std::byte> bytes) const;
   std::vector<std::byte> receive(int from, int tag) const;
 
+  /// How many ranks of this communicator run on this machine (MPI_COMM_TYPE_SHARED).
+  int ranks_on_this_node() const;
+
   /// Fault agreement (see the file comment): `local_error` empty when this rank is fine.
   /// Returns normally when every rank is fine; otherwise throws RemoteError on every rank.
   void agree(const std::string& local_error) const;
@@ -117,6 +120,11 @@ class Communicator {
   int rank_ = 0, size_ = 1;
   bool owned_ = false;  ///< made by duplicate()
 };
+
+/// Worker threads for each rank of `comm` by default: the cores the rank is bound to, or,
+/// when it is not bound (it may run on every core), its share of the machine's cores among
+/// the ranks on this machine. Collective when comm has more than one rank.
+int default_thread_count(const Communicator& comm);
 
 /// Runs `stage` on this rank and agrees on the outcome (see Communicator::agree): an
 /// exception on any rank is rethrown on all of them as RemoteError. A stage that talks to

@@ -15,4 +15,5 @@ add_test(NAME package_install
          COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_COMMAND} ${CMAKE_C_COMPILER} ${CMAKE_CXX_COMPILER} ${package_fortran_compiler})
 # (COST: one of the longer tests, started early; see tests/interop.)
-set_tests_properties(package_install PROPERTIES LABELS "package;insitu" TIMEOUT 300 COST 20)
+set_tests_properties(package_install PROPERTIES LABELS "package;insitu;mpi" TIMEOUT 300 COST 20 PROCESSORS 2
+                                                 ENVIRONMENT "${STRATA_MPI_ENV}")

@@ -5,6 +5,9 @@
 #  (b) C with pkg-config and cc       the same file
 #  (c) C++ with CMake and pkg-config  tests/package/example.cpp     (strata.h and insitu/node.hpp)
 #  (d) Fortran with pkg-config        tests/fortran/node_test.f90   (and with CMake, in the project of (a))
+#  (e) the Session from the package: the C solver of docs/insitu.md (tests/c_api/session_example.c)
+#      and the Fortran one (tests/fortran/heat_example.f90) under mpiexec -n 2, the C++ one of
+#      docs/insitu.md, all built with find_package in the project of (a)
 # Everything it writes is under one mktemp directory, removed at the end (kept on failure
 # when STRATA_KEEP_TMP=1).
 #   install_test.sh BUILD_DIR SOURCE_DIR CMAKE C_COMPILER CXX_COMPILER [FORTRAN_COMPILER]
@@ -31,11 +34,20 @@ fortran_args=()
 [[ -n $fc ]] && fortran_args=(-DSTRATA_EXAMPLE_FORTRAN=ON "-DCMAKE_Fortran_COMPILER=$fc")
 "$cmake" -S "$source/tests/package/consumer" -B "$tmp/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
          "-DCMAKE_PREFIX_PATH=$prefix" "-DCMAKE_C_COMPILER=$cc" "-DCMAKE_CXX_COMPILER=$cxx" "${fortran_args[@]}" \
+         "-DSTRATA_DOC_EXAMPLES=$build/tests/docs/examples" \
          >"$tmp/consumer.log" || { cat "$tmp/consumer.log"; exit 1; }
 "$cmake" --build "$tmp/consumer" >>"$tmp/consumer.log" || { cat "$tmp/consumer.log"; exit 1; }
 "$tmp/consumer/c_example"
 "$tmp/consumer/cpp_example"
 [[ -n $fc ]] && "$tmp/consumer/fortran_example"
+step "(e) the Session from the package: C and Fortran solvers on 2 ranks, C++ on one"
+mpiexec -n 2 --oversubscribe --timeout 120 "$tmp/consumer/c_session" "$tmp/c_session_out" >/dev/null
+[[ -f $tmp/c_session_out/heat_0010.png && -f $tmp/c_session_out/heat.pvd ]] || { echo "c_session wrote no images"; exit 1; }
+if [[ -f $tmp/consumer/cpp_session ]]; then (cd "$tmp" && "$tmp/consumer/cpp_session"); fi
+if [[ -n $fc ]]; then
+  mpiexec -n 2 --oversubscribe --timeout 120 "$tmp/consumer/fortran_session" "$tmp/fortran_session_out" >/dev/null
+  [[ -f $tmp/fortran_session_out/step_0003.png ]] || { echo "fortran_session wrote no images"; exit 1; }
+fi
 
 export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
 step "(b) $cc -std=c11 node_example.c \$(pkg-config --cflags --libs strata)"
