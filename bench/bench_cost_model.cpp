@@ -30,16 +30,24 @@ int main(int argc, char** argv) {
       }
       return std::atof(argv[++i]);
     };
-    if (a == "--latency") model.latency_s = next();
-    else if (a == "--bandwidth") model.bytes_per_s = next();
-    else if (a == "--merge") model.merge_pixel_s = next();
-    else if (a == "--active") load.active = next();
-    else if (a == "--triangles") load.triangles = static_cast<std::int64_t>(next());
-    else if (a == "--transparent") transparent = true;
-    else if (a == "--fragments") fragments = next(), transparent = true;
+    if (a == "--latency")
+      model.latency_s = next();
+    else if (a == "--bandwidth")
+      model.bytes_per_s = next();
+    else if (a == "--merge")
+      model.merge_pixel_s = next();
+    else if (a == "--active")
+      load.active = next();
+    else if (a == "--triangles")
+      load.triangles = static_cast<std::int64_t>(next());
+    else if (a == "--transparent")
+      transparent = true;
+    else if (a == "--fragments")
+      fragments = next(), transparent = true;
     else {
-      std::printf("usage: bench_cost_model [--latency S] [--bandwidth B/s] [--merge S] [--active A] "
-                  "[--triangles T] [--transparent | --fragments F]\n");
+      std::printf(
+          "usage: bench_cost_model [--latency S] [--bandwidth B/s] [--merge S] [--active A] "
+          "[--triangles T] [--transparent | --fragments F]\n");
       return a == "--help" ? 0 : 2;
     }
   }
@@ -47,20 +55,22 @@ int main(int argc, char** argv) {
     for (int q : {p, p + p / 2}) {
       if (q > 4096) continue;
       load.ranks = q;
-      load.fragments = !transparent ? 0
+      load.fragments = !transparent     ? 0
                        : fragments >= 0 ? static_cast<std::int64_t>(fragments)
                                         : static_cast<std::int64_t>(load.active * load.pixels);
       const Prediction t = predict(load, model, 4);
       const FrameChoice c = choose_frame(load, FrameMode::Auto, model, 4);
-      nlohmann::json j = {{"bench", "cost_model"},
-                          {"ranks", q},
-                          {"triangles", load.triangles},
-                          {"active", load.active},
-                          {"direct_send_ms", t.direct_send * 1e3},
-                          {"binary_swap_ms", t.binary_swap * 1e3},
-                          {"radix_k4_ms", t.radix_k * 1e3},
-                          {"sort_middle_ms", t.sort_middle * 1e3},
-                          {"choice", mode_name(c.mode) + (c.mode == FrameMode::SortLast ? std::string("/") + to_string(c.strategy) : "")}};
+      nlohmann::json j = {
+          {"bench", "cost_model"},
+          {"ranks", q},
+          {"triangles", load.triangles},
+          {"active", load.active},
+          {"direct_send_ms", t.direct_send * 1e3},
+          {"binary_swap_ms", t.binary_swap * 1e3},
+          {"radix_k4_ms", t.radix_k * 1e3},
+          {"sort_middle_ms", t.sort_middle * 1e3},
+          {"choice", std::string(mode_name(c.mode)) +
+                         (c.mode == FrameMode::SortLast ? "/" + std::string(to_string(c.strategy)) : "")}};
       std::printf("%s\n", j.dump().c_str());
     }
   }

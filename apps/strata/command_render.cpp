@@ -23,14 +23,20 @@
 #include "core/parallel.hpp"
 #include "core/timer.hpp"
 #include "filters/plane.hpp"
-#include "render/annotations.hpp"
-#include "render/renderer.hpp"
 #include "insitu/distributed_render.hpp"
 #include "insitu/scene_builder.hpp"
 #include "insitu/scene_json.hpp"
+#include "render/annotations.hpp"
+#include "render/renderer.hpp"
 
 namespace strata::cli {
 namespace {
+
+/// a followed by b (flag choices: a table's names and the extra ones a flag takes).
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
 
 struct RenderCommand {
   std::string input, output, depth_output, rgba_output;
@@ -209,10 +215,14 @@ insitu::SceneSpec scene_from_flags(const RenderCommand& o) {
   c.elevation = o.elevation;
   c.zoom = o.zoom;
   annotations_from_flags(o, spec);
-  spec.parallel.mode = o.mode == "auto" ? "" : o.mode;
-  spec.parallel.composite = o.composite == "auto" ? "" : o.composite;
+  // (The flags' values were checked against the same tables.)
+  spec.parallel.mode = parallel::kFrameModeNames.parse(o.mode, "--mode");
+  if (o.composite != "auto")
+    spec.parallel.composite = parallel::kCompositeStrategyNames.parse(o.composite, "--composite");
   spec.parallel.radix_k = o.radix_k;
-  spec.parallel.partition = o.partition_method == "auto" ? "" : o.partition_method;
+  spec.parallel.repartition = o.partition_method == "scotch";
+  if (!spec.parallel.repartition)
+    spec.parallel.partition = parallel::kPartitionMethodNames.parse(o.partition_method, "--partition-method");
   spec.parallel.weights = o.partition_weights;
   return spec;
 }
@@ -221,15 +231,11 @@ insitu::SceneSpec scene_from_flags(const RenderCommand& o) {
 insitu::ParallelRenderOptions parallel_options(const insitu::SceneSpec& spec, const RenderCommand& o) {
   insitu::ParallelRenderOptions p;
   const insitu::ParallelSpec& ps = spec.parallel;
-  if (ps.mode == "sort-last") p.mode = parallel::FrameMode::SortLast;
-  if (ps.mode == "sort-middle") p.mode = parallel::FrameMode::SortMiddle;
-  if (ps.composite == "direct-send") p.strategy = parallel::CompositeStrategy::DirectSend;
-  if (ps.composite == "binary-swap") p.strategy = parallel::CompositeStrategy::BinarySwap;
-  if (ps.composite == "radix-k") p.strategy = parallel::CompositeStrategy::RadixK;
+  p.mode = ps.mode;
+  p.strategy = ps.composite;
   p.radix_k = ps.radix_k;
-  p.distribute.repartition = ps.partition == "scotch";
-  if (!ps.partition.empty() && !p.distribute.repartition)
-    p.distribute.partition.method = parallel::partition_method_from_name(ps.partition);
+  p.distribute.repartition = ps.repartition;
+  p.distribute.partition.method = ps.partition;
   p.distribute.partition.weight_field = ps.weights;
   p.frames = o.frames;
   p.depth = !o.depth_output.empty();
@@ -266,8 +272,7 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
   const render::Framebuffer* image = &frame.image;
   const double render_s = frame.median.seconds;
   const std::size_t triangles = frame.triangles;
-  if (comm.size() > 1 && !o.json)
-    fmt::print(stderr, "strata: {} ranks: {}\n", comm.size(), frame.choice.reason);
+  if (comm.size() > 1 && !o.json) fmt::print(stderr, "strata: {} ranks: {}\n", comm.size(), frame.choice.reason);
   Stopwatch write_clock;
   if (!o.output.empty()) image->write_png(o.output);
   if (!o.depth_output.empty()) image->write_depth(o.depth_output);
@@ -321,8 +326,8 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
     fmt::print("{}\n", j.dump());
     return;
   }
-  fmt::print("{} triangles rendered at {}x{} in {:.4f} s ({:.1f} M triangles/s), {:.3f} s in all{}\n",
-             triangles, width, height, render_s, static_cast<double>(triangles) / render_s * 1e-6, total_s,
+  fmt::print("{} triangles rendered at {}x{} in {:.4f} s ({:.1f} M triangles/s), {:.3f} s in all{}\n", triangles, width,
+             height, render_s, static_cast<double>(triangles) / render_s * 1e-6, total_s,
              o.output.empty() ? "" : " -> " + o.output);
 }
 
@@ -388,16 +393,18 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--axes", o->axes, "Draw an axes triad (X red, Y green, Z blue) at the bottom left");
   cmd->add_flag("--bounding-box", o->bounding_box, "Draw the edges of the drawn bounds, depth-tested");
   cmd->add_option("--mode", o->mode, "Distributed frames: sort-last, sort-middle, or auto (the cost model picks)")
-      ->check(CLI::IsMember({"auto", "sort-last", "sort-middle"}))
+      ->check(CLI::IsMember(parallel::kFrameModeNames.names()))
       ->capture_default_str();
   cmd->add_option("--composite", o->composite, "Sort-last compositing: direct-send, binary-swap, radix-k, or auto")
-      ->check(CLI::IsMember({"auto", "direct-send", "binary-swap", "radix-k"}))
+      ->check(CLI::IsMember(with(std::vector<std::string>{"auto"}, parallel::kCompositeStrategyNames.names())))
       ->capture_default_str();
-  cmd->add_option("--radix-k", o->radix_k, "Group size of radix-k compositing")->check(CLI::Range(2, 64))->capture_default_str();
+  cmd->add_option("--radix-k", o->radix_k, "Group size of radix-k compositing")
+      ->check(CLI::Range(2, 64))
+      ->capture_default_str();
   cmd->add_option("--partition-method", o->partition_method,
                   "How rank 0 partitions an input under mpiexec: metis, shell, blocks, or auto; scotch "
                   "repartitions a .pvtu's pieces across the ranks with PT-Scotch")
-      ->check(CLI::IsMember({"auto", "metis", "shell", "blocks", "scotch"}))
+      ->check(CLI::IsMember(with(parallel::kPartitionMethodNames.names(), {"scotch"})))
       ->capture_default_str();
   cmd->add_option("--partition-weights", o->partition_weights, "Cell field of partition weights (cell cost)");
   cmd->add_flag("--json", o->json, "Print one JSON object: triangles, render_s, total_s, camera, ...");

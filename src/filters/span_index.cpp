@@ -1,6 +1,5 @@
 #include "filters/span_index.hpp"
 
-
 namespace strata::filters {
 namespace {
 
@@ -57,13 +56,9 @@ std::vector<SpanEntry> collect_entries(SpanValues& values) {
 
 }  // namespace
 
-std::string_view span_index_kind_name(SpanIndexKind kind) { return kind == SpanIndexKind::KdTree ? "kd" : "interval"; }
+std::string_view span_index_kind_name(SpanIndexKind kind) { return kSpanIndexKindNames.name(kind); }
 
-std::optional<SpanIndexKind> span_index_kind_from_name(std::string_view name) {
-  if (name == "kd") return SpanIndexKind::KdTree;
-  if (name == "interval") return SpanIndexKind::IntervalTree;
-  return std::nullopt;
-}
+std::optional<SpanIndexKind> span_index_kind_from_name(std::string_view name) { return kSpanIndexKindNames.find(name); }
 
 SpanIndex SpanIndex::build(const mesh::Mesh& mesh, const std::string& field, SpanIndexKind kind, bool cache_min_max,
                            int component) {

@@ -31,6 +31,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/name_table.hpp"
 #include "filters/span_cells.hpp"
 #include "filters/span_interval_tree.hpp"
 #include "filters/span_kd_tree.hpp"
@@ -39,6 +40,8 @@
 namespace strata::filters {
 
 enum class SpanIndexKind { KdTree, IntervalTree };
+inline constexpr NameTable<SpanIndexKind, 2> kSpanIndexKindNames{
+    {{{SpanIndexKind::KdTree, "kd"}, {SpanIndexKind::IntervalTree, "interval"}}}};
 
 /// "kd" or "interval".
 std::string_view span_index_kind_name(SpanIndexKind kind);

@@ -276,24 +276,29 @@ void read_scalar_bar(const SceneValue& n, render::Annotations& a) {
 /// checked here, so that a typo fails before any rank reads anything.
 void read_parallel(const SceneValue& n, ParallelSpec& p) {
   n.expect_object({"mode", "composite", "radix_k", "partition", "weights"});
-  auto one_of = [&](const char* key, std::initializer_list<const char*> names) {
-    if (!n.has(key)) return std::string();
-    const SceneValue v = n[key];
-    const std::string s = v.string();
-    for (const char* name : names)
-      if (s == name) return s;
-    v.error("'{}' is not one of {}", s, fmt::join(names, ", "));
-  };
-  p.mode = one_of("mode", {"auto", "sort-last", "sort-middle"});
-  if (p.mode == "auto") p.mode.clear();
-  p.composite = one_of("composite", {"auto", "direct-send", "binary-swap", "radix-k"});
-  if (p.composite == "auto") p.composite.clear();
+  if (n.has("mode")) {
+    const std::string s = n["mode"].string();
+    const auto mode = parallel::kFrameModeNames.find(s);
+    if (!mode) n["mode"].error("'{}' is not one of {}", s, parallel::kFrameModeNames.list());
+    p.mode = *mode;
+  }
+  if (n.has("composite") && n["composite"].string() != "auto") {
+    const std::string s = n["composite"].string();
+    p.composite = parallel::kCompositeStrategyNames.find(s);
+    if (!p.composite) n["composite"].error("'{}' is not one of auto, {}", s, parallel::kCompositeStrategyNames.list());
+  }
   if (n.has("radix_k")) {
     p.radix_k = n["radix_k"].integer();
     if (p.radix_k < 2 || p.radix_k > 64) n["radix_k"].error("{} is not in 2..64", p.radix_k);
   }
-  p.partition = one_of("partition", {"auto", "metis", "shell", "blocks", "scotch"});
-  if (p.partition == "auto") p.partition.clear();
+  if (n.has("partition")) {
+    const std::string s = n["partition"].string();
+    const auto method = parallel::kPartitionMethodNames.find(s);
+    if (!method && s != "scotch")
+      n["partition"].error("'{}' is not one of {}, scotch", s, parallel::kPartitionMethodNames.list());
+    p.repartition = !method;
+    if (method) p.partition = *method;
+  }
   if (n.has("weights")) p.weights = n["weights"].string();
 }
 

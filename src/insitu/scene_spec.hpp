@@ -16,6 +16,8 @@
 #include "core/math.hpp"
 #include "filters/clip.hpp"
 #include "filters/plane.hpp"
+#include "parallel/cost_model.hpp"
+#include "parallel/partition.hpp"
 #include "render/annotations.hpp"
 #include "render/framebuffer.hpp"
 #include "render/scene.hpp"
@@ -98,14 +100,15 @@ struct CameraSpec {
   double azimuth = 0, elevation = 0, zoom = 1;
 };
 
-/// How a distributed frame is put together (parallel/: partition, cost_model, composite),
-/// as names, so that render knows nothing of MPI. Empty: chosen per frame by the cost model.
+/// How a distributed frame is put together (parallel/: partition, cost_model, composite).
+/// The names read and written for these are the enums' tables (kFrameModeNames, ...).
 struct ParallelSpec {
-  std::string mode;       ///< "", "sort-last" or "sort-middle"
-  std::string composite;  ///< "", "direct-send", "binary-swap" or "radix-k"
+  parallel::FrameMode mode = parallel::FrameMode::Auto;  ///< Auto: the cost model picks per frame
+  std::optional<parallel::CompositeStrategy> composite;  ///< none ("auto"): the cost model's cheapest
   int radix_k = 4;
-  std::string partition;  ///< "", "metis", "shell", "blocks" (inputs read by rank 0) or "scotch" (.pvtu)
-  std::string weights;    ///< a cell field of partition weights (cell cost), or ""
+  parallel::PartitionMethod partition = parallel::PartitionMethod::Auto;  ///< how rank 0 partitions a file
+  bool repartition = false;  ///< "scotch": a .pvtu's pieces repartitioned with PT-Scotch instead
+  std::string weights;       ///< a cell field of partition weights (cell cost), or "
 };
 
 struct SceneSpec {

@@ -119,17 +119,7 @@ void run_exchange(const Communicator& comm, const Exchange& x, int tag, render::
 
 }  // namespace
 
-const char* to_string(CompositeStrategy strategy) {
-  switch (strategy) {
-    case CompositeStrategy::DirectSend:
-      return "direct-send";
-    case CompositeStrategy::BinarySwap:
-      return "binary-swap";
-    case CompositeStrategy::RadixK:
-      return "radix-k";
-  }
-  return "?";
-}
+std::string_view to_string(CompositeStrategy strategy) { return kCompositeStrategyNames.name(strategy); }
 
 std::vector<PixelRect> composite_regions(int ranks, int width, int height, const CompositeOptions& options) {
   const auto rounds = detail::schedule(ranks, width, height, options);

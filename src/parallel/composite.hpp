@@ -30,8 +30,10 @@
 #pragma once
 
 #include <cstddef>
+#include <string_view>
 #include <vector>
 
+#include "core/name_table.hpp"
 #include "parallel/communicator.hpp"
 #include "parallel/pixel_rect.hpp"
 #include "render/framebuffer.hpp"
@@ -39,9 +41,13 @@
 namespace strata::parallel {
 
 enum class CompositeStrategy { DirectSend, BinarySwap, RadixK };
+inline constexpr NameTable<CompositeStrategy, 3> kCompositeStrategyNames{
+    {{{CompositeStrategy::DirectSend, "direct-send"},
+      {CompositeStrategy::BinarySwap, "binary-swap"},
+      {CompositeStrategy::RadixK, "radix-k"}}}};
 
-/// "direct-send", "binary-swap", "radix-k".
-const char* to_string(CompositeStrategy strategy);
+/// "direct-send", "binary-swap", "radix-k" (kCompositeStrategyNames).
+std::string_view to_string(CompositeStrategy strategy);
 
 struct CompositeOptions {
   CompositeStrategy strategy = CompositeStrategy::BinarySwap;

@@ -41,16 +41,7 @@ Prediction predict(const FrameLoad& load, const NetworkModel& m, int radix_k) {
   return out;
 }
 
-std::string mode_name(FrameMode mode) {
-  switch (mode) {
-    case FrameMode::SortMiddle:
-      return "sort-middle";
-    case FrameMode::SortLast:
-      return "sort-last";
-    default:
-      return "auto";
-  }
-}
+std::string_view mode_name(FrameMode mode) { return kFrameModeNames.name(mode); }
 
 FrameChoice choose_frame(const FrameLoad& load, FrameMode forced, const NetworkModel& model, int radix_k) {
   FrameChoice c;
@@ -85,11 +76,11 @@ FrameChoice choose_frame(const FrameLoad& load, FrameMode forced, const NetworkM
     return c;
   }
   c.mode = t.sort_middle < sort_last ? FrameMode::SortMiddle : FrameMode::SortLast;
-  c.reason = fmt::format("{} predicted: sort-middle {:.2f} ms for {} triangles vs sort-last {} {:.2f} ms for {} pixels "
-                         "({:.0f}% drawn{}) on {} ranks",
-                         mode_name(c.mode), ms(t.sort_middle), load.triangles, to_string(c.strategy), ms(sort_last),
-                         load.pixels, 100 * load.active,
-                         load.fragments ? fmt::format(", {} transparent fragments", load.fragments) : "", load.ranks);
+  c.reason = fmt::format(
+      "{} predicted: sort-middle {:.2f} ms for {} triangles vs sort-last {} {:.2f} ms for {} pixels "
+      "({:.0f}% drawn{}) on {} ranks",
+      mode_name(c.mode), ms(t.sort_middle), load.triangles, to_string(c.strategy), ms(sort_last), load.pixels,
+      100 * load.active, load.fragments ? fmt::format(", {} transparent fragments", load.fragments) : "", load.ranks);
   return c;
 }
 

@@ -23,32 +23,35 @@
 // is resolved). The defaults are what bench/composite and bench/parallel measured on this
 // machine's shared-memory MPI (docs/PERFORMANCE.md).
 #pragma once
+
 #include <cstdint>
 #include <string>
+
+#include "core/name_table.hpp"
 
 #include "parallel/composite.hpp"
 
 namespace strata::parallel {
 
 struct NetworkModel {
-  double latency_s = 20e-6;           ///< alpha
-  double bytes_per_s = 2.0e9;         ///< 1 / beta
-  double merge_pixel_s = 1.5e-9;      ///< depth-merge one pixel
-  double triangle_bytes = 30;         ///< a triangle with its share of vertices on the wire
-  double triangle_setup_s = 250e-9;   ///< packing, sending, unpacking and preparing a triangle
-  double fragment_s = 30e-9;          ///< merging, sorting and blending one transparent fragment
-  double deflate_bytes_per_s = 1e8;   ///< zlib level 1, compressing a sort-middle band
-  double inflate_bytes_per_s = 3e8;   ///< and decompressing it on rank 0
+  double latency_s = 20e-6;          ///< alpha
+  double bytes_per_s = 2.0e9;        ///< 1 / beta
+  double merge_pixel_s = 1.5e-9;     ///< depth-merge one pixel
+  double triangle_bytes = 30;        ///< a triangle with its share of vertices on the wire
+  double triangle_setup_s = 250e-9;  ///< packing, sending, unpacking and preparing a triangle
+  double fragment_s = 30e-9;         ///< merging, sorting and blending one transparent fragment
+  double deflate_bytes_per_s = 1e8;  ///< zlib level 1, compressing a sort-middle band
+  double inflate_bytes_per_s = 3e8;  ///< and decompressing it on rank 0
 };
 
 /// What a frame holds, over all ranks.
 struct FrameLoad {
   int ranks = 1;
-  std::int64_t pixels = 0;       ///< raster pixels (with supersampling, 4 per image pixel)
-  double active = 1;             ///< fraction of pixels drawn on a typical rank
-  std::int64_t triangles = 0;    ///< over all ranks
-  std::int64_t fragments = 0;    ///< transparent fragments over all ranks (0: opaque)
-  bool texture_slices = false;   ///< cannot go sort-middle
+  std::int64_t pixels = 0;      ///< raster pixels (with supersampling, 4 per image pixel)
+  double active = 1;            ///< fraction of pixels drawn on a typical rank
+  std::int64_t triangles = 0;   ///< over all ranks
+  std::int64_t fragments = 0;   ///< transparent fragments over all ranks (0: opaque)
+  bool texture_slices = false;  ///< cannot go sort-middle
 };
 
 struct Prediction {
@@ -58,6 +61,8 @@ struct Prediction {
 Prediction predict(const FrameLoad& load, const NetworkModel& model = {}, int radix_k = 4);
 
 enum class FrameMode { Auto, SortLast, SortMiddle };
+inline constexpr NameTable<FrameMode, 3> kFrameModeNames{
+    {{{FrameMode::Auto, "auto"}, {FrameMode::SortLast, "sort-last"}, {FrameMode::SortMiddle, "sort-middle"}}}};
 
 struct FrameChoice {
   FrameMode mode = FrameMode::SortLast;
@@ -71,6 +76,6 @@ struct FrameChoice {
 FrameChoice choose_frame(const FrameLoad& load, FrameMode forced = FrameMode::Auto, const NetworkModel& model = {},
                          int radix_k = 4);
 
-std::string mode_name(FrameMode mode);
+std::string_view mode_name(FrameMode mode);
 
 }  // namespace strata::parallel

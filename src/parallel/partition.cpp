@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <limits>
+#include <optional>
 
 #include "core/error.hpp"
 #include "core/timer.hpp"
@@ -87,26 +87,10 @@ Partition block_partition(const mesh::Mesh& mesh, int parts) {
 }  // namespace
 
 PartitionMethod partition_method_from_name(std::string_view name) {
-  if (name == "auto") return PartitionMethod::Auto;
-  if (name == "metis") return PartitionMethod::Metis;
-  if (name == "shell") return PartitionMethod::Shell;
-  if (name == "blocks") return PartitionMethod::Blocks;
-  fail("partition: unknown method '{}' (auto, metis, shell or blocks)", name);
+  return kPartitionMethodNames.parse(name, "partition: method");
 }
 
-std::string_view partition_method_name(PartitionMethod method) {
-  switch (method) {
-    case PartitionMethod::Auto:
-      return "auto";
-    case PartitionMethod::Metis:
-      return "metis";
-    case PartitionMethod::Shell:
-      return "shell";
-    case PartitionMethod::Blocks:
-      return "blocks";
-  }
-  return "?";
-}
+std::string_view partition_method_name(PartitionMethod method) { return kPartitionMethodNames.name(method); }
 
 std::vector<double> cell_weights(const mesh::Mesh& mesh, const std::string& weight_field) {
   if (weight_field.empty()) return {};

@@ -14,11 +14,16 @@
 #include <string>
 #include <vector>
 
+#include "core/name_table.hpp"
 #include "mesh/mesh.hpp"
 
 namespace strata::parallel {
 
 enum class PartitionMethod { Auto, Metis, Shell, Blocks };  ///< Auto: Shell for shell grids, else Metis
+inline constexpr NameTable<PartitionMethod, 4> kPartitionMethodNames{{{{PartitionMethod::Auto, "auto"},
+                                                                       {PartitionMethod::Metis, "metis"},
+                                                                       {PartitionMethod::Shell, "shell"},
+                                                                       {PartitionMethod::Blocks, "blocks"}}}};
 
 /// "auto", "metis", "shell", "blocks" (for the command line).
 PartitionMethod partition_method_from_name(std::string_view name);
