@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <concepts>
-
+#include <type_traits>
 
 #include "filters/marching_tets.hpp"
 #include "filters/tetrahedralize.hpp"
@@ -44,7 +44,10 @@ template <class Source, class S>
 class TriangleGenerator {
  public:
   TriangleGenerator(const Source& source, ScalarArray<S> scalars, std::span<const double> values)
-      : source_(source), scalars_(scalars), values_(values), npoints_(static_cast<std::uint32_t>(source.point_count())) {}
+      : source_(source),
+        scalars_(scalars),
+        values_(values),
+        npoints_(static_cast<std::uint32_t>(source.point_count())) {}
 
   void cell(std::size_t c, std::vector<RawTriangle>& out) const {
     CellIds ids;
@@ -164,25 +167,48 @@ std::vector<RawTriangle> generate_triangles(const Source& source, ScalarArray<S>
   visited = n;
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
   std::vector<std::vector<RawTriangle>> parts(chunks);
-  // Tetrahedra with packed ids are first tested against the range of all values right
-  // from the connectivity: most cells of a scan lie off every surface and cost only this.
-  const std::int32_t* tets = nullptr;
-  if constexpr (requires { { source.packed_ids() } -> std::same_as<const std::int32_t*>; })
-    if (!options.use_cell_list && n > 0 && source.shape(0) == CellShape::Tetra) tets = source.packed_ids();
+  // Cells of one 3D shape with packed ids (tetrahedra, the shell's wedges, hexahedra) are
+  // first tested against the range of all values right from the connectivity: most cells
+  // of a scan lie off every surface and cost only this.
+  const std::int32_t* packed = nullptr;
+  int per_cell = 0;
+  if constexpr (requires {
+                  { source.packed_ids() } -> std::same_as<const std::int32_t*>;
+                })
+    if (!options.use_cell_list && n > 0 && mesh::shape_info(source.shape(0)).dimension == 3) {
+      packed = source.packed_ids();  // (null unless every cell has shape(0))
+      per_cell = mesh::vertex_count(source.shape(0));
+    }
   const auto [lowest, highest] = std::minmax_element(options.values.begin(), options.values.end());
   const S low = static_cast<S>(*lowest), high = static_cast<S>(*highest);
   for_each_task(chunks, [&](std::size_t chunk) {
     const std::size_t begin = chunk * kChunk, end = std::min(n, begin + kChunk);
     auto& out = parts[chunk];
-    if (tets) {
-      for (std::size_t i = begin; i < end; ++i) {
-        const std::int32_t* t = tets + 4 * i;
-        const S s0 = scalars[t[0]], s1 = scalars[t[1]], s2 = scalars[t[2]], s3 = scalars[t[3]];
-        const S lo = std::min(std::min(s0, s1), std::min(s2, s3)), hi = std::max(std::max(s0, s1), std::max(s2, s3));
-        if (hi < low || lo > high) continue;  // conservative: the exact test follows in cell()
-        generator.cell(i, out);
+    if (packed) {
+      auto scan = [&]<int N>(std::integral_constant<int, N>) {
+        for (std::size_t i = begin; i < end; ++i) {
+          const std::int32_t* t = packed + N * i;
+          S lo = scalars[t[0]], hi = lo;
+          for (int k = 1; k < N; ++k) {
+            const S v = scalars[t[k]];
+            lo = std::min(lo, v), hi = std::max(hi, v);
+          }
+          if (hi < low || lo > high) continue;  // conservative: the exact test follows in cell()
+          generator.cell(i, out);
+        }
+      };
+      switch (per_cell) {
+        case 4:
+          return scan(std::integral_constant<int, 4>{});
+        case 5:
+          return scan(std::integral_constant<int, 5>{});
+        case 6:
+          return scan(std::integral_constant<int, 6>{});
+        case 8:
+          return scan(std::integral_constant<int, 8>{});
+        default:
+          break;
       }
-      return;
     }
     for (std::size_t i = begin; i < end; ++i) generator.cell(options.use_cell_list ? options.cells[i] : i, out);
   });
@@ -224,9 +250,8 @@ void merge_vertices(const std::vector<RawTriangle>& tris, std::size_t id_space, 
   for (std::size_t a = 0; a < id_space; ++a) {
     const std::uint32_t begin = start[a], end = start[a + 1];
     if (begin == end) continue;
-    std::sort(slots.begin() + begin, slots.begin() + end, [](const Slot& x, const Slot& y) {
-      return x.b != y.b ? x.b < y.b : x.value < y.value;
-    });
+    std::sort(slots.begin() + begin, slots.begin() + end,
+              [](const Slot& x, const Slot& y) { return x.b != y.b ? x.b < y.b : x.value < y.value; });
     for (std::uint32_t i = begin; i < end; ++i) {
       if (i == begin || slots[i].b != slots[i - 1].b || slots[i].value != slots[i - 1].value)
         vertices.push_back({static_cast<std::uint32_t>(a), slots[i].b, slots[i].value});
