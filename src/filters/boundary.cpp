@@ -7,9 +7,8 @@
 
 namespace strata::filters {
 
-mesh::Mesh boundary(const mesh::Mesh& input, const BoundaryOptions& options, FilterReport* report,
-                    std::span<const std::uint8_t> keep) {
-  Stopwatch clock;
+std::vector<mesh::CellFace> boundary_faces(const mesh::Mesh& input, const BoundaryOptions& options,
+                                           std::span<const std::uint8_t> keep) {
   std::vector<mesh::CellFace> faces = mesh::exposed_faces(input, keep);
   if (!options.interior_faces.empty()) {
     const auto interior = options.interior_faces;
@@ -17,6 +16,18 @@ mesh::Mesh boundary(const mesh::Mesh& input, const BoundaryOptions& options, Fil
       fail("boundary: interior-face mask of {} entries for {} cells", interior.size(), input.cell_count());
     std::erase_if(faces, [interior](const mesh::CellFace& f) { return (interior[f.cell] >> f.local) & 1u; });
   }
+  return faces;
+}
+
+mesh::Mesh boundary(const mesh::Mesh& input, const BoundaryOptions& options, FilterReport* report,
+                    std::span<const std::uint8_t> keep) {
+  Stopwatch clock;
+  std::vector<mesh::CellFace> found;
+  if (options.faces.empty()) found = boundary_faces(input, options, keep);
+  const std::span<const mesh::CellFace> faces =
+      options.faces.empty() ? std::span<const mesh::CellFace>(found) : options.faces;
+  for (const mesh::CellFace& f : faces)
+    if (f.cell >= input.cell_count()) fail("boundary: a given face of cell {} of {}", f.cell, input.cell_count());
   const bool lines = input.dimension() == 2;
   PointGather points(input.point_count());
   std::vector<std::int32_t> connectivity;

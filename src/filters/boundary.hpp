@@ -3,9 +3,11 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "filters/filter_report.hpp"
 #include "mesh/mesh.hpp"
+#include "mesh/topology.hpp"
 
 namespace strata::filters {
 
@@ -16,7 +18,15 @@ struct BoundaryOptions {
   /// distributed mesh passes its partition-interface faces here, so that the union of the
   /// ranks' boundaries is the true boundary. Empty (the default): no mask, no extra work.
   std::span<const std::uint8_t> interior_faces = {};
+  /// The faces to draw, found before on the same cells (boundary_faces below, with the same
+  /// interior_faces): a caller whose cells do not change keeps them, and boundary() then
+  /// skips the face matching, most of its time. Empty: found here.
+  std::span<const mesh::CellFace> faces = {};
 };
+
+/// The faces boundary() draws for `input` (its exposed faces without the interior ones).
+std::vector<mesh::CellFace> boundary_faces(const mesh::Mesh& input, const BoundaryOptions& options = {},
+                                           std::span<const std::uint8_t> keep = {});
 
 /// The boundary of the whole mesh, or of the cells with keep[c] != 0. Quadrilateral faces
 /// are split into two triangles along the diagonal through their smallest point id. Only

@@ -54,6 +54,7 @@ struct FilterRun {
 filters::BoundaryOptions boundary_options(const FilterRun& run) {
   filters::BoundaryOptions b;
   if (run.context.interior_faces && run.original) b.interior_faces = run.context.interior_faces(run.path);
+  if (run.context.boundary_faces && run.original) b.faces = run.context.boundary_faces(run.path);
   return b;
 }
 

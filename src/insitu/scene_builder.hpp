@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "insitu/scene_spec.hpp"
+#include "mesh/topology.hpp"
 #include "parallel/seam_normals.hpp"
 #include "render/camera.hpp"
 #include "render/renderer.hpp"
@@ -48,6 +49,10 @@ struct SceneContext {
   /// a clip or threshold kept) gets its own seams with the other ranks, as a source has;
   /// returns the name under which finish_surface and interior_faces then know it. Collective.
   std::function<std::string(mesh::Mesh& volume, const std::string& path)> adopt_volume{};
+  /// Set: the faces of source `path`'s boundary (filters::boundary_faces with the interior
+  /// faces above), kept by the context for as long as the source's cells stay the same, so
+  /// that a boundary drawn every step does not match its faces every step.
+  std::function<std::span<const mesh::CellFace>(const std::string& path)> boundary_faces{};
 };
 
 /// Throws strata::Error for unreadable inputs, missing fields (the message lists those

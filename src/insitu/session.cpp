@@ -1,6 +1,7 @@
 #include "insitu/session.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -48,16 +49,23 @@ namespace session_detail {
 
 /// A topology's identity, to tell a republished one from a new one: its kind, sizes and the
 /// address of its connectivity (a solver that keeps its arrays keeps the address).
+/// (Implicit grids, which have no connectivity array, are told apart by their bounds.)
 struct TopologyKey {
   std::size_t kind = 0, cells = 0, points = 0;
   const void* connectivity = nullptr;
+  std::array<double, 6> bounds{};
   bool operator==(const TopologyKey&) const = default;
+  bool same_sizes(const TopologyKey& o) const { return kind == o.kind && cells == o.cells && points == o.points; }
 };
 
 TopologyKey key_of(const mesh::Mesh& m) {
-  TopologyKey k{m.geometry().index(), m.cell_count(), m.point_count(), nullptr};
-  if (const auto* u = std::get_if<mesh::UnstructuredMesh>(&m.geometry()))
+  TopologyKey k{m.geometry().index(), m.cell_count(), m.point_count(), nullptr, {}};
+  if (const auto* u = std::get_if<mesh::UnstructuredMesh>(&m.geometry())) {
     k.connectivity = u->connectivity().layout().base[0];
+  } else {
+    const Aabb b = m.bounds();
+    k.bounds = {b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z};
+  }
   return k;
 }
 
@@ -146,6 +154,7 @@ const mesh::Mesh* Session::source(const std::string& name) const {
   return &s.sources->piece(name).mesh;
 }
 int Session::seam_searches() const { return state_->sources ? state_->sources->seam_searches() : 0; }
+int Session::boundary_searches() const { return state_->sources ? state_->sources->face_searches() : 0; }
 const SessionOptions& Session::options() const { return state_->options; }
 int Session::rank() const { return state_->comm.rank(); }
 int Session::size() const { return state_->comm.size(); }
@@ -175,12 +184,22 @@ Status Session::publish(const Node& mesh) {
   return run("publish", [&] {
     Stopwatch clock;
     // Converted inside the agreement: a rank whose mesh is wrong stops every rank here.
-    // A static topology's cells were verified at its first publish.
-    const bool verify = !(s.options.static_topology && !s.topologies.empty());
-    Published p = parallel::collectively(s.comm, [&] { return from_blueprint(mesh, {}, verify); });
+    // Cells with the identity of the ones published last under this name (kind, sizes and
+    // connectivity address) were verified then, and keep what was derived from them; a
+    // static topology is taken at its word only while that identity holds.
+    Published p = parallel::collectively(s.comm, [&] {
+      Published converted = from_blueprint(mesh, {}, false);
+      const auto known = s.topologies.find(converted.topology);
+      const bool unchanged = known != s.topologies.end() && known->second == key_of(converted.mesh);
+      if (!unchanged)
+        if (const auto* u = std::get_if<mesh::UnstructuredMesh>(&converted.mesh.geometry()))
+          u->verify("topologies/" + converted.topology);
+      return converted;
+    });
     const TopologyKey key = key_of(p.mesh);
     auto known = s.topologies.find(p.topology);
-    const bool same_here = known != s.topologies.end() && (s.options.static_topology || known->second == key);
+    const bool same_here = known != s.topologies.end() &&
+                           (known->second == key || (s.options.static_topology && known->second.same_sizes(key)));
     const bool same = s.comm.min(same_here ? 1.0 : 0.0) > 0;  // the seams are found by all ranks or none
     s.sources->publish(p.topology, std::move(p.mesh), same);
     s.topologies[p.topology] = key;

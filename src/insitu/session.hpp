@@ -58,7 +58,7 @@ struct SessionOptions {
   std::string default_dir = ".";  ///< where images and extracts go (relative names)
   Exceptions exceptions = Exceptions::Catch;
   int threads = 0;               ///< worker threads per rank; 0: the cores this rank may use
-  bool static_topology = false;  ///< every publish keeps the first one's cells and connectivity
+  bool static_topology = false;  ///< the cells stay those of the first publish (sizes permitting)
   /// Where the one log line per failure goes (rank 0 only); default: stderr.
   std::function<void(const std::string& line)> log{};
 
@@ -105,6 +105,8 @@ class Session {
   const mesh::Mesh* source(const std::string& name) const;
   /// How many times the seams between ranks were searched for (once per new topology).
   int seam_searches() const;
+  /// How many times a source's boundary faces were matched (once per new topology).
+  int boundary_searches() const;
   const SessionOptions& options() const;
   int rank() const;
   int size() const;

@@ -119,6 +119,36 @@ TEST_F(SessionTest, ExecuteRendersEveryCycleAndSeesTheSolversChanges) {
   EXPECT_TRUE(log_.empty());
 }
 
+TEST_F(SessionTest, AStaticTopologyKeepsItsBoundaryFaces) {
+  Solver solver;
+  SessionOptions o = options();
+  o.static_topology = true;
+  Session session(o);
+  const Node plot = actions(R"([{"action": "add_scenes", "scenes": {"s1": {"plots": {"p1": {"type": "pseudocolor",
+      "field": "temperature"}}, "renders": {"r1": {"image_prefix": "box_%d", "image_width": 48, "image_height": 48}}}}}])");
+  for (int cycle = 1; cycle <= 3; ++cycle) {
+    solver.step(cycle);
+    ASSERT_TRUE(session.publish(solver.mesh));
+    const Status status = session.execute(plot);
+    ASSERT_TRUE(status) << status.message;
+  }
+  EXPECT_EQ(session.boundary_searches(), 1);
+  // The kept faces draw what fresh ones draw.
+  Session fresh(options());
+  ASSERT_TRUE(fresh.publish(solver.mesh));
+  const Node again = actions(R"([{"action": "add_scenes", "scenes": {"s1": {"plots": {"p1": {"type": "pseudocolor",
+      "field": "temperature"}}, "renders": {"r1": {"image_prefix": "fresh_%d", "image_width": 48, "image_height": 48}}}}}])");
+  ASSERT_TRUE(fresh.execute(again));
+  EXPECT_EQ(bytes(dir_ / "box_3.png"), bytes(dir_ / "fresh_3.png"));
+  // A new topology (a changed cell count) finds its faces again.
+  Solver smaller;
+  smaller.mesh["coordsets/coords/dims/k"].set(std::int64_t{5});
+  smaller.mesh["fields/temperature/values"].set_external(smaller.temperature.data(), Solver::n * Solver::n * 5);
+  ASSERT_TRUE(session.publish(smaller.mesh));
+  ASSERT_TRUE(session.execute(plot));
+  EXPECT_EQ(session.boundary_searches(), 2);
+}
+
 TEST_F(SessionTest, ActionsFileIsRunWhenExecuteGetsNone) {
   Solver solver;
   { std::ofstream((dir_ / "actions.json").string()) << kContourScene; }

@@ -1,6 +1,7 @@
 #include "insitu/sources.hpp"
 
 #include "core/timer.hpp"
+#include "filters/boundary.hpp"
 #include "io/mesh_io.hpp"
 #include "io/pvtu.hpp"
 #include "parallel/migrate.hpp"
@@ -32,8 +33,9 @@ Sources::Sources(const parallel::Communicator& comm, DistributeOptions options)
 void Sources::publish(const std::string& name, mesh::Mesh mesh, bool same_topology) {
   auto it = published_.find(name);
   const bool keep = same_topology && it != published_.end() &&
-                    it->second.piece.global_cells.size() == mesh.cell_count() &&
-                    it->second.piece.interface_points.size() == mesh.point_count();
+                    it->second.piece.mesh.cell_count() == mesh.cell_count() &&
+                    it->second.piece.mesh.point_count() == mesh.point_count();
+  if (!keep) faces_.erase(name);  // new cells: their boundary is found again
   if (comm_.size() == 1) {
     // No seams to find: the mesh is the source as it is.
     published_[name].piece.mesh = std::move(mesh);
@@ -69,6 +71,19 @@ std::string Sources::adopt(mesh::Mesh& volume, const std::string& source) {
   derived_[name] = std::move(piece);
   times_.seams_s += clock.seconds();
   return name;
+}
+
+std::span<const mesh::CellFace> Sources::boundary_faces(const std::string& name) {
+  if (derived_.count(name)) return {};
+  auto it = faces_.find(name);
+  if (it == faces_.end()) {
+    const LocalPiece& p = piece(name);
+    filters::BoundaryOptions options;
+    options.interior_faces = p.interface_faces;
+    it = faces_.emplace(name, filters::boundary_faces(p.mesh, options)).first;
+    ++face_searches_;
+  }
+  return it->second;
 }
 
 const LocalPiece& Sources::piece(const std::string& name) {
@@ -137,6 +152,7 @@ LocalPiece Sources::load(const std::string& path) {
 SceneContext Sources::context() {
   SceneContext c;
   c.source = [this](const std::string& name) { return piece(name).mesh; };  // shares the arrays
+  c.boundary_faces = [this](const std::string& name) { return boundary_faces(name); };
   if (comm_.size() == 1) return c;
   c.min_max = [this](std::span<double> lo, std::span<double> hi) {
     comm_.agree("");              // a rank that failed earlier in build_scene meets the others here

@@ -63,6 +63,11 @@ class Sources {
   std::string adopt(mesh::Mesh& volume, const std::string& source);
   /// Drops the volumes adopt() made (render_distributed calls it before each scene).
   void forget_derived() { derived_.clear(); }
+  /// The faces of the boundary of source `name` (published or a file), found once for as
+  /// long as its cells stay the same; empty for a volume adopt() made.
+  std::span<const mesh::CellFace> boundary_faces(const std::string& name);
+  /// How many times boundary faces were found (not kept), for tests.
+  int face_searches() const { return face_searches_; }
 
   /// This rank's piece of `name`: a published source, else the file of that name
   /// (collective the first time a file is asked for).
@@ -90,7 +95,9 @@ class Sources {
   DistributeOptions options_;
   std::map<std::string, parallel::LocalPiece> files_;
   std::map<std::string, Published> published_;
-  std::map<std::string, parallel::LocalPiece> derived_;  ///< adopt()'s, by the names it gave
+  std::map<std::string, parallel::LocalPiece> derived_;       ///< adopt()'s, by the names it gave
+  std::map<std::string, std::vector<mesh::CellFace>> faces_;  ///< boundary_faces(), per source
+  int face_searches_ = 0;
   DistributeTimes times_;
   parallel::Partition last_partition_;
   int seam_searches_ = 0;
