@@ -156,6 +156,7 @@ std::vector<PlannedRender> plan_renders(const Actions& actions, const std::strin
     for (const RenderAction& render : scene.renders) {
       PlannedRender r;
       r.name = render.path;
+      r.key = scene.name + "/" + render.name;
       const std::filesystem::path image = render_image_file(render, cycle);
       r.file = image.is_absolute() ? image.string() : (std::filesystem::path(default_dir) / image).string();
       r.spec.objects = objects;

@@ -22,7 +22,8 @@ namespace strata::insitu {
 
 /// One image to make: the scene to build and where rank 0 writes it.
 struct PlannedRender {
-  std::string name;  ///< "scenes/s1/renders/r1", for messages
+  std::string name;  ///< "actions[1]/scenes/s1/renders/r1", for messages
+  std::string key;   ///< "s1/r1": the scene's and the render's names (Session::redraw)
   std::string file;  ///< the PNG path (default_dir joined with the render's image name)
   SceneSpec spec;
 };

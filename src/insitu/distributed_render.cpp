@@ -86,16 +86,26 @@ ParallelFrame render_distributed(const parallel::Communicator& comm, const Scene
 }
 
 ParallelFrame render_distributed(Sources& inputs, const SceneSpec& spec, const ParallelRenderOptions& options) {
-  ParallelFrame out;
-  const parallel::Communicator& comm = inputs.communicator();
-  const int p = comm.size();
   if (options.frames < 1) fail("frames {} must be at least 1", options.frames);
+  ParallelFrame out;
+  build_distributed(inputs, spec, out);
+  render_built_frames(inputs.communicator(), out, options);
+  return out;
+}
+
+void build_distributed(Sources& inputs, const SceneSpec& spec, ParallelFrame& out) {
+  const parallel::Communicator& comm = inputs.communicator();
   inputs.forget_derived();
   out.built = collectively(comm, [&] { return build_scene(spec, inputs.context()); });
   out.built.warnings = common_warnings(comm, out.built.warnings);
   out.filter_s = comm.max(out.built.filter_s);
   out.inputs = inputs.times();
   out.partition = inputs.last_partition();
+}
+
+void render_built_frames(const parallel::Communicator& comm, ParallelFrame& out, const ParallelRenderOptions& options) {
+  if (options.frames < 1) fail("frames {} must be at least 1", options.frames);
+  const int p = comm.size();
   const render::Scene& scene = out.built.scene;
   const render::Camera& camera = out.built.camera;
 
@@ -184,7 +194,6 @@ ParallelFrame render_distributed(Sources& inputs, const SceneSpec& spec, const P
   out.median = {steady(renders), steady(composites), steady(gathers), out.last.resolve_s, steady(totals)};
   if (comm.is_root() && out.built.annotations.any())
     render::draw_annotations(out.image, scene, camera, out.built.annotations);
-  return out;
 }
 
 }  // namespace strata::insitu

@@ -62,6 +62,14 @@ struct ParallelFrame {
 /// rank 0's image is the frame.
 ParallelFrame render_distributed(Sources& sources, const SceneSpec& spec, const ParallelRenderOptions& options = {});
 
+/// The two halves of render_distributed, for a caller that draws a built scene again (at
+/// another camera, say) without running the filters again: build_distributed fills
+/// `frame`'s scene (and its filter and input figures), render_built_frames its image.
+/// Both collective.
+void build_distributed(Sources& sources, const SceneSpec& spec, ParallelFrame& frame);
+void render_built_frames(const parallel::Communicator& comm, ParallelFrame& frame,
+                         const ParallelRenderOptions& options = {});
+
 /// As above, with sources made for this frame from `comm` and options.distribute (the CLI:
 /// every source is a file).
 ParallelFrame render_distributed(const parallel::Communicator& comm, const SceneSpec& spec,

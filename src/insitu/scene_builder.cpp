@@ -492,6 +492,7 @@ BuiltScene build_scene(const SceneSpec& spec, const SceneContext& context) {
   if (context.min_max) context.min_max(std::span<double>(&triangles, 1), std::span<double>(&most, 1));
   if (most == 0 && spec.objects.size() > 0)
     out.warnings.push_back("nothing to draw (the surfaces are empty); the image is the background");
+  out.bounds = bounds;
   if (spec.bounding_box) render::add_bounding_box(out.scene, bounds);
   out.annotations = spec.annotations;
   if (spec.annotations.scalar_bar) {

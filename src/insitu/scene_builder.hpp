@@ -21,6 +21,7 @@ struct BuiltScene {
   render::Camera camera;
   render::RenderOptions options;
   render::Annotations annotations;    ///< to draw over the frame (draw_annotations)
+  Aabb bounds;                        ///< of what is drawn, over every rank (the camera frames it)
   double read_s = 0, filter_s = 0;    ///< time reading inputs, and inside the filters
   std::vector<std::string> warnings;  ///< e.g. isovalues outside the field's range
 };

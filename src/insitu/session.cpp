@@ -116,6 +116,12 @@ struct Session::State {
   std::map<std::string, TopologyKey> topologies;
   std::map<std::string, ExtractSeries> series;
   std::map<std::string, render::Renderer> renderers;  ///< per render: its buffers, reused every step
+  /// The last execute's renders, by "scene/render": their geometry, for redraw().
+  struct Kept {
+    ParallelFrame frame;
+    std::string renderer;  ///< its key in renderers
+  };
+  std::map<std::string, Kept> kept;
   std::int64_t cycle = 0;
   double time = 0;
   bool published = false, closed = false;
@@ -221,6 +227,7 @@ Status Session::execute(const Node& actions) {
     s.step.cycle = s.cycle;
     s.step.time = s.time;
     if (!s.published) fail("execute before the first publish: there is no mesh to draw");
+    s.kept.clear();
     const Actions parsed = parallel::collectively(s.comm, [&] {
       if (!actions.is_empty()) return parse_actions(actions);
       if (s.options.actions_file.empty()) fail("no actions given, and no actions_file at open");
@@ -231,9 +238,29 @@ Status Session::execute(const Node& actions) {
   });
 }
 
+Status Session::redraw(const std::string& render_name, const CameraSpec& camera, render::Framebuffer* image) {
+  State& s = *state_;
+  return run("redraw", [&] {
+    auto it = s.kept.find(render_name);
+    if (it == s.kept.end()) {
+      std::string known;
+      for (const auto& [key, kept] : s.kept) known += (known.empty() ? "" : ", ") + key;
+      fail("no render '{}' in the last execute (it made: {})", render_name, known.empty() ? "none" : known);
+    }
+    ParallelFrame& frame = it->second.frame;
+    const render::RenderOptions& o = frame.built.options;
+    frame.built.camera = place_camera(camera, frame.built.bounds, o.width, o.height);
+    ParallelRenderOptions po;
+    po.renderer = &s.renderers[it->second.renderer];
+    render_built_frames(s.comm, frame, po);
+    if (image && s.comm.is_root()) *image = frame.image;
+  });
+}
+
 Status Session::close() {
   State& s = *state_;
   if (s.closed) return {};
+  s.kept.clear();
   s.sources.reset();
   s.renderers.clear();
   s.threads.reset();
@@ -286,6 +313,7 @@ void Session::State::render(const PlannedRender& planned) {
   step.filter_s += frame.filter_s;
   step.render_s += clock.seconds() - frame.filter_s;
   step.triangles = frame.triangles;
+  kept[planned.key] = {std::move(frame), planned.name};
 }
 
 void Session::State::extract(const Actions& actions, const ExtractAction& e) {

@@ -42,6 +42,12 @@
 namespace strata::insitu {
 
 struct Actions;
+struct CameraSpec;
+}  // namespace strata::insitu
+namespace strata::render {
+class Framebuffer;
+}  // namespace strata::render
+namespace strata::insitu {
 
 /// What a failed call reports (code 0: success). The codes are the C API's strata_status.
 struct Status {
@@ -96,6 +102,11 @@ class Session {
   /// Runs an Ascent action list on the published mesh; an empty node runs the actions of
   /// actions_file (read again at every call, so it can be edited while the solver runs).
   Status execute(const Node& actions);
+  /// Draws render `render_name` ("scene/render", e.g. "s1/r1") of the last execute again at
+  /// `camera`, from the geometry that execute extracted — no filter runs again: what a viewer
+  /// does when the user turns the view. Collective; rank 0 gets the image in `image` (which
+  /// may be null), no file is written. A render the last execute did not make fails.
+  Status redraw(const std::string& render_name, const CameraSpec& camera, render::Framebuffer* image);
   /// Frees the duplicated communicator and everything kept; further calls fail.
   Status close();
 

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "insitu/scene_spec.hpp"
 #include "insitu/session.hpp"
 #include "io/png_reader.hpp"
 #include "io/pvtu.hpp"
@@ -147,6 +148,37 @@ TEST_F(SessionTest, AStaticTopologyKeepsItsBoundaryFaces) {
   ASSERT_TRUE(session.publish(smaller.mesh));
   ASSERT_TRUE(session.execute(plot));
   EXPECT_EQ(session.boundary_searches(), 2);
+}
+
+TEST_F(SessionTest, RedrawTurnsTheViewWithoutRunningTheFiltersAgain) {
+  Solver solver;
+  Session session(options());
+  ASSERT_TRUE(session.publish(solver.mesh));
+  ASSERT_TRUE(session.execute(actions(kContourScene)));
+  // The same view as an execute whose render asks for it: the same pixels.
+  CameraSpec turned;
+  turned.azimuth = 60;
+  turned.elevation = 20;
+  render::Framebuffer redrawn;
+  const Status status = session.redraw("s1/r1", turned, &redrawn);
+  ASSERT_TRUE(status) << status.message;
+  EXPECT_EQ(session.last_step().images.size(), 1u);  // no file written
+  std::string turned_scene = kContourScene;
+  turned_scene.replace(turned_scene.find(R"("image_height": 48)"), std::string(R"("image_height": 48)").size(),
+                       R"("image_height": 48, "camera": {"azimuth": 60, "elevation": 20})");
+  ASSERT_TRUE(session.execute(actions(turned_scene)));
+  const io::RgbaImage reference = io::read_png(session.last_step().images.at(0));
+  ASSERT_EQ(redrawn.width(), reference.width);
+  ASSERT_EQ(redrawn.height(), reference.height);
+  int differ = 0;
+  for (int y = 0; y < reference.height; ++y)
+    for (int x = 0; x < reference.width; ++x) {
+      const std::uint8_t* r = &reference.rgba[(static_cast<std::size_t>(y) * reference.width + x) * 4];
+      const render::Rgba8 p = redrawn.pixel(x, y);
+      differ += p.r != r[0] || p.g != r[1] || p.b != r[2];
+    }
+  EXPECT_EQ(differ, 0);
+  EXPECT_FALSE(session.redraw("s1/r9", turned, &redrawn));  // the last execute made no such render
 }
 
 TEST_F(SessionTest, ActionsFileIsRunWhenExecuteGetsNone) {

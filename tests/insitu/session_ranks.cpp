@@ -19,7 +19,9 @@
 
 #include <mpi.h>
 
+#include "insitu/scene_spec.hpp"
 #include "io/png_reader.hpp"
+#include "render/framebuffer.hpp"
 #include "strata/strata.hpp"
 
 namespace {
@@ -166,6 +168,22 @@ int main(int argc, char** argv) {
     }
     expect(session.seam_searches() == (ranks > 1 ? 1 : 0),
            "seams searched " + std::to_string(session.seam_searches()) + " times for a static topology");
+
+    // The last frame drawn again from the kept geometry (a viewer's redraw): every rank
+    // composites anew, rank 0 gets the same pixels as the file.
+    {
+      strata::insitu::CameraSpec camera;
+      camera.azimuth = 30;
+      camera.elevation = 20;
+      strata::render::Framebuffer image;
+      const strata::Status redrawn = session.redraw("s1/r1", camera, &image);
+      expect(static_cast<bool>(redrawn), "redraw: " + redrawn.message);
+      if (rank == 0) {
+        image.write_png(dir + "/redrawn_0003.png");
+        expect(differing_pixels(dir + "/ranks_0003.png", dir + "/redrawn_0003.png") == 0,
+               "the redrawn frame differs from the executed one");
+      }
+    }
 
     // The same frame from the whole mesh on rank 0 alone (a serial session, no MPI).
     if (rank == 0) {
