@@ -116,7 +116,7 @@ insitu::ObjectSpec style(const RenderCommand& o) {
   s.line_width = o.line_width;
   if (!(o.opacity > 0 && o.opacity <= 1)) fail("--opacity: {} is not in (0, 1] (1 is opaque)", o.opacity);
   s.opacity = o.opacity;
-  s.shading = o.shading == "gouraud" ? render::Shading::Gouraud : render::Shading::Phong;
+  s.shading = render::kShadingNames.parse(o.shading, "--shading");
   const int modes = o.edges + o.wireframe + (o.shrink > 0) + o.element_edges + !o.partition.empty();
   if (modes > 1) fail("--edges, --wireframe, --shrink, --element-edges and --partition exclude each other");
   if (o.shrink != 0 && !(o.shrink > 0 && o.shrink <= 1)) fail("--shrink: {} is not in (0, 1]", o.shrink);
@@ -362,7 +362,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--slice-opacity", o->slice_opacity, "Opacity of the slices, in (0, 1]")->capture_default_str();
   cmd->add_flag("--cull-back-faces", o->cull, "Skip triangles facing away from the camera (closed surfaces only)");
   cmd->add_option("--shading", o->shading, "phong (per pixel) or gouraud (per vertex)")
-      ->check(CLI::IsMember({"phong", "gouraud"}))
+      ->check(CLI::IsMember(render::kShadingNames.names()))
       ->capture_default_str();
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--camera-position", o->position, "Camera position x,y,z (with --focal-point)");

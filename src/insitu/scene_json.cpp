@@ -98,15 +98,12 @@ class SceneValue {
     const auto v = numbers(3);
     return {v[0], v[1], v[2]};
   }
-  /// One of `names`, returned as its index.
-  int choice(std::initializer_list<const char*> names) const {
+  /// The value `table` names by this string.
+  template <class Enum, std::size_t N>
+  Enum choice(const NameTable<Enum, N>& table) const {
     const std::string s = string();
-    int k = 0;
-    for (const char* n : names) {
-      if (s == n) return k;
-      ++k;
-    }
-    error("'{}' is not one of {}", s, fmt::join(names, ", "));
+    if (const auto v = table.find(s)) return *v;
+    error("'{}' is not one of {}", s, table.list());
   }
   /// "#rrggbb", "r,g,b" (0..1, as ParaView writes it) or [r, g, b] in 0..1.
   render::Rgba8 color() const {
@@ -153,9 +150,7 @@ void read_clip(const SceneValue& n, ObjectSpec& o) {
   n.expect_object({"planes", "mode", "inside_out"});
   if (!n.has("planes")) n.error("needs \"planes\": [[ox, oy, oz, nx, ny, nz], ...]");
   o.clip = n["planes"].planes();
-  if (n.has("mode"))
-    o.clip_mode =
-        n["mode"].choice({"exact", "element"}) == 0 ? filters::ClipOptions::Exact : filters::ClipOptions::Element;
+  if (n.has("mode")) o.clip_mode = n["mode"].choice(kClipModeNames);
   if (n.has("inside_out")) o.clip_inside_out = n["inside_out"].boolean();
 }
 
@@ -191,8 +186,7 @@ void read_source(const SceneValue& n, ObjectSpec& o) {
 
 void read_style(const SceneValue& n, ObjectSpec& o) {
   if (n.has("mode")) {
-    o.mode = static_cast<ObjectMode>(
-        n["mode"].choice({"surface", "surface_with_edges", "wireframe", "shrink", "element_edges", "partition"}));
+    o.mode = n["mode"].choice(kObjectModeNames);
   }
   if (n.has("shrink_factor")) {
     o.shrink_factor = n["shrink_factor"].number();
@@ -219,8 +213,7 @@ void read_style(const SceneValue& n, ObjectSpec& o) {
     if (!(o.opacity > 0 && o.opacity <= 1)) n["opacity"].error("{} is not in (0, 1] (1 is opaque)", o.opacity);
   }
   if (n.has("cull_back_faces")) o.cull_back_faces = n["cull_back_faces"].boolean();
-  if (n.has("shading"))
-    o.shading = n["shading"].choice({"phong", "gouraud"}) == 0 ? render::Shading::Phong : render::Shading::Gouraud;
+  if (n.has("shading")) o.shading = n["shading"].choice(render::kShadingNames);
 }
 
 ObjectSpec read_object(const SceneValue& n, const std::string& what, const std::string& base_dir) {

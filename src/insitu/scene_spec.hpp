@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/math.hpp"
+#include "core/name_table.hpp"
 #include "filters/clip.hpp"
 #include "filters/plane.hpp"
 #include "parallel/cost_model.hpp"
@@ -33,6 +34,16 @@ enum class ObjectMode : std::uint8_t {
   ElementEdges,      ///< every edge of every element (a volume's interior edges too)
   Partition,         ///< surfaces coloured by a cell field of partition ids, one colour each
 };
+/// The names scene files give the modes.
+inline constexpr NameTable<ObjectMode, 6> kObjectModeNames{{{{ObjectMode::Surface, "surface"},
+                                                             {ObjectMode::SurfaceWithEdges, "surface_with_edges"},
+                                                             {ObjectMode::Wireframe, "wireframe"},
+                                                             {ObjectMode::Shrink, "shrink"},
+                                                             {ObjectMode::ElementEdges, "element_edges"},
+                                                             {ObjectMode::Partition, "partition"}}}};
+/// The names scene files give the clip modes.
+inline constexpr NameTable<filters::ClipOptions::Mode, 2> kClipModeNames{
+    {{{filters::ClipOptions::Exact, "exact"}, {filters::ClipOptions::Element, "element"}}}};
 
 /// One filter of a pipeline (Ascent's pipelines) applied to the source before the object's
 /// own extraction: the chain's result is drawn as a source would be — a volume by its

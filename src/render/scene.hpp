@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/math.hpp"
+#include "core/name_table.hpp"
 #include "mesh/mesh.hpp"
 #include "render/color_map.hpp"
 #include "render/framebuffer.hpp"
@@ -32,6 +33,7 @@ enum class Shading : std::uint8_t {
   Phong,    ///< normals interpolated and lit per pixel
   Gouraud,  ///< lit per vertex, intensities interpolated
 };
+inline constexpr NameTable<Shading, 2> kShadingNames{{{{Shading::Phong, "phong"}, {Shading::Gouraud, "gouraud"}}}};
 
 /// Headlight lighting, VTK's vtkProperty terms: colour = ambient * c + diffuse * |n.l| * c
 /// + specular * |n.h|^power (white), two-sided (|.|: back faces are lit like front faces).
