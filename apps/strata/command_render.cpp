@@ -229,14 +229,7 @@ insitu::SceneSpec scene_from_flags(const RenderCommand& o) {
 
 /// The scene's "parallel" settings as the parallel layer's options.
 insitu::ParallelRenderOptions parallel_options(const insitu::SceneSpec& spec, const RenderCommand& o) {
-  insitu::ParallelRenderOptions p;
-  const insitu::ParallelSpec& ps = spec.parallel;
-  p.mode = ps.mode;
-  p.strategy = ps.composite;
-  p.radix_k = ps.radix_k;
-  p.distribute.repartition = ps.repartition;
-  p.distribute.partition.method = ps.partition;
-  p.distribute.partition.weight_field = ps.weights;
+  insitu::ParallelRenderOptions p = insitu::parallel_render_options(spec.parallel);
   p.frames = o.frames;
   p.depth = !o.depth_output.empty();
   return p;

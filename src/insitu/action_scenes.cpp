@@ -71,7 +71,9 @@ render::Rgba8 rgba_of(const Rgb& c) {
 }
 
 /// The objects of one plot.
-std::vector<ObjectSpec> plot_objects(const Actions& actions, const PlotAction& plot, const std::string& source) {
+/// The objects of one plot; a strata_scene plot's "parallel" settings go to `parallel`.
+std::vector<ObjectSpec> plot_objects(const Actions& actions, const PlotAction& plot, const std::string& source,
+                                     ParallelSpec& parallel) {
   const std::vector<PipelineStep> steps = pipeline_steps(actions, plot.pipeline);
   const std::string input = plot.topology.empty() ? source : plot.topology;
   if (plot.type == PlotAction::Type::StrataScene) {
@@ -81,6 +83,7 @@ std::vector<ObjectSpec> plot_objects(const Actions& actions, const PlotAction& p
       o.name = fmt::format("{}/{}", plot.path, o.name);
       o.pipeline.insert(o.pipeline.begin(), steps.begin(), steps.end());
     }
+    parallel = scene.parallel;
     return scene.objects;
   }
   ObjectSpec o;
@@ -140,11 +143,12 @@ std::vector<PlannedRender> plan_renders(const Actions& actions, const std::strin
   std::vector<PlannedRender> out;
   for (const SceneAction& scene : actions.scenes) {
     std::vector<ObjectSpec> objects;
+    ParallelSpec parallel;
     bool coloured = false, strata_scene = false;
     for (const PlotAction& plot : scene.plots) {
       strata_scene |= plot.type == PlotAction::Type::StrataScene;
       try {
-        for (ObjectSpec& o : plot_objects(actions, plot, source)) {
+        for (ObjectSpec& o : plot_objects(actions, plot, source, parallel)) {
           coloured |= !o.color_by.empty();
           objects.push_back(std::move(o));
         }
@@ -160,6 +164,7 @@ std::vector<PlannedRender> plan_renders(const Actions& actions, const std::strin
       const std::filesystem::path image = render_image_file(render, cycle);
       r.file = image.is_absolute() ? image.string() : (std::filesystem::path(default_dir) / image).string();
       r.spec.objects = objects;
+      r.spec.parallel = parallel;
       // Messages name Ascent's keys, unless strata scenes (with their own keys) are mixed in.
       if (!strata_scene) r.spec.syntax = SceneSpec::Syntax::Actions;
       r.spec.width = render.width;

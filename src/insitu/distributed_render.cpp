@@ -79,6 +79,17 @@ double median_of(std::vector<double> v) {
 
 }  // namespace
 
+ParallelRenderOptions parallel_render_options(const ParallelSpec& spec) {
+  ParallelRenderOptions p;
+  p.mode = spec.mode;
+  p.strategy = spec.composite;
+  p.radix_k = spec.radix_k;
+  p.distribute.repartition = spec.repartition;
+  p.distribute.partition.method = spec.partition;
+  p.distribute.partition.weight_field = spec.weights;
+  return p;
+}
+
 ParallelFrame render_distributed(const parallel::Communicator& comm, const SceneSpec& spec,
                                  const ParallelRenderOptions& options) {
   Sources sources(comm, options.distribute);

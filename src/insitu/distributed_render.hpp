@@ -58,6 +58,9 @@ struct ParallelFrame {
   parallel::Partition partition;       ///< the partition computed (root), if any
 };
 
+/// The options a scene's "parallel" settings ask for (frames: 1).
+ParallelRenderOptions parallel_render_options(const ParallelSpec& spec);
+
 /// Renders `spec` on every rank of `sources`' communicator (collective) from those sources;
 /// rank 0's image is the frame.
 ParallelFrame render_distributed(Sources& sources, const SceneSpec& spec, const ParallelRenderOptions& options = {});

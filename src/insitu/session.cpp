@@ -120,6 +120,7 @@ struct Session::State {
   struct Kept {
     ParallelFrame frame;
     std::string renderer;  ///< its key in renderers
+    ParallelSpec parallel;
   };
   std::map<std::string, Kept> kept;
   std::int64_t cycle = 0;
@@ -250,7 +251,7 @@ Status Session::redraw(const std::string& render_name, const CameraSpec& camera,
     ParallelFrame& frame = it->second.frame;
     const render::RenderOptions& o = frame.built.options;
     frame.built.camera = place_camera(camera, frame.built.bounds, o.width, o.height);
-    ParallelRenderOptions po;
+    ParallelRenderOptions po = parallel_render_options(it->second.parallel);
     po.renderer = &s.renderers[it->second.renderer];
     render_built_frames(s.comm, frame, po);
     if (image && s.comm.is_root()) *image = frame.image;
@@ -292,7 +293,7 @@ void Session::State::render(const PlannedRender& planned) {
   Stopwatch clock;
   ParallelFrame frame;
   try {
-    ParallelRenderOptions po;
+    ParallelRenderOptions po = parallel_render_options(planned.spec.parallel);
     po.renderer = &renderers[planned.name];
     frame = render_distributed(*sources, planned.spec, po);
   } catch (const parallel::RemoteError& e) {
@@ -313,7 +314,7 @@ void Session::State::render(const PlannedRender& planned) {
   step.filter_s += frame.filter_s;
   step.render_s += clock.seconds() - frame.filter_s;
   step.triangles = frame.triangles;
-  kept[planned.key] = {std::move(frame), planned.name};
+  kept[planned.key] = {std::move(frame), planned.name, planned.spec.parallel};
 }
 
 void Session::State::extract(const Actions& actions, const ExtractAction& e) {

@@ -10,6 +10,9 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "insitu/action_scenes.hpp"
+#include "insitu/actions.hpp"
+#include "insitu/distributed_render.hpp"
 #include "insitu/scene_spec.hpp"
 #include "insitu/session.hpp"
 #include "io/png_reader.hpp"
@@ -179,6 +182,20 @@ TEST_F(SessionTest, RedrawTurnsTheViewWithoutRunningTheFiltersAgain) {
     }
   EXPECT_EQ(differ, 0);
   EXPECT_FALSE(session.redraw("s1/r9", turned, &redrawn));  // the last execute made no such render
+}
+
+TEST_F(SessionTest, AStrataScenePlotBringsItsParallelSettings) {
+  const Actions parsed = parse_actions(actions(R"([{"action": "add_scenes", "scenes": {"s1": {"plots": {"p1": {
+      "type": "strata_scene", "params": {"scene": {"objects": [{"input": "mesh"}],
+        "parallel": {"mode": "sort-middle", "composite": "radix-k"}}}}},
+      "renders": {"r1": {"image_prefix": "x"}}}}}])"));
+  const std::vector<PlannedRender> planned = plan_renders(parsed, "mesh", 1, dir_.string());
+  ASSERT_EQ(planned.size(), 1u);
+  EXPECT_EQ(planned[0].key, "s1/r1");
+  EXPECT_EQ(planned[0].spec.parallel.mode, parallel::FrameMode::SortMiddle);
+  EXPECT_EQ(planned[0].spec.parallel.composite, parallel::CompositeStrategy::RadixK);
+  const ParallelRenderOptions options = parallel_render_options(planned[0].spec.parallel);
+  EXPECT_EQ(options.mode, parallel::FrameMode::SortMiddle);
 }
 
 TEST_F(SessionTest, ActionsFileIsRunWhenExecuteGetsNone) {
