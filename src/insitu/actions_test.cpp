@@ -11,22 +11,14 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "insitu/insitu_test_support.hpp"
 
 namespace strata::insitu {
 namespace actions_test {
 
 using ::testing::HasSubstr;
 
-/// The message `f` throws, or "" when it does not throw.
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using insitu::testing::error_of;
 
 Actions parse(std::string_view json) { return parse_actions(Node::parse_json(json)); }
 std::string parse_error(std::string_view json) {

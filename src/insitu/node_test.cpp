@@ -1,5 +1,6 @@
 // Node: paths, leaves and their conversions, external and owned arrays, copies, JSON.
 #include "insitu/node.hpp"
+#include "insitu/insitu_test_support.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,16 +13,7 @@ namespace node_test {
 
 using ::testing::HasSubstr;
 
-/// The message `f` throws, or "" when it does not throw.
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using insitu::testing::error_of;
 
 std::vector<std::string> names(const Node& node) {
   std::vector<std::string> out;

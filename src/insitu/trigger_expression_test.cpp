@@ -10,22 +10,14 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "insitu/insitu_test_support.hpp"
 
 namespace strata::insitu {
 namespace trigger_expression_test {
 
 using ::testing::HasSubstr;
 
-/// The message `f` throws, or "" when it does not throw.
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using insitu::testing::error_of;
 
 /// A context over fixed field statistics that records which reductions ran.
 struct FakeContext {
