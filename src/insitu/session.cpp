@@ -330,29 +330,30 @@ void Session::State::extract(const Actions& actions, const ExtractAction& e) {
 }
 
 double Session::State::reduce(std::string_view name, Reduction reduction) {
-  // Local part inside the agreement (the field may be missing on one rank only).
-  std::array<double, 3> local = parallel::collectively(comm, [&] {
+  // This rank's part inside the agreement (the field may be missing on one rank only):
+  // {-min, max} and {sum, count}, each reduced over the ranks in one call.
+  std::array<double, 2> extremes{-HUGE_VAL, -HUGE_VAL}, totals{0, 0};
+  parallel::collectively(comm, [&] {
     const mesh::Mesh& m = sources->piece(source).mesh;
     const mesh::Field* f = m.fields().find(std::string(name));
     if (!f) fail("field('{}'): no such field on the published mesh (present: {})", name, m.fields().describe());
-    std::array<double, 3> v{HUGE_VAL, -HUGE_VAL, 0};  // min, max, sum
-    for (std::size_t i = 0; i < f->data.size(); ++i) {
-      const double x = f->data.as_double(i);
-      v[0] = std::min(v[0], x), v[1] = std::max(v[1], x), v[2] += x;
+    if (f->data.size() == 0) return;
+    const auto [lo, hi] = mesh::value_range(f->data, 0);
+    extremes = {-lo, hi};
+    if (reduction == Reduction::Avg) {
+      for (std::size_t i = 0; i < f->data.size(); ++i) totals[0] += f->data.as_double(i);
+      totals[1] = static_cast<double>(f->data.size());
     }
-    return v;
   });
-  const double lo = comm.min(local[0]), hi = comm.max(local[1]);
-  const double count =
-      comm.sum(static_cast<double>(sources->piece(source).mesh.fields().find(std::string(name))->data.size()));
-  const double sum = comm.sum(local[2]);
+  comm.allreduce(extremes, parallel::ReduceOp::Max);
   switch (reduction) {
     case Reduction::Min:
-      return lo;
+      return -extremes[0];
     case Reduction::Max:
-      return hi;
+      return extremes[1];
     default:
-      return count > 0 ? sum / count : std::nan("");
+      comm.allreduce(totals, parallel::ReduceOp::Sum);
+      return totals[1] > 0 ? totals[0] / totals[1] : std::nan("");
   }
 }
 
