@@ -12,7 +12,7 @@ namespace {
 struct ContourCommand {
   FilterIo io;
   std::string field, values, index = "none";
-  std::vector<std::string> carry;
+  std::vector<std::string> carry = {"*"};
   int component = 0;
   bool no_normals = false;
 };
@@ -29,8 +29,7 @@ void add_contour_command(CLI::App& app) {
   cmd->add_option("--index", o->index, "Span-space index: kd (kd-tree), interval (interval tree) or none (full scan)")
       ->check(CLI::IsMember({"kd", "interval", "none"}))
       ->capture_default_str();
-  cmd->add_option("--carry", o->carry, "More point fields to interpolate onto the surface ('*' for all)")
-      ->delimiter(',');
+  add_carry_option(cmd, o->carry);
   cmd->add_flag("--no-normals", o->no_normals, "Do not compute vertex normals");
   cmd->callback([o] {
     const mesh::Mesh input = io::read_mesh(o->io.input);
@@ -38,7 +37,7 @@ void add_contour_command(CLI::App& app) {
     options.field = o->field;
     options.values = parse_numbers(o->values, "--values");
     options.component = o->component;
-    options.carry = o->carry;
+    options.carry = carry_names(o->carry);
     options.normals = !o->no_normals;
     filters::FilterReport report;
     if (o->index == "none") {

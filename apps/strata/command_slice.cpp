@@ -23,16 +23,16 @@ filters::Plane parse_plane(const std::string& text) {
 
 void add_slice_command(CLI::App& app) {
   auto o = std::make_shared<SliceCommand>();
-  CLI::App* cmd = app.add_subcommand("slice", "Cut a mesh by one or several planes, interpolating its point fields");
+  CLI::App* cmd = app.add_subcommand("slice", "Cut a mesh by one or several planes, carrying its point and cell fields");
   add_filter_io(cmd, o->io);
   cmd->add_option("--plane", o->planes, "A plane: origin and normal, ox,oy,oz,nx,ny,nz (repeat for more)")
       ->required()
       ->take_all();
-  cmd->add_option("--carry", o->carry, "Point fields to interpolate ('*' for all)")->delimiter(',');
+  add_carry_option(cmd, o->carry);
   cmd->callback([o] {
     filters::SliceOptions options;
     for (const auto& p : o->planes) options.planes.push_back(parse_plane(p));
-    options.carry = o->carry;
+    options.carry = carry_names(o->carry);
     const mesh::Mesh input = io::read_mesh(o->io.input);
     filters::FilterReport report;
     finish_filter(o->io, filters::slice(input, options, &report), report);

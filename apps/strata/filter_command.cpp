@@ -16,6 +16,18 @@ void add_filter_io(CLI::App* cmd, FilterIo& io) {
   add_write_options(cmd, io.write);
 }
 
+void add_carry_option(CLI::App* cmd, std::vector<std::string>& carry) {
+  cmd->add_option("--carry", carry,
+                  "Fields the output carries, comma-separated: '*' (every point and cell field) or 'none'")
+      ->delimiter(',')
+      ->capture_default_str();
+}
+
+std::vector<std::string> carry_names(const std::vector<std::string>& given) {
+  if (given.size() == 1 && given[0] == "none") return {};
+  return given;
+}
+
 std::vector<double> parse_numbers(const std::string& text, const std::string& what) {
   std::vector<double> out;
   std::size_t start = 0;

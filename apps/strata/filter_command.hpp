@@ -23,6 +23,13 @@ struct FilterIo {
 /// Adds IN, -o OUT, --json and the write options to `cmd`.
 void add_filter_io(CLI::App* cmd, FilterIo& io);
 
+/// Adds --carry NAMES to a surface filter: the fields the output carries ('*', the default
+/// as in ParaView: every point and cell field; 'none': only what the filter itself needs).
+void add_carry_option(CLI::App* cmd, std::vector<std::string>& carry);
+
+/// The names given to --carry as the filters take them ('none' is no name).
+std::vector<std::string> carry_names(const std::vector<std::string>& given);
+
 /// Parses "a,b,c" into numbers; `what` names the option in the error.
 std::vector<double> parse_numbers(const std::string& text, const std::string& what);
 

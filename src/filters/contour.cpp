@@ -8,16 +8,18 @@
 
 namespace strata::filters {
 
-std::vector<const mesh::Field*> select_point_fields(const mesh::Mesh& input, const std::vector<std::string>& names) {
-  std::vector<const mesh::Field*> out;
+CarriedFields select_carried_fields(const mesh::Mesh& input, const std::vector<std::string>& names) {
+  CarriedFields out;
   const bool all = std::find(names.begin(), names.end(), "*") != names.end();
   for (const auto& f : input.fields().all()) {
-    if (f.association != mesh::Association::Point) continue;
-    if (all || std::find(names.begin(), names.end(), f.name) != names.end()) out.push_back(&f);
+    if (!all && std::find(names.begin(), names.end(), f.name) == names.end()) continue;
+    if (f.association == mesh::Association::Point) out.points.push_back(&f);
+    if (f.association == mesh::Association::Cell) out.cells.push_back(&f);
   }
   for (const auto& name : names)
-    if (name != "*" && !input.fields().find(name, mesh::Association::Point))
-      fail("no point field named '{}' to carry (fields present: {})", name, input.fields().describe());
+    if (name != "*" && !input.fields().find(name, mesh::Association::Point) &&
+        !input.fields().find(name, mesh::Association::Cell))
+      fail("no point or cell field named '{}' to carry (fields present: {})", name, input.fields().describe());
   return out;
 }
 
@@ -44,7 +46,9 @@ mesh::Mesh contour(const mesh::Mesh& input, const ContourOptions& options, Filte
   iso.values = options.values;
   iso.normals = options.normals;
   iso.seam_keys = options.seam_keys;
-  iso.carry = select_point_fields(input, options.carry);
+  CarriedFields carried = select_carried_fields(input, options.carry);
+  iso.carry = std::move(carried.points);
+  iso.carry_cells = std::move(carried.cells);
   if (std::find(iso.carry.begin(), iso.carry.end(), &field) == iso.carry.end())
     iso.carry.insert(iso.carry.begin(), &field);
   // With an index, only the cells it reports active, in ascending order: the same cells

@@ -15,7 +15,10 @@ struct ContourOptions {
   std::string field;                 ///< a point field
   int component = 0;                 ///< which component of a vector field
   std::vector<double> values;        ///< isovalues
-  std::vector<std::string> carry;    ///< more point fields to interpolate; {"*"} for all
+  /// Fields to carry onto the surface besides the contoured one: point fields are
+  /// interpolated, cell fields taken from the cell each triangle was cut from. {"*"}, the
+  /// default as in ParaView, carries all of them; {} only the contoured field.
+  std::vector<std::string> carry = {"*"};
   bool normals = true;               ///< "Normals" from the field gradient (towards increasing value)
   bool seam_keys = false;            ///< see IsoOptions::seam_keys (distributed runs)
 };
@@ -27,7 +30,13 @@ struct ContourOptions {
 mesh::Mesh contour(const mesh::Mesh& input, const ContourOptions& options, FilterReport* report = nullptr,
                    const SpanIndex* index = nullptr);
 
-/// The point fields named in `names` ({"*"}: all point fields), each once, in mesh order.
-std::vector<const mesh::Field*> select_point_fields(const mesh::Mesh& input, const std::vector<std::string>& names);
+/// Fields a surface filter carries: point fields to interpolate, cell fields to copy.
+struct CarriedFields {
+  std::vector<const mesh::Field*> points, cells;
+};
+
+/// The point and cell fields named in `names` ({"*"}: all of them), each once, in mesh
+/// order. A name that is neither is an error listing the fields present.
+CarriedFields select_carried_fields(const mesh::Mesh& input, const std::vector<std::string>& names);
 
 }  // namespace strata::filters

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "filters/marching_tets.hpp"
+#include "filters/surface_output.hpp"
 #include "filters/tetrahedralize.hpp"
 
 namespace strata::filters {
@@ -18,10 +19,12 @@ constexpr std::size_t kChunk = 16384;  // cells per work item; fixed so output o
 
 // A triangle before vertex merging: corner i lies on the edge (a[i], b[i]) with a < b, in
 // extended point ids (ids >= point_count stand for the centre of cell id - point_count).
+// `cell` is the input cell it was cut from (for cell fields).
 struct RawTriangle {
   std::array<std::uint32_t, 3> a, b;
   std::uint32_t value;
   Vec3f gradient;
+  std::uint32_t cell = 0;
 };
 
 // Gradient of the linear interpolant on a tetrahedron; zero for a flat one.
@@ -184,6 +187,11 @@ std::vector<RawTriangle> generate_triangles(const Source& source, ScalarArray<S>
   for_each_task(chunks, [&](std::size_t chunk) {
     const std::size_t begin = chunk * kChunk, end = std::min(n, begin + kChunk);
     auto& out = parts[chunk];
+    auto cut = [&](std::size_t cell) {
+      const std::size_t first = out.size();
+      generator.cell(cell, out);
+      for (std::size_t t = first; t < out.size(); ++t) out[t].cell = static_cast<std::uint32_t>(cell);
+    };
     if (packed) {
       auto scan = [&]<int N>(std::integral_constant<int, N>) {
         for (std::size_t i = begin; i < end; ++i) {
@@ -194,7 +202,7 @@ std::vector<RawTriangle> generate_triangles(const Source& source, ScalarArray<S>
             lo = std::min(lo, v), hi = std::max(hi, v);
           }
           if (hi < low || lo > high) continue;  // conservative: the exact test follows in cell()
-          generator.cell(i, out);
+          cut(i);
         }
       };
       switch (per_cell) {
@@ -210,7 +218,7 @@ std::vector<RawTriangle> generate_triangles(const Source& source, ScalarArray<S>
           break;
       }
     }
-    for (std::size_t i = begin; i < end; ++i) generator.cell(options.use_cell_list ? options.cells[i] : i, out);
+    for (std::size_t i = begin; i < end; ++i) cut(options.use_cell_list ? options.cells[i] : i);
   });
   std::size_t total = 0;
   for (const auto& p : parts) total += p.size();
@@ -338,6 +346,12 @@ mesh::Mesh assemble(const Source& source, ScalarArray<S> scalars, const IsoOptio
       });
     });
     out.add_field({field->name, mesh::Association::Point, DataArray::owned(std::move(values), nc)});
+  }
+  if (!options.carry_cells.empty()) {
+    std::vector<std::int64_t> cells(tris.size());
+    for_each(IndexRange{0, tris.size()}, [&](std::size_t t) { cells[t] = tris[t].cell; });
+    for (const mesh::Field* field : options.carry_cells)
+      out.add_field({field->name, mesh::Association::Cell, gather_tuples(field->data, cells)});
   }
   if (options.normals) {
     // Area-independent average of the generating cells' gradients, then normalised.

@@ -36,6 +36,8 @@ struct IsoOptions {
   std::vector<double> values;
   /// Point fields to interpolate onto the surface (copied to Float32, same components).
   std::vector<const mesh::Field*> carry;
+  /// Cell fields each triangle takes from the cell it was cut from (same type).
+  std::vector<const mesh::Field*> carry_cells;
   bool normals = true;                  ///< per-vertex normals, pointing to increasing scalar
   /// Also "EdgeEnds" (Int64 x 3: the edge's two input point ids, the value's index) and
   /// "NormalSums" (Float64 x 3: the normals before normalising), so that a distributed run
@@ -51,7 +53,7 @@ struct IsoStats {
 };
 
 /// Extracts the level sets. The output is an UnstructuredMesh of triangles (Float32
-/// points, Int32 ids) with the carried point fields and, if asked, "Normals".
+/// points, Int32 ids) with the carried point and cell fields and, if asked, "Normals".
 mesh::Mesh extract_iso_surface(const mesh::Mesh& input, const IsoScalars& scalars, const IsoOptions& options,
                                IsoStats* stats = nullptr);
 

@@ -25,13 +25,27 @@ mesh::Mesh append_surfaces(const std::vector<mesh::Mesh>& parts) {
                                         DataArray::owned(std::move(connectivity))));
   if (parts.empty()) return out;
   for (const auto& field : parts[0].fields().all()) {
-    if (field.association != mesh::Association::Point) continue;
-    std::vector<float> values;
-    for (const auto& part : parts) {
-      const auto v = part.fields().get(field.name).data.to_vector<float>();
-      values.insert(values.end(), v.begin(), v.end());
+    if (field.association == mesh::Association::Point) {
+      std::vector<float> values;
+      for (const auto& part : parts) {
+        const auto v = part.fields().get(field.name).data.to_vector<float>();
+        values.insert(values.end(), v.begin(), v.end());
+      }
+      out.add_field(
+          {field.name, mesh::Association::Point, DataArray::owned(std::move(values), field.data.components())});
+    } else if (field.association == mesh::Association::Cell) {
+      out.add_field({field.name, mesh::Association::Cell, field.data.visit([&](auto view) {
+                       using T = typename decltype(view)::value_type;
+                       std::vector<T> values;
+                       for (const auto& part : parts) {
+                         const mesh::Field* f = part.fields().find(field.name, mesh::Association::Cell);
+                         if (!f) fail("append: a part lacks the cell field '{}'", field.name);
+                         const auto v = f->data.to_vector<T>();
+                         values.insert(values.end(), v.begin(), v.end());
+                       }
+                       return DataArray::owned(std::move(values), field.data.components());
+                     })});
     }
-    out.add_field({field.name, mesh::Association::Point, DataArray::owned(std::move(values), field.data.components())});
   }
   return out;
 }
@@ -42,7 +56,9 @@ mesh::Mesh slice(const mesh::Mesh& input, const SliceOptions& options, FilterRep
   IsoOptions iso;
   iso.values = {0.0};
   iso.normals = options.normals;
-  iso.carry = select_point_fields(input, options.carry);
+  CarriedFields carried = select_carried_fields(input, options.carry);
+  iso.carry = std::move(carried.points);
+  iso.carry_cells = std::move(carried.cells);
   std::vector<mesh::Mesh> parts;
   std::size_t visited = 0;
   for (const Plane& given : options.planes) {

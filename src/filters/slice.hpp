@@ -14,14 +14,14 @@ namespace strata::filters {
 
 struct SliceOptions {
   std::vector<Plane> planes;
-  std::vector<std::string> carry = {"*"};  ///< point fields to interpolate ({"*"}: all)
+  std::vector<std::string> carry = {"*"};  ///< fields to carry ({"*"}: all), as ContourOptions::carry
   bool normals = true;                     ///< "Normals": the plane's normal at each vertex
 };
 
 /// Triangles of every plane's cut, one after the other, with shared vertices within each.
 mesh::Mesh slice(const mesh::Mesh& input, const SliceOptions& options, FilterReport* report = nullptr);
 
-/// Concatenates triangle (or line) meshes that carry the same point fields.
+/// Concatenates triangle (or line) meshes that carry the same point and cell fields.
 mesh::Mesh append_surfaces(const std::vector<mesh::Mesh>& parts);
 
 }  // namespace strata::filters

@@ -79,8 +79,10 @@ std::pair<double, double> global_range(const SceneContext& context, std::pair<do
   return range;
 }
 
+// Only the field the object is coloured by (a point or a cell field): what else a surface
+// carries would cost every frame and never be drawn.
 std::vector<std::string> carried(const mesh::Mesh& input, const ObjectSpec& o) {
-  if (!o.color_by.empty() && input.fields().find(o.color_by, mesh::Association::Point)) return {o.color_by};
+  if (!o.color_by.empty() && input.fields().find(o.color_by)) return {o.color_by};
   return {};
 }
 

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "core/error.hpp"
+#include "io/ascii.hpp"
 
 namespace strata::io {
 namespace {
@@ -19,7 +20,6 @@ constexpr std::array<std::uint8_t, 256> make_decode_table() {
 }
 constexpr auto kDecode = make_decode_table();
 
-bool is_space(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t' || c == '\f' || c == '\v'; }
 
 void encode_group(const unsigned char* in, int count, char* out) {
   const std::uint32_t v = (std::uint32_t{in[0]} << 16) | (count > 1 ? std::uint32_t{in[1]} << 8 : 0) |
@@ -77,7 +77,7 @@ void Base64Reader::decode_group(std::string_view what) {
   int count = 0;
   std::size_t group_start = pos_;
   while (count < 4) {
-    while (pos_ < text_.size() && is_space(text_[pos_])) ++pos_;
+    while (pos_ < text_.size() && is_ascii_space(text_[pos_])) ++pos_;
     if (pos_ >= text_.size())
       fail_at(SourceLocation{name_, base_ + pos_, std::nullopt}, "base64 data ends in the middle of {}", what);
     if (count == 0) group_start = pos_;

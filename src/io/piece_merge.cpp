@@ -4,6 +4,7 @@
 
 #include "core/parallel.hpp"
 #include "io/array_ops.hpp"
+#include "io/piece_weld.hpp"
 
 namespace strata::io {
 namespace {
@@ -134,12 +135,14 @@ mesh::Mesh merge_pieces(std::vector<MeshPiece> pieces) {
   bool wide_points = false, wide_ids = false;
   std::size_t points = 0, ids = 0;
   std::vector<DataArray> point_parts;
+  std::vector<std::size_t> starts{0};
   for (const auto* piece : used) {
     wide_points |= piece->cells.points().dtype() == DType::Float64;
     wide_ids |= piece->cells.connectivity().dtype() == DType::Int64;
     points += piece->cells.point_count();
     ids += piece->cells.connectivity().size();
     point_parts.push_back(piece->cells.points());
+    starts.push_back(points);
   }
   constexpr auto kInt32Max = static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
   wide_ids |= points > kInt32Max || ids > kInt32Max;
@@ -153,7 +156,7 @@ mesh::Mesh merge_pieces(std::vector<MeshPiece> pieces) {
     mesh.add_field(
         mesh::Field{field.name, field.association, concat_arrays(parts, field.data.dtype(), field.data.components())});
   }
-  return mesh;
+  return weld_piece_points(std::move(mesh), starts);
 }
 
 }  // namespace strata::io

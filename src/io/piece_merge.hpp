@@ -1,8 +1,10 @@
 // Joining the pieces of a multi-piece VTK file into one mesh.
 //
-// Point ids of each piece are offset by the points of the pieces before it; point and cell
-// fields are concatenated and must be present, with the same element type and components,
-// in every piece that has points or cells. Pieces with neither are skipped.
+// Point ids of each piece are offset by the points of the pieces before it, and the points
+// that pieces share are then merged (piece_weld.hpp): every command sees one mesh, whatever
+// the file is split into. Point and cell fields are concatenated and must be present, with
+// the same element type and components, in every piece that has points or cells. Pieces
+// with neither are skipped.
 #pragma once
 
 #include <vector>

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -56,11 +57,26 @@ mesh::Mesh empty_like(const mesh::Mesh& like) {
   return m;
 }
 
-// Three pieces: tetrahedra, hexahedra and an empty one, with the same fields.
+// `m` (an unstructured mesh of Float32 points) moved by `by`, with the same cells and fields.
+mesh::Mesh translated(const mesh::Mesh& m, Vec3d by) {
+  const auto& cells = std::get<mesh::UnstructuredMesh>(m.geometry());
+  std::vector<float> xyz = cells.points().to_vector<float>();
+  for (std::size_t i = 0; i < xyz.size(); ++i) xyz[i] += static_cast<float>(by[static_cast<int>(i % 3)]);
+  mesh::Mesh out(cells.single_shape()
+                     ? mesh::UnstructuredMesh(DataArray::owned(std::move(xyz), 3), *cells.single_shape(),
+                                              cells.connectivity())
+                     : mesh::UnstructuredMesh(DataArray::owned(std::move(xyz), 3), cells.shapes(), cells.offsets(),
+                                              cells.connectivity()));
+  for (const auto& field : m.fields().all()) out.add_field(field);
+  return out;
+}
+
+// Three pieces: tetrahedra, hexahedra beside them (no point in common) and an empty one,
+// with the same fields.
 std::vector<mesh::Mesh> three_pieces() {
   mesh::Mesh tets = mesh::generate_box({.shape = mesh::BoxShape::Tet, .n = 3});
   add_cell_and_global_fields(tets, 0);
-  mesh::Mesh hexes = mesh::generate_box({.shape = mesh::BoxShape::Hex, .n = 2});
+  mesh::Mesh hexes = translated(mesh::generate_box({.shape = mesh::BoxShape::Hex, .n = 2}), {2, 0, 0});
   add_cell_and_global_fields(hexes, 1000);
   mesh::Mesh empty = empty_like(tets);
   std::vector<mesh::Mesh> pieces;
@@ -150,6 +166,64 @@ TEST(Pvtu, RoundTripOfThreePiecesWithAnEmptyOne) {
   const Aabb a = merged.bounds(), b = pieces[0].bounds();
   EXPECT_EQ(a.lo.x, b.lo.x);
   EXPECT_EQ(a.hi.z, b.hi.z);
+}
+
+// Two boxes of 2 x 2 x 2 hexahedra side by side, written as two pieces that repeat the 9
+// points of the face between them; the point field "x" is each point's x.
+std::vector<mesh::Mesh> two_boxes_sharing_a_face() {
+  std::vector<mesh::Mesh> pieces;
+  pieces.push_back(mesh::generate_box({.shape = mesh::BoxShape::Hex, .n = 2}));
+  pieces.push_back(translated(pieces[0], {1, 0, 0}));
+  for (auto& piece : pieces) {
+    const auto xyz = std::get<mesh::UnstructuredMesh>(piece.geometry()).points().view<float>();
+    std::vector<float> x(piece.point_count());
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] = xyz(i, 0);
+    piece.add_field({"x", Association::Point, DataArray::owned(std::move(x))});
+  }
+  return pieces;
+}
+
+TEST(Pvtu, PointsThatPiecesShareAreReadAsOnePoint) {
+  const fs::path folder = test_folder();
+  const std::string path = (folder / "two.pvtu").string();
+  const auto pieces = two_boxes_sharing_a_face();
+  write_pvtu(pieces, path);
+  const mesh::Mesh merged = read_mesh(path);
+  EXPECT_EQ(merged.point_count(), 27u + 27u - 9u);
+  ASSERT_EQ(merged.cell_count(), 16u);
+  // Every point is where it was, once; the second piece's cells use the first's face points.
+  const auto& cells = std::get<mesh::UnstructuredMesh>(merged.geometry());
+  const auto xyz = cells.points().view<float>();
+  std::set<std::array<float, 3>> distinct;
+  for (std::size_t i = 0; i < merged.point_count(); ++i) distinct.insert({xyz(i, 0), xyz(i, 1), xyz(i, 2)});
+  EXPECT_EQ(distinct.size(), merged.point_count());
+  const auto ids = cells.connectivity().view<std::int32_t>();
+  std::set<std::int32_t> shared;
+  for (std::size_t k = 8 * 8; k < ids.size(); ++k)
+    if (xyz(static_cast<std::size_t>(ids(k)), 0) == 1.0f) shared.insert(ids(k));
+  EXPECT_EQ(shared.size(), 9u);
+  for (std::int32_t id : shared) EXPECT_LT(id, 27);  // the first piece's copies
+  // Point fields follow their points.
+  const auto x = merged.fields().get("x").data.view<float>();
+  for (std::size_t i = 0; i < merged.point_count(); ++i) ASSERT_EQ(x(i), xyz(i, 0)) << i;
+}
+
+TEST(Pvtu, PointsRepeatedWithinOnePieceStayApartAndMinusZeroIsZero) {
+  const fs::path folder = test_folder();
+  auto triangles = [](std::vector<float> xyz, std::vector<std::int32_t> ids) {
+    return mesh::Mesh(mesh::UnstructuredMesh(DataArray::owned(std::move(xyz), 3), mesh::CellShape::Triangle,
+                                             DataArray::owned(std::move(ids))));
+  };
+  std::vector<mesh::Mesh> pieces;
+  pieces.push_back(triangles({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2}));
+  // Piece 1 starts at (-0, 0, 0) and repeats (0, -1, 0), as a solver writes a crack.
+  pieces.push_back(triangles({-0.0f, 0, 0, 1, 0, 0, 0, -1, 0, 0, -1, 0}, {0, 1, 2, 3, 1, 0}));
+  write_pvtu(pieces, (folder / "crack.pvtu").string());
+  const mesh::Mesh merged = read_mesh((folder / "crack.pvtu").string());
+  EXPECT_EQ(merged.point_count(), 5u);  // the first piece's 3, and both copies of (0, -1, 0)
+  const auto ids = std::get<mesh::UnstructuredMesh>(merged.geometry()).connectivity().view<std::int32_t>();
+  const std::vector<std::int32_t> second = {ids(3), ids(4), ids(5), ids(6), ids(7), ids(8)};
+  EXPECT_EQ(second, (std::vector<std::int32_t>{0, 1, 3, 4, 1, 0}));
 }
 
 TEST(Pvtu, WriteMeshWritesOnePieceThatReadsBack) {

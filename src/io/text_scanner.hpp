@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "core/error.hpp"
+#include "io/ascii.hpp"
 
 namespace strata::io {
 
@@ -28,7 +29,7 @@ class TextScanner {
   std::string_view token() {
     skip_space();
     const std::size_t start = pos_;
-    while (pos_ < text_.size() && !is_space(text_[pos_])) ++pos_;
+    while (pos_ < text_.size() && !is_ascii_space(text_[pos_])) ++pos_;
     return text_.substr(start, pos_ - start);
   }
 
@@ -91,9 +92,8 @@ class TextScanner {
   const std::string& name() const { return name_; }
 
  private:
-  static bool is_space(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
   void skip_space() {
-    while (pos_ < text_.size() && is_space(text_[pos_])) ++pos_;
+    while (pos_ < text_.size() && is_ascii_space(text_[pos_])) ++pos_;
   }
 
   std::string_view text_;

@@ -7,6 +7,7 @@
 
 #include "core/parallel.hpp"
 #include "io/array_ops.hpp"
+#include "io/ascii.hpp"
 #include "io/base64.hpp"
 #include "io/byte_cursor.hpp"
 #include "io/owned_array.hpp"
@@ -37,7 +38,6 @@ template <class... Args>
 
 // ---- Ascii ---------------------------------------------------------------------------
 
-bool is_space(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t' || c == '\f' || c == '\v'; }
 
 // Parses one number at [first, last); returns the end of it, or nullptr if it is not one.
 template <class T>
@@ -80,15 +80,15 @@ DataArray decode_ascii_as(const ArraySource& source, const ArrayRequest& request
   values.reserve(expected.value_or(0));
   const char* p = begin;
   while (true) {
-    while (p < last && is_space(*p)) ++p;
+    while (p < last && is_ascii_space(*p)) ++p;
     if (p == last) break;
     if (expected && values.size() == *expected)
       fail_in_text(buffer, offset_of(p), "{}: more than the expected {} values", request.what, *expected);
     T value{};
     const char* end = parse_number(p, last, value);
-    if (!end || (end < last && !is_space(*end))) {
+    if (!end || (end < last && !is_ascii_space(*end))) {
       const char* word_end = p;
-      while (word_end < last && !is_space(*word_end) && word_end - p < 40) ++word_end;
+      while (word_end < last && !is_ascii_space(*word_end) && word_end - p < 40) ++word_end;
       fail_in_text(buffer, offset_of(p), "{}: expected a {} value, found '{}'", request.what, dtype_name(dtype_v<T>),
                    std::string_view(p, static_cast<std::size_t>(word_end - p)));
     }

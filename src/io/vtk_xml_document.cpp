@@ -10,7 +10,7 @@ namespace {
 constexpr std::string_view kAppendedTag = "<AppendedData";
 constexpr std::string_view kAppendedEnd = "</AppendedData>";
 
-bool is_space(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
+bool is_xml_space(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
 
 std::uint64_t line_of(std::string_view text, std::size_t offset) {
   const auto prefix = text.substr(0, std::min(offset, text.size()));
@@ -29,7 +29,7 @@ void VtkXmlDocument::parse_xml(std::string_view dataset_type) {
   const std::string_view text = buffer_->text();
   const std::string& name = buffer_->name();
   std::size_t start = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
-  while (start < text.size() && is_space(text[start])) ++start;
+  while (start < text.size() && is_xml_space(text[start])) ++start;
   if (start >= text.size() || text[start] != '<')
     fail_at(SourceLocation{name, start, line_of(text, start)},
             "not a VTK XML file (expected '<?xml' or '<VTKFile' at the start)");
@@ -46,7 +46,7 @@ void VtkXmlDocument::parse_xml(std::string_view dataset_type) {
       fail_at(SourceLocation{name, text.size(), line_of(text, text.size())},
               "<AppendedData> tag is not closed (truncated file)");
     std::size_t data = tag_end + 1;
-    while (data < text.size() && is_space(text[data])) ++data;
+    while (data < text.size() && is_xml_space(text[data])) ++data;
     if (data >= text.size() || text[data] != '_')
       fail_at(SourceLocation{name, data, line_of(text, data)}, "<AppendedData>: expected '_' before the data");
     const std::size_t end = text.rfind(kAppendedEnd);
@@ -123,8 +123,8 @@ std::uint64_t VtkXmlDocument::count_attribute(pugi::xml_node node, const char* n
     error(node, "missing attribute {}", name);
   }
   std::string_view value = attribute.value();
-  while (!value.empty() && is_space(value.front())) value.remove_prefix(1);
-  while (!value.empty() && is_space(value.back())) value.remove_suffix(1);
+  while (!value.empty() && is_xml_space(value.front())) value.remove_prefix(1);
+  while (!value.empty() && is_xml_space(value.back())) value.remove_suffix(1);
   std::uint64_t count = 0;
   const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), count);
   if (value.empty() || ec != std::errc() || end != value.data() + value.size())
