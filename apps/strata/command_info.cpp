@@ -34,6 +34,14 @@ nlohmann::json describe(const mesh::Mesh& m) {
                       {"range", range}});
   }
   out["fields"] = fields;
+  nlohmann::json set_aside = nlohmann::json::array();
+  for (const auto& a : m.fields().set_aside())
+    set_aside.push_back({{"name", a.name},
+                         {"association", mesh::association_name(a.association)},
+                         {"components", a.components},
+                         {"type", a.type},
+                         {"reason", a.reason}});
+  out["set_aside"] = set_aside;
   const Aabb box = m.bounds();
   out["bounds"] = box.empty() ? nlohmann::json::array()
                               : nlohmann::json::array({box.lo.x, box.hi.x, box.lo.y, box.hi.y, box.lo.z, box.hi.z});
@@ -60,6 +68,12 @@ void print_text(const std::string& file, const nlohmann::json& j) {
     if (!f["range"].empty()) range = fmt::format("[{:.6g}, {:.6g}]", f["range"][0].get<double>(), f["range"][1].get<double>());
     fmt::print("    {:<20} {:<6} {} x {:<7} {}\n", f["name"].get<std::string>(), f["association"].get<std::string>(),
                f["components"].get<int>(), f["type"].get<std::string>(), range);
+  }
+  if (!j["set_aside"].empty()) {
+    fmt::print("  read past (not drawable): {}\n", j["set_aside"].size());
+    for (const auto& a : j["set_aside"])
+      fmt::print("    {:<20} {:<6} {} x {:<7} {}\n", a["name"].get<std::string>(), a["association"].get<std::string>(),
+                 a["components"].get<std::uint64_t>(), a["type"].get<std::string>(), a["reason"].get<std::string>());
   }
   fmt::print("  memory: {} owned, {} viewed\n", mib(j["memory"]["owned_bytes"].get<std::size_t>()),
              mib(j["memory"]["viewed_bytes"].get<std::size_t>()));

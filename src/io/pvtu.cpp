@@ -29,11 +29,14 @@ PvtuArray parse_array(const VtkXmlDocument& doc, pugi::xml_node node) {
   if (array.name.empty()) doc.error(node, "has no Name attribute");
   if (array.type != "String" && !dtype_from_name(array.type)) doc.error(node, "unknown type '{}'", array.type);
   const std::uint64_t components = doc.count_attribute(node, "NumberOfComponents", 1);
-  if (components < 1 || components > static_cast<std::uint64_t>(kMaxComponents))
-    doc.error(node, "{} components (strata reads 1 to {})", components, kMaxComponents);
+  if (components < 1 || components > std::uint64_t{1} << 20) doc.error(node, "{} components", components);
   array.components = static_cast<int>(components);
   return array;
 }
+
+// Whether strata holds a declared array as a field: not text, nor wider than a DataArray
+// (the pieces' readers set those aside).
+bool held(const PvtuArray& array) { return array.type != "String" && array.components <= kMaxComponents; }
 
 std::vector<PvtuArray> parse_arrays(const VtkXmlDocument& doc, pugi::xml_node section) {
   std::vector<PvtuArray> arrays;
@@ -182,9 +185,10 @@ mesh::Mesh read_pvtu_piece(const PvtuIndex& index, std::size_t piece) {
   // Only the declared arrays, in the declared order, as VTK's reader gives them.
   mesh::Mesh out(whole.geometry());
   for (const auto& declared : index.point_arrays)
-    if (declared.type != "String") out.add_field(declared_field(index, piece, whole, declared, Association::Point));
+    if (held(declared)) out.add_field(declared_field(index, piece, whole, declared, Association::Point));
   for (const auto& declared : index.cell_arrays)
-    if (declared.type != "String") out.add_field(declared_field(index, piece, whole, declared, Association::Cell));
+    if (held(declared)) out.add_field(declared_field(index, piece, whole, declared, Association::Cell));
+  for (const auto& array : whole.fields().set_aside()) out.fields().set_aside(array);
   // VTK writes FieldData into the .pvtu and every piece; the .pvtu's wins.
   for (const auto& field : index.field_data) out.add_field(field);
   if (index.field_data.empty())
@@ -212,9 +216,9 @@ mesh::Mesh declared_but_empty(const PvtuIndex& index) {
   mesh::Mesh m(mesh::UnstructuredMesh(empty_array({"Points", points, 3}, index), mesh::CellShape::Tetra,
                                       DataArray::owned(std::vector<std::int32_t>{})));
   for (const auto& a : index.point_arrays)
-    if (a.type != "String") m.add_field({a.name, Association::Point, empty_array(a, index)});
+    if (held(a)) m.add_field({a.name, Association::Point, empty_array(a, index)});
   for (const auto& a : index.cell_arrays)
-    if (a.type != "String") m.add_field({a.name, Association::Cell, empty_array(a, index)});
+    if (held(a)) m.add_field({a.name, Association::Cell, empty_array(a, index)});
   for (const auto& f : index.field_data) m.add_field(f);
   return m;
 }
@@ -227,8 +231,10 @@ mesh::Mesh read_pvtu_pieces(const PvtuIndex& index, std::size_t first, std::size
   if (first == last) return declared_but_empty(index);
   std::vector<MeshPiece> pieces;
   std::vector<mesh::Field> globals;
+  std::vector<mesh::SetAsideArray> set_aside;
   for (std::size_t i = first; i < last; ++i) {
     const mesh::Mesh piece = read_pvtu_piece(index, i);
+    for (const auto& array : piece.fields().set_aside()) set_aside.push_back(array);
     MeshPiece part{std::get<mesh::UnstructuredMesh>(piece.geometry()), {}, index.pieces[i].where};
     // Each piece has the dataset's FieldData (or none); the first piece that has any gives it.
     const bool take_globals = globals.empty();
@@ -242,6 +248,7 @@ mesh::Mesh read_pvtu_pieces(const PvtuIndex& index, std::size_t first, std::size
   }
   mesh::Mesh merged = merge_pieces(std::move(pieces));
   for (auto& field : globals) merged.add_field(std::move(field));
+  for (auto& array : set_aside) merged.fields().set_aside(std::move(array));
   return merged;
 }
 

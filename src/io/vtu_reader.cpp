@@ -43,6 +43,8 @@ class VtuParser {
   MeshPiece poly_piece(pugi::xml_node element) const;
   std::vector<mesh::Field> fields(pugi::xml_node section, Association association,
                                   std::optional<std::uint64_t> tuples) const;
+  /// The arrays of every section read so far that strata cannot hold (see fields()).
+  const std::vector<mesh::SetAsideArray>& set_aside() const { return set_aside_; }
 
  private:
   /// The array's values, or nullopt for a String array (which strata has no use for).
@@ -58,6 +60,7 @@ class VtuParser {
 
   const VtkXmlDocument& doc_;
   mutable std::uint64_t budget_;  // shared by every array of the file
+  mutable std::vector<mesh::SetAsideArray> set_aside_;
 };
 
 std::optional<DataArray> VtuParser::array(pugi::xml_node node, std::optional<std::uint64_t> tuples) const {
@@ -210,13 +213,24 @@ std::vector<mesh::Field> VtuParser::fields(pugi::xml_node section, Association a
   std::vector<mesh::Field> out;
   int unnamed = 0;
   for (pugi::xml_node node : section.children("DataArray")) {
+    std::string name = node.attribute("Name").value();
+    if (name.empty()) name = fmt::format("array{}", unnamed++);
+    // Text, and tuples wider than a DataArray holds, are noted and read past: a file is
+    // never refused for what strata does not draw.
+    const std::string_view type = node.attribute("type").value();
+    const std::uint64_t components = doc_.count_attribute(node, "NumberOfComponents", 1);
+    if (type == "String" || components > static_cast<std::uint64_t>(kMaxComponents)) {
+      const std::string reason =
+          type == "String" ? std::string("text")
+                           : fmt::format("{} components (strata holds 1 to {})", components, kMaxComponents);
+      set_aside_.push_back({name, association, std::string(type), components, reason});
+      continue;
+    }
     std::optional<std::uint64_t> count = tuples;
     if (association == Association::Global && node.attribute("NumberOfTuples"))
       count = doc_.count_attribute(node, "NumberOfTuples");
     auto values = array(node, count);
     if (!values) continue;
-    std::string name = node.attribute("Name").value();
-    if (name.empty()) name = fmt::format("array{}", unnamed++);
     out.push_back(mesh::Field{std::move(name), association, std::move(*values)});
   }
   return out;
@@ -350,7 +364,9 @@ mesh::Mesh read_xml_mesh(std::shared_ptr<const FileBuffer> buffer, std::string_v
   for (pugi::xml_node element : document.dataset().children("Piece")) pieces.push_back((parser.*read_piece)(element));
   if (pieces.empty()) document.error(document.dataset(), "no <Piece> element");
   mesh::Mesh mesh = merge_pieces(std::move(pieces));
-  for (auto& field : read_field_data(document)) mesh.add_field(std::move(field));
+  for (auto& field : parser.fields(document.dataset().child("FieldData"), Association::Global, std::nullopt))
+    mesh.add_field(std::move(field));
+  for (const auto& array : parser.set_aside()) mesh.fields().set_aside(array);
   return mesh;
 }
 

@@ -1,5 +1,6 @@
 #include "io/vtu_reader.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -280,12 +281,42 @@ TEST(VtuReader, ReadsEveryNumericTypeAsAscii) {
   EXPECT_EQ(d(3), 0.1);
 }
 
-TEST(VtuReader, SkipsStringArrays) {
+TEST(VtuReader, SetsAsideTextAndArraysWiderThanAField) {
+  // As an Exodus run converted by ParaView has them: QA records of 33 characters a tuple,
+  // a String array, and a point array of 12 components.
   std::string file = ascii_tet();
+  std::string qa;
+  for (int i = 0; i < 33; ++i) qa += " 65";
   file.insert(file.find("<Piece"),
               "<FieldData><DataArray type=\"String\" Name=\"note\" NumberOfTuples=\"1\" format=\"ascii\">104 105 0"
-              "</DataArray></FieldData>\n");
-  EXPECT_TRUE(read_text(file).fields().empty());
+              "</DataArray><DataArray type=\"Int8\" Name=\"QA_Records\" NumberOfComponents=\"33\" "
+              "NumberOfTuples=\"1\" format=\"ascii\">" +
+                  qa + "</DataArray></FieldData>\n");
+  std::string wide;
+  for (int i = 0; i < 4 * 12; ++i) wide += " 1";
+  file.insert(file.find("<Points>"),
+              "<PointData><DataArray type=\"Float32\" Name=\"stress\" NumberOfComponents=\"12\" format=\"ascii\">" +
+                  wide + "</DataArray></PointData>\n");
+  const mesh::Mesh m = read_text(file);
+  EXPECT_TRUE(m.fields().empty());
+  const auto& aside = m.fields().set_aside();
+  ASSERT_EQ(aside.size(), 3u);
+  EXPECT_EQ(aside[0].name, "stress");
+  EXPECT_EQ(aside[0].association, Association::Point);
+  EXPECT_EQ(aside[0].components, 12u);
+  EXPECT_EQ(aside[1].name, "note");
+  EXPECT_EQ(aside[1].reason, "text");
+  EXPECT_EQ(aside[2].name, "QA_Records");
+  EXPECT_EQ(aside[2].type, "Int8");
+  EXPECT_EQ(aside[2].reason, "33 components (strata holds 1 to 9)");
+  // Asked for by name, it says why it is not a field.
+  try {
+    m.fields().get("QA_Records");
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("'QA_Records' is a global Int8 array of 33 components, which strata read past"));
+  }
+  EXPECT_THAT(m.fields().describe(), ::testing::HasSubstr("read past: stress (point Float32 x 12"));
 }
 
 TEST(VtuReader, NarrowsIdsOfAnyTypeToInt32) {

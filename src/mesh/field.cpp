@@ -77,8 +77,18 @@ const Field* FieldSet::find(std::string_view name) const {
   return find(name, Association::Cell);
 }
 
+void FieldSet::set_aside(SetAsideArray array) {
+  for (const auto& a : set_aside_)
+    if (a.name == array.name && a.association == array.association) return;
+  set_aside_.push_back(std::move(array));
+}
+
 const Field& FieldSet::get(std::string_view name) const {
   if (const Field* f = find(name)) return *f;
+  for (const auto& a : set_aside_)
+    if (a.name == name)
+      fail("'{}' is a {} {} array of {} components, which strata read past: {}", name, association_name(a.association),
+           a.type, a.components, a.reason);
   fail("no field named '{}' (fields present: {})", name, fields_.empty() ? "none" : describe());
 }
 
@@ -87,6 +97,11 @@ std::string FieldSet::describe() const {
   for (const auto& field : fields_) {
     if (!out.empty()) out += ", ";
     out += fmt::format("{} ({})", field.name, association_name(field.association));
+  }
+  for (std::size_t i = 0; i < set_aside_.size(); ++i) {
+    const SetAsideArray& a = set_aside_[i];
+    out += i == 0 ? "; read past: " : ", ";
+    out += fmt::format("{} ({} {} x {}: {})", a.name, association_name(a.association), a.type, a.components, a.reason);
   }
   return out;
 }

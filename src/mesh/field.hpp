@@ -1,6 +1,7 @@
 // Fields: named arrays attached to a mesh's points or cells.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -22,6 +23,17 @@ struct Field {
   DataArray data;  ///< one tuple per point or per cell, any element type and component count
 };
 
+/// An array a reader read past because strata cannot hold it as a field: text (VTK's
+/// String arrays, Exodus' QA records) or tuples wider than kMaxComponents. Kept by name, so
+/// that `strata info` lists it and a command that asks for it is told why it is missing.
+struct SetAsideArray {
+  std::string name;
+  Association association = Association::Global;
+  std::string type;             ///< as the file names it: "String", "Float64", ...
+  std::uint64_t components = 1;
+  std::string reason;           ///< "text", "33 components (strata holds 1 to 9)"
+};
+
 /// Minimum and maximum over all tuples: of the component `component`, or of the magnitude
 /// when component is -1 (the default for vectors, as ParaView shows it). NaNs are skipped;
 /// an empty array gives {+inf, -inf}.
@@ -35,10 +47,14 @@ class FieldSet {
   const Field* find(std::string_view name, Association association) const;
   /// Finds by name, point fields first.
   const Field* find(std::string_view name) const;
-  /// Like find, but throws strata::Error listing the fields present.
+  /// Like find, but throws strata::Error listing the fields present (or saying why an
+  /// array of that name was set aside).
   const Field& get(std::string_view name) const;
   /// Removes the field of that name and association; false when there is none.
   bool remove(std::string_view name, Association association);
+  /// Notes an array that was read past (once per name and association).
+  void set_aside(SetAsideArray array);
+  const std::vector<SetAsideArray>& set_aside() const { return set_aside_; }
   const std::vector<Field>& all() const { return fields_; }
   bool empty() const { return fields_.empty(); }
   std::size_t size() const { return fields_.size(); }
@@ -47,6 +63,7 @@ class FieldSet {
 
  private:
   std::vector<Field> fields_;
+  std::vector<SetAsideArray> set_aside_;
 };
 
 }  // namespace strata::mesh
