@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/strata/commands.hpp"
+#include "apps/strata/usage_error.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "parallel/communicator.hpp"
@@ -41,6 +42,8 @@ int main(int argc, char** argv) {
          },
          "Worker threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
+  // The global options may also follow the subcommand (`strata info f.vtu --threads 1`).
+  app.fallthrough();
   strata::cli::add_info_command(app);
   strata::cli::add_generate_command(app);
   strata::cli::add_convert_command(app);
@@ -57,7 +60,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help and --version: on stdout
+    // Every usage error: one line and exit code 2, as docs/cli.md promises.
+    fmt::print(stderr, "strata: {}\n", strata::cli::usage_error(app, e));
+    return 2;
   } catch (const strata::Error& e) {
     // Under mpiexec an error agreed by the ranks (parallel::RemoteError) reaches every one of
     // them: each says it and exits non-zero.

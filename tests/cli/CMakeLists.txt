@@ -4,3 +4,5 @@ add_test(NAME cli_render COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/re
                                  --workdir ${CMAKE_CURRENT_BINARY_DIR}/work_render)
 add_test(NAME cli_scene COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scene_test.py --strata $<TARGET_FILE:strata_cli>
                                 --workdir ${CMAKE_CURRENT_BINARY_DIR}/work_scene)
+add_test(NAME cli_contract COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/contract_test.py
+                                   --strata $<TARGET_FILE:strata_cli> --workdir ${CMAKE_CURRENT_BINARY_DIR}/work_contract)

@@ -1,0 +1,90 @@
+#!/usr/bin/python3
+"""The promises docs/cli.md makes for every command: a usage error is one `strata: ` line on
+stderr with exit code 2 (naming the nearest command or option for a misspelt one), --help
+prints to stdout with exit code 0, warnings and notes follow --quiet and --verbose, outputs
+are refused where the command cannot write their format, and --json keys agree.
+
+usage: contract_test.py --strata PATH --workdir DIR"""
+import argparse, json, os, shutil, subprocess, sys, unittest
+
+ARGS = None
+# Open MPI refuses root without these; --oversubscribe lets 2 ranks share fewer cores.
+MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1", OMPI_MCA_pml="ob1", OMPI_MCA_btl="self,vader")
+COMMANDS = ["info", "generate", "convert", "contour", "slice", "boundary", "clip", "threshold", "shrink", "edges",
+            "quality", "render", "partition"]
+
+
+def run(*args, check=True, ranks=1):
+    cmd = [ARGS.strata, *args]
+    if ranks > 1:
+        cmd = ["mpiexec", "-n", str(ranks), "--oversubscribe", "--timeout", "200"] + cmd
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=240, env=MPI_ENV)
+    if check and r.returncode != 0:
+        raise AssertionError(f"strata {' '.join(args)} exited {r.returncode}: {r.stderr}")
+    return r
+
+
+def work(name):
+    os.makedirs(ARGS.workdir, exist_ok=True)
+    return os.path.join(ARGS.workdir, name)
+
+
+def box():
+    path = work("contract_box.vtu")
+    if not os.path.exists(path):
+        run("generate", "box", "--n", "4", "-o", path)
+    return path
+
+
+class Case(unittest.TestCase):
+    def assert_usage_error(self, args, *needles):
+        """Exit code 2 and exactly one stderr line, `strata: ...`, holding every needle."""
+        r = run(*args, check=False)
+        self.assertEqual(r.returncode, 2, (args, r.stderr))
+        lines = r.stderr.splitlines()
+        self.assertEqual(len(lines), 1, (args, r.stderr))
+        self.assertTrue(lines[0].startswith("strata: "), (args, lines[0]))
+        for n in needles:
+            self.assertIn(n, lines[0], args)
+        return lines[0]
+
+
+class UsageErrors(Case):
+    def test_misspelt_option_names_the_nearest(self):
+        self.assert_usage_error(["contour", box(), "--value", "5"], "'--value'", "did you mean '--values'?")
+        self.assert_usage_error(["render", box(), "-o", work("x.png"), "--sise", "8x8"], "did you mean '--size'?")
+        self.assert_usage_error(["generate", "box", "--shap", "hex", "-o", work("x.vtu")], "did you mean '--shape'?")
+        self.assert_usage_error(["info", box(), "--jsn"], "did you mean '--json'?")
+
+    def test_misspelt_command_names_the_nearest(self):
+        self.assert_usage_error(["rendr", box()], "unknown command 'rendr'; did you mean 'render'?")
+        self.assert_usage_error(["generate", "boxx", "-o", work("x.vtu")], "did you mean 'box'?")
+        self.assert_usage_error(["frobnicate"], "unknown command 'frobnicate'", "render")
+
+    def test_every_parse_error_is_one_line_and_exit_2(self):
+        for args in ([], ["generate"], ["info"], ["info", box(), "extra"], ["contour", box()],
+                     ["generate", "box", "--shape", "cone", "-o", work("x.vtu")],
+                     ["generate", "shell", "--mt", "0", "-o", work("x.vtu")],
+                     ["generate", "box", "--n", "x", "-o", work("x.vtu")], ["--threads", "0", "info", box()],
+                     ["render", box()], ["partition", box(), "-o", work("p.pvtu")]):
+            self.assert_usage_error(args)
+
+    def test_global_options_may_follow_the_command(self):
+        for flag in (["--threads", "1"],):
+            self.assertEqual(run("info", box(), *flag).returncode, 0, flag)
+            self.assertEqual(run(*flag, "info", box()).returncode, 0, flag)
+
+    def test_every_command_has_help_on_stdout(self):
+        for cmd in [[]] + [[c] for c in COMMANDS] + [["generate", g] for g in ("shell", "box", "spheres")]:
+            r = run(*cmd, "--help")
+            self.assertIn("Usage", r.stdout, cmd)
+            self.assertEqual(r.stderr, "", cmd)
+
+
+if __name__ == "__main__":
+    p = argparse.ArgumentParser()
+    p.add_argument("--strata", required=True)
+    p.add_argument("--workdir", required=True)
+    ARGS, rest = p.parse_known_args()
+    unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)
