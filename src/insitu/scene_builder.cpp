@@ -478,7 +478,9 @@ BuiltScene build_scene(const SceneSpec& spec, const SceneContext& context) {
     } catch (const parallel::RemoteError&) {
       throw;  // another rank's, agreed already: passed on as it is, or the ranks fall out of step
     } catch (const Error& e) {
-      if (o.name.empty()) throw;
+      // (An error that names the object already, such as a reader's about the object's
+      // input file, is not named twice.)
+      if (o.name.empty() || std::string_view(e.what()).starts_with(o.name + ":")) throw;
       throw Error(fmt::format("{}: {}", o.name, e.what()));
     }
   }

@@ -81,6 +81,16 @@ class UsageErrors(Case):
             self.assertIn("Usage", r.stdout, cmd)
             self.assertEqual(r.stderr, "", cmd)
 
+    def test_missing_input_is_named_once(self):
+        missing = work("missing.vtu")
+        for args in (["info", missing], ["render", missing, "-o", work("m.png")], ["convert", missing, work("m.vtu")],
+                     ["contour", missing, "--field", "gauss", "--values", "1"], ["slice", missing, "--plane", "0,0,0,0,0,1"],
+                     ["boundary", missing], ["clip", missing, "--plane", "0,0,0,1,0,0"],
+                     ["threshold", missing, "--field", "gauss", "--range", "0,1"], ["shrink", missing],
+                     ["edges", missing], ["quality", missing], ["partition", missing, "-n", "2", "-o", work("m.pvtu")]):
+            line = self.assert_usage_error(args, "strata: " + missing + ": ")
+            self.assertEqual(line.count("missing.vtu"), 1, line)
+
 
 if __name__ == "__main__":
     p = argparse.ArgumentParser()
