@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/strata/commands.hpp"
+#include "apps/strata/diagnostics.hpp"
 #include "apps/strata/filter_command.hpp"
 #include "core/parallel.hpp"
 #include "core/timer.hpp"
@@ -258,14 +259,15 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
   insitu::ParallelFrame frame = insitu::render_distributed(comm, spec, parallel_options(spec, o));
   if (!comm.is_root()) return;  // rank 0 writes and reports
   const insitu::BuiltScene& built = frame.built;
-  for (const auto& w : built.warnings) fmt::print(stderr, "strata: warning: {}\n", w);
+  for (const auto& w : built.warnings) warning(w);
   const render::Camera& camera = built.camera;
   const int width = spec.width, height = spec.height;
   const render::RenderStats& stats = frame.stats;
   const render::Framebuffer* image = &frame.image;
   const double render_s = frame.median.seconds;
   const std::size_t triangles = frame.triangles;
-  if (comm.size() > 1 && !o.json) fmt::print(stderr, "strata: {} ranks: {}\n", comm.size(), frame.choice.reason);
+  // What the cost model chose, and why (--json reports it as parallel.reason).
+  if (comm.size() > 1) note(fmt::format("{} ranks: {}", comm.size(), frame.choice.reason));
   Stopwatch write_clock;
   if (!o.output.empty()) image->write_png(o.output);
   if (!o.depth_output.empty()) image->write_depth(o.depth_output);

@@ -1,5 +1,7 @@
 #include "apps/strata/filter_command.hpp"
 
+#include "apps/strata/diagnostics.hpp"
+
 #include <charconv>
 
 #include <nlohmann/json.hpp>
@@ -45,7 +47,7 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& wh
 }
 
 void finish_filter(const FilterIo& io, const mesh::Mesh& output, const filters::FilterReport& report) {
-  for (const auto& w : report.warnings) fmt::print(stderr, "strata: warning: {}\n", w);
+  for (const auto& w : report.warnings) warning(w);
   if (!io.output.empty()) io::write_mesh(output, io.output, io.write.resolve());
   const int dimension = output.dimension();
   nlohmann::json j;

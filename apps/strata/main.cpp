@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/strata/commands.hpp"
+#include "apps/strata/diagnostics.hpp"
 #include "apps/strata/usage_error.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
@@ -42,6 +43,13 @@ int main(int argc, char** argv) {
          },
          "Worker threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
+  CLI::Option* verbose = app.add_flag_callback(
+      "--verbose", [] { strata::cli::verbosity = strata::cli::Verbosity::Verbose; },
+      "Also print notes (what a distributed render chose, and why)");
+  app.add_flag_callback(
+         "--quiet", [] { strata::cli::verbosity = strata::cli::Verbosity::Quiet; },
+         "Print errors only: no warnings, no notes")
+      ->excludes(verbose);
   // The global options may also follow the subcommand (`strata info f.vtu --threads 1`).
   app.fallthrough();
   strata::cli::add_info_command(app);

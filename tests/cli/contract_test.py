@@ -67,11 +67,12 @@ class UsageErrors(Case):
                      ["generate", "box", "--shape", "cone", "-o", work("x.vtu")],
                      ["generate", "shell", "--mt", "0", "-o", work("x.vtu")],
                      ["generate", "box", "--n", "x", "-o", work("x.vtu")], ["--threads", "0", "info", box()],
-                     ["render", box()], ["partition", box(), "-o", work("p.pvtu")]):
+                     ["render", box()], ["partition", box(), "-o", work("p.pvtu")],
+                     ["info", box(), "--verbose", "--quiet"]):
             self.assert_usage_error(args)
 
     def test_global_options_may_follow_the_command(self):
-        for flag in (["--threads", "1"],):
+        for flag in (["--threads", "1"], ["--verbose"], ["--quiet"]):
             self.assertEqual(run("info", box(), *flag).returncode, 0, flag)
             self.assertEqual(run(*flag, "info", box()).returncode, 0, flag)
 
@@ -90,6 +91,27 @@ class UsageErrors(Case):
                      ["edges", missing], ["quality", missing], ["partition", missing, "-n", "2", "-o", work("m.pvtu")]):
             line = self.assert_usage_error(args, "strata: " + missing + ": ")
             self.assertEqual(line.count("missing.vtu"), 1, line)
+
+
+class Verbosity(Case):
+    def test_quiet_silences_warnings(self):
+        args = ["contour", box(), "--field", "gauss", "--values", "42"]
+        self.assertIn("strata: warning: ", run(*args).stderr)
+        self.assertEqual(run(*args, "--quiet").stderr, "")
+        self.assertEqual(run("--quiet", *args).stderr, "")
+
+    def test_quiet_keeps_errors(self):
+        self.assert_usage_error(["--quiet", "contour", box(), "--field", "pressure", "--values", "1"], "pressure")
+
+    @unittest.skipUnless(shutil.which("mpiexec"), "no mpiexec")
+    def test_cost_model_choice_is_a_note_for_verbose(self):
+        args = ["render", box(), "--size", "64x48", "-o", work("ranks.png")]
+        self.assertEqual(run(*args, ranks=2).stderr, "")
+        r = run(*args, "--verbose", ranks=2)
+        self.assertIn("2 ranks: ", r.stderr)
+        self.assertIn("predicted", r.stderr)
+        self.assertNotIn("strata:", r.stderr)
+        self.assertEqual(run(*args, "--quiet", "--json", ranks=2).stderr, "")
 
 
 if __name__ == "__main__":
