@@ -13,6 +13,7 @@
 // orthogonalized view-up) and --zoom, as vtkCamera's methods; the clipping range always
 // encloses the drawn bounds (ResetCameraClippingRange).
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 
@@ -243,8 +244,21 @@ bool outside_the_scene(const CLI::Option& option) {
   return false;
 }
 
+/// The image formats -o writes: PNG only (JPEG comes with the viewer's encoder). Checked
+/// before anything is read or drawn, so a wrong name costs nothing.
+void check_image_name(const std::string& path) {
+  const std::size_t dot = path.find_last_of('.');
+  const std::size_t slash = path.find_last_of('/');
+  std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".png") return;
+  fail("{}: cannot write {} images (strata render writes .png)",
+       path, ext.empty() ? std::string("extension-less") : "'" + ext + "'");
+}
+
 void run(const RenderCommand& o, const CLI::App& cmd) {
   Stopwatch total;
+  check_image_name(o.output);
   if (o.frames < 1) fail("--frames: {} must be at least 1", o.frames);
   insitu::SceneSpec spec;
   if (o.input.ends_with(".json")) {

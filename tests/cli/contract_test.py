@@ -93,6 +93,19 @@ class UsageErrors(Case):
             self.assertEqual(line.count("missing.vtu"), 1, line)
 
 
+class Outputs(Case):
+    def test_render_refuses_what_it_cannot_write(self):
+        for name in ("x.jpg", "x.jpeg", "x.tif", "x"):
+            path = work(name)
+            line = self.assert_usage_error(["render", box(), "-o", path], path)
+            self.assertIn(".png", line)
+            self.assertFalse(os.path.exists(path), name)
+        self.assertIn("'.jpg'", self.assert_usage_error(["render", box(), "-o", work("x.jpg")]))
+        run("render", box(), "--size", "32x24", "-o", work("upper.PNG"))
+        with open(work("upper.PNG"), "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+
+
 class Verbosity(Case):
     def test_quiet_silences_warnings(self):
         args = ["contour", box(), "--field", "gauss", "--values", "42"]
