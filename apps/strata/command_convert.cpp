@@ -1,10 +1,13 @@
-// strata convert IN OUT: between the mesh formats strata reads and writes.
+// strata convert IN OUT [--json]: between the mesh formats strata reads and writes.
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "apps/strata/commands.hpp"
 #include "apps/strata/write_options.hpp"
+#include "core/timer.hpp"
 #include "filters/cell_subset.hpp"
 #include "io/mesh_io.hpp"
 #include "io/pvtu.hpp"
@@ -15,6 +18,7 @@ namespace {
 struct ConvertOptions {
   std::string input, output;
   int pieces = 1;
+  bool json = false;
   WriteOptions write;
 };
 
@@ -42,9 +46,18 @@ void convert(const ConvertOptions& o) {
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   const bool pvtu = ext == ".pvtu";
   if (o.pieces != 1 && !pvtu) fail("--pieces {}: only a .pvtu output has pieces, not {}", o.pieces, o.output);
+  const Stopwatch total;
   const mesh::Mesh input = io::read_mesh(o.input);
-  if (o.pieces == 1) return io::write_mesh(input, o.output, o.write.resolve());
-  io::write_pvtu(split_cells(input, o.pieces), o.output, o.write.resolve());
+  const double read_s = total.seconds();
+  const Stopwatch write_clock;
+  if (o.pieces == 1) io::write_mesh(input, o.output, o.write.resolve());
+  else io::write_pvtu(split_cells(input, o.pieces), o.output, o.write.resolve());
+  const double write_s = write_clock.seconds();
+  if (!o.json) return;
+  const nlohmann::json j = {{"cells", input.cell_count()},      {"points", input.point_count()},
+                            {"bytes", written_bytes(o.output)}, {"read_s", read_s},
+                            {"write_s", write_s},               {"total_s", total.seconds()}};
+  fmt::print("{}\n", j.dump());
 }
 
 }  // namespace
@@ -60,6 +73,7 @@ void add_convert_command(CLI::App& app) {
       ->check(CLI::Range(1, 1 << 20))
       ->capture_default_str();
   add_write_options(cmd, o->write);
+  cmd->add_flag("--json", o->json, "Print one JSON object: cells, points, bytes written, times");
   cmd->callback([o] { convert(*o); });
 }
 

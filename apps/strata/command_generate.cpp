@@ -1,6 +1,11 @@
-// strata generate shell|box|spheres ... -o FILE: synthetic meshes with analytic fields.
+// strata generate shell|box|spheres ... -o FILE [--json]: synthetic meshes with analytic fields.
+#include <functional>
+
+#include <nlohmann/json.hpp>
+
 #include "apps/strata/commands.hpp"
 #include "apps/strata/write_options.hpp"
+#include "core/timer.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/generate.hpp"
 
@@ -10,6 +15,7 @@ namespace {
 struct GenerateOptions {
   std::string output;
   WriteOptions write;
+  bool json = false;
   // shell
   int mt = 16, nr = 16;
   double r_inner = 0.55, r_outer = 1.0;
@@ -24,7 +30,23 @@ struct GenerateOptions {
 CLI::App* add_output(CLI::App* cmd, GenerateOptions& o) {
   cmd->add_option("-o,--output", o.output, "Output file (.vtu, or .vtp for surfaces)")->required();
   add_write_options(cmd, o.write);
+  cmd->add_flag("--json", o.json, "Print one JSON object: cells, points, bytes written, times");
   return cmd;
+}
+
+/// Generates the mesh, writes it and, with --json, says what was written.
+void generate_and_write(const GenerateOptions& o, const std::function<mesh::Mesh()>& generate) {
+  const Stopwatch total;
+  const mesh::Mesh m = generate();
+  const double generate_s = total.seconds();
+  const Stopwatch write_clock;
+  io::write_mesh(m, o.output, o.write.resolve());
+  const double write_s = write_clock.seconds();
+  if (!o.json) return;
+  const nlohmann::json j = {{"cells", m.cell_count()},         {"points", m.point_count()},
+                            {"bytes", written_bytes(o.output)}, {"generate_s", generate_s},
+                            {"write_s", write_s},               {"total_s", total.seconds()}};
+  fmt::print("{}\n", j.dump());
 }
 
 }  // namespace
@@ -41,7 +63,7 @@ void add_generate_command(CLI::App& app) {
   shell->add_option("--r-inner", o->r_inner, "Inner (core-mantle boundary) radius")->capture_default_str();
   shell->add_option("--r-outer", o->r_outer, "Outer (surface) radius")->capture_default_str();
   shell->callback([o] {
-    io::write_mesh(mesh::generate_shell(o->mt, o->nr, o->r_inner, o->r_outer), o->output, o->write.resolve());
+    generate_and_write(*o, [&] { return mesh::generate_shell(o->mt, o->nr, o->r_inner, o->r_outer); });
   });
 
   CLI::App* box = add_output(
@@ -64,13 +86,13 @@ void add_generate_command(CLI::App& app) {
     b.jitter = o->jitter;
     b.tets_per_hex = o->tets_per_hex;
     b.double_points = o->double_points;
-    io::write_mesh(mesh::generate_box(b), o->output, o->write.resolve());
+    generate_and_write(*o, [&] { return mesh::generate_box(b); });
   });
 
   CLI::App* spheres = add_output(
       cmd->add_subcommand("spheres", "Tetrahedral box around three spheres with a `material` cell field"), *o);
   spheres->add_option("--n", o->n, "Cubes per axis (6 tetrahedra each)")->capture_default_str()->check(CLI::Range(1, 1000));
-  spheres->callback([o] { io::write_mesh(mesh::generate_spheres(o->n), o->output, o->write.resolve()); });
+  spheres->callback([o] { generate_and_write(*o, [&] { return mesh::generate_spheres(o->n); }); });
 }
 
 }  // namespace strata::cli

@@ -24,6 +24,7 @@ struct PartitionCommand {
 
 void run(const PartitionCommand& o) {
   if (!o.output.ends_with(".pvtu")) fail("-o: '{}' must end in .pvtu", o.output);
+  const Stopwatch total;
   Stopwatch clock;
   const mesh::Mesh whole = io::read_mesh(o.input);
   const double read_s = clock.seconds();
@@ -45,10 +46,17 @@ void run(const PartitionCommand& o) {
   io::write_pvtu(pieces, o.output, {});
   const double write_s = clock.seconds();
   if (o.json) {
-    nlohmann::json j = {{"parts", o.parts},           {"method", partition.method},
-                        {"edge_cut", partition.edge_cut}, {"imbalance", partition.imbalance},
-                        {"cells", cells},             {"read_s", read_s},
-                        {"partition_s", partition.seconds}, {"write_s", write_s}};
+    nlohmann::json j = {{"parts", o.parts},
+                        {"method", partition.method},
+                        {"edge_cut", partition.edge_cut},
+                        {"imbalance", partition.imbalance},
+                        {"cells", whole.cell_count()},
+                        {"points", whole.point_count()},
+                        {"cells_per_part", cells},
+                        {"read_s", read_s},
+                        {"partition_s", partition.seconds},
+                        {"write_s", write_s},
+                        {"total_s", total.seconds()}};
     fmt::print("{}\n", j.dump());
     return;
   }

@@ -5,6 +5,7 @@
 
 #include "apps/strata/commands.hpp"
 #include "apps/strata/write_options.hpp"
+#include "core/timer.hpp"
 #include "filters/quality.hpp"
 #include "io/mesh_io.hpp"
 
@@ -19,7 +20,12 @@ struct QualityCommand {
   WriteOptions write;
 };
 
-nlohmann::json to_json(const filters::QualityResult& result, double seconds, bool with_histogram) {
+/// The times of the command's stages: read_s, filter_s, write_s, total_s.
+struct QualityTimes {
+  double read_s = 0, filter_s = 0, write_s = 0, total_s = 0;
+};
+
+nlohmann::json to_json(const filters::QualityResult& result, const QualityTimes& t, bool with_histogram) {
   nlohmann::json metrics = nlohmann::json::array();
   for (const auto& m : result.metrics) {
     nlohmann::json j = {{"name", m.name}, {"cells", m.cells}, {"min", m.min}, {"max", m.max}, {"mean", m.mean}};
@@ -27,7 +33,8 @@ nlohmann::json to_json(const filters::QualityResult& result, double seconds, boo
       j["histogram"] = {{"lo", m.histogram.lo}, {"hi", m.histogram.hi}, {"counts", m.histogram.counts}};
     metrics.push_back(j);
   }
-  return {{"cells", result.mesh.cell_count()}, {"metrics", metrics}, {"seconds", seconds}};
+  return {{"cells", result.mesh.cell_count()}, {"points", result.mesh.point_count()}, {"metrics", metrics},
+          {"read_s", t.read_s}, {"filter_s", t.filter_s}, {"write_s", t.write_s}, {"total_s", t.total_s}};
 }
 
 void print_text(const filters::QualityResult& result, bool with_histogram) {
@@ -59,14 +66,21 @@ void add_quality_command(CLI::App& app) {
   cmd->add_flag("--json", o->json, "Print one JSON object");
   add_write_options(cmd, o->write);
   cmd->callback([o] {
+    const Stopwatch total;
+    QualityTimes times;
     const mesh::Mesh input = io::read_mesh(o->input);
+    times.read_s = total.seconds();
     filters::QualityOptions options;
     options.metrics = o->metrics;
     options.bins = o->bins;
     filters::FilterReport report;
     const filters::QualityResult result = filters::quality(input, options, &report);
+    times.filter_s = report.seconds;
+    const Stopwatch write_clock;
     if (!o->output.empty()) io::write_mesh(result.mesh, o->output, o->write.resolve());
-    if (o->json) fmt::print("{}\n", to_json(result, report.seconds, o->histogram).dump());
+    times.write_s = write_clock.seconds();
+    times.total_s = total.seconds();
+    if (o->json) fmt::print("{}\n", to_json(result, times, o->histogram).dump());
     else print_text(result, o->histogram);
   });
 }

@@ -48,27 +48,34 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& wh
 
 void finish_filter(const FilterIo& io, const mesh::Mesh& output, const filters::FilterReport& report) {
   for (const auto& w : report.warnings) warning(w);
+  Stopwatch write_clock;
   if (!io.output.empty()) io::write_mesh(output, io.output, io.write.resolve());
+  const double write_s = write_clock.seconds();
   const int dimension = output.dimension();
   nlohmann::json j;
+  j["cells"] = output.cell_count();
+  j["points"] = output.point_count();
   if (dimension == 1) {
     j["lines"] = output.cell_count();
     j["length"] = filters::total_length(output);
-  } else {
+  } else if (dimension != 3) {  // (an empty output too)
     j["triangles"] = output.cell_count();
     j["area"] = filters::surface_area(output);
   }
-  j["points"] = output.point_count();
-  j["seconds"] = report.seconds;
   j["cells_visited"] = report.cells_visited;
+  j["filter_s"] = report.seconds;
+  j["write_s"] = write_s;
+  j["total_s"] = io.clock.seconds();
   if (io.json) {
     fmt::print("{}\n", j.dump());
     return;
   }
   if (dimension == 1)
     fmt::print("{} lines, {} points, length {:.6g}", output.cell_count(), output.point_count(), j["length"].get<double>());
-  else
+  else if (dimension != 3)
     fmt::print("{} triangles, {} points, area {:.6g}", output.cell_count(), output.point_count(), j["area"].get<double>());
+  else
+    fmt::print("{} cells, {} points", output.cell_count(), output.point_count());
   fmt::print(" in {:.4f} s{}\n", report.seconds, io.output.empty() ? "" : " -> " + io.output);
 }
 

@@ -1,6 +1,8 @@
 // What the filter commands share: an input mesh, an output file, and a report printed as
-// text or as one JSON object ({"triangles", "points", "area", "seconds"} for surfaces,
-// {"lines", "points", "length", "seconds"} for lines). Warnings go to stderr.
+// text or as one JSON object: "cells" and "points" of the output, with "triangles" and "area"
+// for surfaces or "lines" and "length" for lines, "cells_visited", and the times "filter_s",
+// "write_s" and "total_s" (docs/cli.md: every count is a plural noun, every time ends in _s).
+// Warnings go to stderr.
 #pragma once
 
 #include <memory>
@@ -9,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/strata/write_options.hpp"
+#include "core/timer.hpp"
 #include "filters/filter_report.hpp"
 #include "mesh/mesh.hpp"
 
@@ -18,6 +21,7 @@ struct FilterIo {
   std::string input, output;
   bool json = false;
   WriteOptions write;
+  Stopwatch clock;  ///< from the start: total_s
 };
 
 /// Adds IN, -o OUT, --json and the write options to `cmd`.

@@ -120,11 +120,11 @@ class Filters(unittest.TestCase):
         ]
         for args in surfaces:
             j = self.json_of(*args, "-o", work(args[0] + ".vtp"))
-            for key in ("triangles", "points", "area", "seconds"):
+            for key in ("triangles", "points", "area", "filter_s", "total_s"):
                 self.assertIn(key, j, args)
             self.assertGreater(j["triangles"], 0, args)
         j = self.json_of("edges", self.box, "--mode", "feature")
-        self.assertEqual(set(j) >= {"lines", "points", "length", "seconds"}, True)
+        self.assertEqual(set(j) >= {"lines", "points", "length", "filter_s", "total_s"}, True)
         self.assertAlmostEqual(j["length"], 12.0, places=4)  # the cube's 12 edges
 
     def test_analytic_areas(self):

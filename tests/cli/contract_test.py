@@ -106,6 +106,71 @@ class Outputs(Case):
             self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
 
 
+class JsonKeys(Case):
+    """One name for each thing across commands: times end in _s (every command has total_s),
+    counts are plural nouns holding integers (cells, points, triangles, lines, ...)."""
+
+    def json_of(self, *args):
+        r = run(*args, "--json")
+        self.assertEqual(len(r.stdout.splitlines()), 1, args)
+        return json.loads(r.stdout)
+
+    def check_keys(self, j, args, path=""):
+        for key, value in j.items():
+            self.assertNotEqual(key, "seconds", (args, path))
+            if key.endswith("_s"):
+                self.assertIsInstance(value, (int, float), (args, path + key))
+                self.assertGreaterEqual(value, 0, (args, path + key))
+            if key in ("cells", "points", "triangles", "lines", "bytes", "parts", "cells_visited"):
+                self.assertIsInstance(value, int, (args, path + key))
+            if isinstance(value, dict):
+                self.check_keys(value, args, path + key + ".")
+
+    def test_every_command_agrees(self):
+        b = box()
+        commands = [
+            ("generate", "box", "--n", "3", "-o", work("j_box.vtu")),
+            ("generate", "shell", "--mt", "2", "--nr", "2", "-o", work("j_shell.vtu")),
+            ("generate", "spheres", "--n", "3", "-o", work("j_spheres.vtu")),
+            ("convert", b, work("j_conv.vtu")),
+            ("convert", b, work("j_conv.pvtu"), "--pieces", "2"),
+            ("contour", b, "--field", "distance", "--values", "0.3"),
+            ("slice", b, "--plane", "0.5,0.5,0.5,0,0,1"),
+            ("boundary", b),
+            ("clip", b, "--plane", "0.5,0.5,0.5,1,0,0", "--cells", "-o", work("j_clip.vtu")),
+            ("threshold", b, "--field", "gauss", "--range", "0.5,2"),
+            ("shrink", b),
+            ("edges", b),
+            ("quality", b),
+            ("render", b, "--size", "32x24", "-o", work("j.png")),
+            ("partition", b, "-n", "2", "-o", work("j_parts.pvtu")),
+        ]
+        for args in commands:
+            j = self.json_of(*args)
+            self.check_keys(j, args)
+            self.assertIn("total_s", j, args)
+            if args[0] != "render":
+                self.assertIn("cells", j, args)
+                self.assertIn("points", j, args)
+
+    def test_generate_and_convert_say_what_they_wrote(self):
+        path = work("j_written.vtu")
+        j = self.json_of("generate", "box", "--shape", "hex", "--n", "3", "-o", path)
+        self.assertEqual((j["cells"], j["points"], j["bytes"]), (27, 64, os.path.getsize(path)))
+        pvtu = work("j_written.pvtu")
+        j = self.json_of("convert", path, pvtu, "--pieces", "3")
+        self.assertEqual((j["cells"], j["points"]), (27, 64))
+        pieces = os.path.join(work("j_written"))
+        self.assertEqual(j["bytes"], os.path.getsize(pvtu) + sum(
+            os.path.getsize(os.path.join(pieces, f)) for f in os.listdir(pieces)))
+
+    def test_a_volume_output_counts_cells_not_triangles(self):
+        j = self.json_of("clip", box(), "--plane", "0.5,0.5,0.5,1,0,0", "--cells")
+        self.assertGreater(j["cells"], 0)
+        self.assertNotIn("triangles", j)
+        self.assertNotIn("area", j)
+
+
 class Verbosity(Case):
     def test_quiet_silences_warnings(self):
         args = ["contour", box(), "--field", "gauss", "--values", "42"]

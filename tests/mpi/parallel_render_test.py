@@ -113,7 +113,8 @@ class ParallelRender(unittest.TestCase):
         r = json.loads(run("partition", self.tets, "-n", "3", "-o", out, "--json").stdout)
         self.assertEqual(r["parts"], 3)
         self.assertLessEqual(r["imbalance"], 1.05)
-        self.assertEqual(sum(r["cells"]), 12 ** 3 * 5)
+        self.assertEqual(sum(r["cells_per_part"]), r["cells"])
+        self.assertEqual(r["cells"], 12 ** 3 * 5)
         args = ("--boundary", "--contour", "gauss=0.4", "--color-by", "gauss", "--elevation", "-40")
         one = self.render("pvtu_serial", self.tets, *args)
         for ranks in (1, 3):
