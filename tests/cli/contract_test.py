@@ -192,6 +192,52 @@ class Verbosity(Case):
         self.assertEqual(run(*args, "--quiet", "--json", ranks=2).stderr, "")
 
 
+DOCS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "docs")
+
+
+def json_samples(md_path):
+    """Each ```json block of a page with the ```sh block before it, when that block's last
+    command prints JSON: (the commands before, the --json command, the sample)."""
+    import re
+    text = open(md_path).read()
+    blocks = [(m.group(1), m.group(2)) for m in re.finditer(r"^```(\w+)\n(.*?)^```", text, re.S | re.M)]
+    for (lang, code), (next_lang, sample) in zip(blocks, blocks[1:]):
+        lines = code.strip().splitlines()
+        if lang == "sh" and next_lang == "json" and lines[-1].endswith("--json"):
+            yield "\n".join(lines[:-1]), lines[-1], json.loads(sample)
+
+
+class DocSamples(Case):
+    def assert_like(self, got, want, where="$"):
+        """The same keys, list lengths, strings and integers; floats to the digits shown."""
+        if isinstance(want, dict):
+            self.assertIsInstance(got, dict, where)
+            self.assertEqual(sorted(got), sorted(want), where)
+            for k in want:
+                self.assert_like(got[k], want[k], f"{where}.{k}")
+        elif isinstance(want, list):
+            self.assertIsInstance(got, list, where)
+            self.assertEqual(len(got), len(want), where)
+            for i, (g, w) in enumerate(zip(got, want)):
+                self.assert_like(g, w, f"{where}[{i}]")
+        elif isinstance(want, float) or isinstance(got, float):
+            self.assertAlmostEqual(got, want, delta=1e-9 + 1e-5 * abs(want), msg=where)
+        else:
+            self.assertEqual(got, want, where)
+
+    def test_cli_md_json_samples_are_the_output(self):
+        import tempfile
+        samples = list(json_samples(os.path.join(DOCS, "cli.md")))
+        self.assertGreaterEqual(len(samples), 1)
+        env = dict(os.environ, PATH=os.path.dirname(os.path.abspath(ARGS.strata)) + os.pathsep + os.environ["PATH"])
+        for before, command, sample in samples:
+            with tempfile.TemporaryDirectory() as tmp:
+                subprocess.run(["bash", "-e", "-c", before], cwd=tmp, env=env, check=True, capture_output=True)
+                r = subprocess.run(["bash", "-e", "-c", command], cwd=tmp, env=env, check=True, capture_output=True,
+                                   text=True)
+                self.assert_like(json.loads(r.stdout), sample, command)
+
+
 if __name__ == "__main__":
     p = argparse.ArgumentParser()
     p.add_argument("--strata", required=True)
