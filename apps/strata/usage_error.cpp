@@ -102,7 +102,12 @@ std::string usage_error(const CLI::App& app, const CLI::Error& error) {
   const std::vector<std::string> commands = command_names(*command);
   if (!commands.empty() && command->get_subcommands().empty() && command->get_require_subcommand_min() > 0)
     return fmt::format("{}a command is required: {}", prefix, fmt::join(commands, ", "));
-  return prefix + one_line(error.what());
+  // A global option's error is not the command's ("--threads: Value 0 not in range ...").
+  const std::string message = one_line(error.what());
+  for (const CLI::Option* option : app.get_options())
+    for (const auto& l : option->get_lnames())
+      if (message.starts_with("--" + l + ":")) return message;
+  return prefix + message;
 }
 
 }  // namespace strata::cli

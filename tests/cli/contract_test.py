@@ -71,6 +71,10 @@ class UsageErrors(Case):
                      ["info", box(), "--verbose", "--quiet"]):
             self.assert_usage_error(args)
 
+    def test_a_global_option_error_is_not_the_commands(self):
+        self.assert_usage_error(["--threads", "0", "info", box()], "strata: --threads: ")
+        self.assert_usage_error(["info", box(), "--threads", "0"], "strata: --threads: ")
+
     def test_global_options_may_follow_the_command(self):
         for flag in (["--threads", "1"], ["--verbose"], ["--quiet"]):
             self.assertEqual(run("info", box(), *flag).returncode, 0, flag)
