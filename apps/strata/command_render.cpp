@@ -13,12 +13,14 @@
 // orthogonalized view-up) and --zoom, as vtkCamera's methods; the clipping range always
 // encloses the drawn bounds (ResetCameraClippingRange).
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/strata/commands.hpp"
+#include "apps/strata/diagnostics.hpp"
 #include "apps/strata/filter_command.hpp"
 #include "core/parallel.hpp"
 #include "core/timer.hpp"
@@ -242,8 +244,21 @@ bool outside_the_scene(const CLI::Option& option) {
   return false;
 }
 
+/// The image formats -o writes: PNG only (JPEG comes with the viewer's encoder). Checked
+/// before anything is read or drawn, so a wrong name costs nothing.
+void check_image_name(const std::string& path) {
+  const std::size_t dot = path.find_last_of('.');
+  const std::size_t slash = path.find_last_of('/');
+  std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".png") return;
+  fail("{}: cannot write {} images (strata render writes .png)",
+       path, ext.empty() ? std::string("extension-less") : "'" + ext + "'");
+}
+
 void run(const RenderCommand& o, const CLI::App& cmd) {
   Stopwatch total;
+  check_image_name(o.output);
   if (o.frames < 1) fail("--frames: {} must be at least 1", o.frames);
   insitu::SceneSpec spec;
   if (o.input.ends_with(".json")) {
@@ -258,14 +273,15 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
   insitu::ParallelFrame frame = insitu::render_distributed(comm, spec, parallel_options(spec, o));
   if (!comm.is_root()) return;  // rank 0 writes and reports
   const insitu::BuiltScene& built = frame.built;
-  for (const auto& w : built.warnings) fmt::print(stderr, "strata: warning: {}\n", w);
+  for (const auto& w : built.warnings) warning(w);
   const render::Camera& camera = built.camera;
   const int width = spec.width, height = spec.height;
   const render::RenderStats& stats = frame.stats;
   const render::Framebuffer* image = &frame.image;
   const double render_s = frame.median.seconds;
   const std::size_t triangles = frame.triangles;
-  if (comm.size() > 1 && !o.json) fmt::print(stderr, "strata: {} ranks: {}\n", comm.size(), frame.choice.reason);
+  // What the cost model chose, and why (--json reports it as parallel.reason).
+  if (comm.size() > 1) note(fmt::format("{} ranks: {}", comm.size(), frame.choice.reason));
   Stopwatch write_clock;
   if (!o.output.empty()) image->write_png(o.output);
   if (!o.depth_output.empty()) image->write_depth(o.depth_output);
