@@ -201,6 +201,47 @@ class BadInput(unittest.TestCase):
         self.assert_clean_error(run("info", path, check=False), "garbage.vtu")
 
 
+# One tetrahedron with what converted Exodus runs carry beside their fields: QA records as
+# 33-character Int8 tuples and a String array in FieldData.
+QA_VTU = """<?xml version="1.0"?>
+<VTKFile type="UnstructuredGrid" version="1.0" byte_order="LittleEndian">
+<UnstructuredGrid>
+<FieldData>
+<DataArray type="Int8" Name="QA_Records" NumberOfComponents="33" NumberOfTuples="1" format="ascii">%s</DataArray>
+<DataArray type="String" Name="note" NumberOfTuples="1" format="ascii">104 105 0</DataArray>
+</FieldData>
+<Piece NumberOfPoints="4" NumberOfCells="1">
+<PointData><DataArray type="Float32" Name="T" format="ascii">1 2 3 4</DataArray></PointData>
+<Points><DataArray type="Float32" NumberOfComponents="3" format="ascii">0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points>
+<Cells>
+<DataArray type="Int32" Name="connectivity" format="ascii">0 1 2 3</DataArray>
+<DataArray type="Int32" Name="offsets" format="ascii">4</DataArray>
+<DataArray type="UInt8" Name="types" format="ascii">10</DataArray>
+</Cells>
+</Piece>
+</UnstructuredGrid>
+</VTKFile>
+""" % " ".join(["65"] * 33)
+
+
+class MoreThanStrataDraws(unittest.TestCase):
+    def test_arrays_strata_cannot_hold_are_listed_not_refused(self):
+        path = work("qa.vtu")
+        with open(path, "w") as fh:
+            fh.write(QA_VTU)
+        j = info(path)
+        self.assertEqual([f["name"] for f in j["fields"]], ["T"])
+        aside = {a["name"]: a for a in j["set_aside"]}
+        self.assertEqual(sorted(aside), ["QA_Records", "note"])
+        self.assertEqual(aside["QA_Records"]["components"], 33)
+        self.assertEqual(aside["note"]["reason"], "text")
+        self.assertIn("QA_Records", run("info", path).stdout)
+        run("render", path, "--color-by", "T", "-o", work("qa.png"))
+        r = run("render", path, "--color-by", "QA_Records", "-o", work("qa_records.png"), check=False)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("read past: QA_Records (global Int8 x 33", r.stderr)
+
+
 if __name__ == "__main__":
     p = argparse.ArgumentParser()
     p.add_argument("--strata", required=True)

@@ -55,7 +55,7 @@ class PiecesAreOneMesh(unittest.TestCase):
 
     def assert_same_report(self, whole, parts, label):
         for key, value in whole.items():
-            if key == "seconds":
+            if key.endswith("_s"):  # times
                 continue
             if isinstance(value, float):
                 self.assertAlmostEqual(parts[key], value, delta=1e-6 * max(1.0, abs(value)), msg=f"{label}: {key}")
@@ -85,10 +85,18 @@ class PiecesAreOneMesh(unittest.TestCase):
                 a, b = report(args[0], whole, *args[1:]), report(args[0], parts, *args[1:])
                 if name == "contour":
                     self.assertAlmostEqual(b["area"], a["area"], delta=0.01 * a["area"])
-                elif name in ("clip", "clip_cells", "slice"):
+                elif name in ("clip", "slice"):
                     self.assertAlmostEqual(b["area"], a["area"], delta=1e-6 * a["area"])
+                elif name == "clip_cells":  # the kept volume, of the kept cells and the cut ones' tetrahedra
+                    self.assertAlmostEqual(self.clipped_volume(parts), self.clipped_volume(whole), places=9)
                 else:
                     self.assert_same_report(a, b, name)
+
+    def clipped_volume(self, path):
+        out = work(os.path.basename(path) + "_clipped.vtu")
+        run(*FILTERS["clip_cells"][:1], path, *FILTERS["clip_cells"][1:], "-o", out)
+        volume = [m for m in report("quality", out)["metrics"] if m["name"] == "volume"][0]
+        return volume["mean"] * volume["cells"]
 
     def test_boundary_of_the_unit_cube_is_six(self):
         for shape, (_, parts) in self.inputs.items():
