@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
   strata::cli::add_quality_command(app);
   strata::cli::add_render_command(app);
   strata::cli::add_partition_command(app);
+  strata::cli::add_derive_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,6 +4,7 @@
 
 #include "core/timer.hpp"
 #include "filters/iso_surface.hpp"
+#include "filters/recenter.hpp"
 #include "filters/span_index.hpp"
 
 namespace strata::filters {
@@ -26,6 +27,12 @@ CarriedFields select_carried_fields(const mesh::Mesh& input, const std::vector<s
 mesh::Mesh contour(const mesh::Mesh& input, const ContourOptions& options, FilterReport* report,
                    const SpanIndex* index) {
   const mesh::Field& field = input.fields().get(options.field);
+  if (field.association == mesh::Association::Cell && !input.fields().find(options.field, mesh::Association::Point)) {
+    // A cell field is contoured as ParaView would after "Cell Data to Point Data".
+    mesh::Mesh at_points = input;
+    at_points.add_field({field.name, mesh::Association::Point, cell_values_at_points(input, field.data)});
+    return contour(at_points, options, report, nullptr);
+  }
   if (field.association != mesh::Association::Point)
     fail("contour: '{}' is a {} field; contours need a point field", field.name, association_name(field.association));
   if (options.component < 0 || options.component >= field.data.components())

@@ -12,7 +12,7 @@ namespace strata::filters {
 class SpanIndex;
 
 struct ContourOptions {
-  std::string field;                 ///< a point field
+  std::string field;                 ///< a point field, or a cell field (averaged to the points first)
   int component = 0;                 ///< which component of a vector field
   std::vector<double> values;        ///< isovalues
   /// Fields to carry onto the surface besides the contoured one: point fields are

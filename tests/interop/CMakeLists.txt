@@ -26,3 +26,8 @@ set_tests_properties(interop_filters_vtk PROPERTIES LABELS interop TIMEOUT 900)
 add_test(NAME interop_render_vtk COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/render_vtk.py
                                          --strata $<TARGET_FILE:strata_cli> --workdir ${CMAKE_CURRENT_BINARY_DIR}/render)
 set_tests_properties(interop_render_vtk PROPERTIES LABELS interop TIMEOUT 600)
+
+# Field filters against VTK's: cell/point recentering, warp by vector; the calculator against NumPy.
+add_test(NAME interop_derive_vtk COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/derive_vtk.py
+                                         --strata $<TARGET_FILE:strata_cli> --workdir ${CMAKE_CURRENT_BINARY_DIR}/derive)
+set_tests_properties(interop_derive_vtk PROPERTIES LABELS interop TIMEOUT 600)
