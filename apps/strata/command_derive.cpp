@@ -2,7 +2,7 @@
 //   strata cell-to-point IN [--fields a,b] [--keep] -o OUT.vtu
 //   strata point-to-cell IN [--fields a,b] [--keep] -o OUT.vtu
 //   strata warp IN --vector F [--scale S] -o OUT.vtu
-//   strata calculator IN --expression E [--result NAME] [--cells] -o OUT.vtu
+//   strata calculator IN -e E [-e E2 -e E3] [--result NAME] [--cells] -o OUT.vtu
 #include "apps/strata/commands.hpp"
 #include "apps/strata/filter_command.hpp"
 #include "filters/calculator.hpp"
@@ -71,9 +71,11 @@ void add_derive_commands(CLI::App& app) {
   auto c = std::make_shared<CalculatorCommand>();
   CLI::App* calc = app.add_subcommand("calculator", "A new field from an expression over fields and coordinates");
   add_filter_io(calc, c->io);
-  calc->add_option("-e,--expression", c->options.expression,
-                   "e.g. 'sqrt(coordsX^2 + coordsY^2)', 'mag(velocity)', 'max(T, 0.5) * 2'")
-      ->required();
+  calc->add_option("-e,--expression", c->options.expressions,
+                   "e.g. 'sqrt(coordsX^2 + coordsY^2)', 'mag(velocity)', 'max(T, 0.5) * 2'; repeat for a vector's "
+                   "components")
+      ->required()
+      ->take_all();
   calc->add_option("--result", c->options.result, "Name of the new field")->capture_default_str();
   calc->add_flag("--cells", c->cells, "Over cell fields (coordsX/Y/Z: cell centres), giving a cell field");
   calc->callback([c] {

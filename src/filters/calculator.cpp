@@ -67,10 +67,17 @@ mesh::Mesh calculate(const mesh::Mesh& input, const CalculatorOptions& options, 
   Stopwatch clock;
   if (options.association == mesh::Association::Global) fail("calculator: over points or cells, not global data");
   if (options.result.empty()) fail("calculator: the result needs a name");
-  const Expression expression = Expression::parse(options.expression);
-  std::vector<double> values = expression.evaluate(MeshInputs(input, options.association));
+  const std::size_t nc = options.expressions.size();
+  if (nc < 1 || nc > static_cast<std::size_t>(kMaxComponents))
+    fail("calculator: {} expressions; give 1 (a scalar) to {} (one per component)", nc, kMaxComponents);
+  const MeshInputs inputs(input, options.association);
+  std::vector<double> values(inputs.size() * nc);
+  for (std::size_t c = 0; c < nc; ++c) {
+    const std::vector<double> component = Expression::parse(options.expressions[c]).evaluate(inputs);
+    for (std::size_t i = 0; i < component.size(); ++i) values[i * nc + c] = component[i];
+  }
   mesh::Mesh out = input;
-  out.add_field({options.result, options.association, DataArray::owned(std::move(values))});
+  out.add_field({options.result, options.association, DataArray::owned(std::move(values), static_cast<int>(nc))});
   if (report) {
     report->seconds = clock.seconds();
     report->cells_visited = input.cell_count();

@@ -128,9 +128,16 @@ TEST(Expression, ErrorsNameWhatAndWhere) {
 }
 
 TEST(Calculator, AddsAFloat64FieldOverPointsOrCells) {
-  const mesh::Mesh out = calculate(two_tets(), {"p / 10 + coordsX", "r", Association::Point});
+  const mesh::Mesh out = calculate(two_tets(), {{"p / 10 + coordsX"}, "r", Association::Point});
   EXPECT_EQ(out.fields().get("r").data.to_vector<double>(), (std::vector<double>{0, 2, 2, 3, 5}));
-  const mesh::Mesh cells = calculate(two_tets(), {"c * 2 + coordsZ", "r", Association::Cell});
+  const mesh::Mesh vector = calculate(two_tets(), {{"coordsX", "0", "p"}, "v", Association::Point});
+  const DataArray& v = vector.fields().get("v").data;
+  ASSERT_EQ(v.components(), 3);
+  EXPECT_EQ(v.as_double(4, 0), 1);
+  EXPECT_EQ(v.as_double(4, 1), 0);
+  EXPECT_EQ(v.as_double(4, 2), 40);
+  EXPECT_THROW(calculate(two_tets(), {{}, "v", Association::Point}), Error);
+  const mesh::Mesh cells = calculate(two_tets(), {{"c * 2 + coordsZ"}, "r", Association::Cell});
   const auto r = cells.fields().find("r", Association::Cell)->data.to_vector<double>();
   EXPECT_DOUBLE_EQ(r[0], 2 + 0.25);
   EXPECT_DOUBLE_EQ(r[1], 6 + 0.5);

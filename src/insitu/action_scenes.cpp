@@ -47,6 +47,17 @@ PipelineStep step_of(const FilterStep& f, const std::string& pipeline) {
       s.planes = {filters::Plane{f.point, f.normal * -1.0}};
       s.inside_out = f.invert;
       break;
+    case Type::Recenter:
+    case Type::Calculator:
+      s.kind = f.type == Type::Recenter ? Kind::Recenter : Kind::Calculator;
+      s.association = f.association == "element" ? mesh::Association::Cell : mesh::Association::Point;
+      s.expressions = f.expressions;
+      s.output_name = f.output_name;
+      break;
+    case Type::Warp:
+      s.kind = Kind::Warp;
+      s.scale = f.scale;
+      break;
   }
   return s;
 }
@@ -118,6 +129,8 @@ CameraSpec camera_of(const CameraAction& c) {
 }
 
 }  // namespace
+
+PipelineStep pipeline_step(const FilterStep& filter, const std::string& pipeline) { return step_of(filter, pipeline); }
 
 std::vector<PipelineStep> pipeline_steps(const Actions& actions, const std::string& name) {
   std::vector<PipelineStep> steps;

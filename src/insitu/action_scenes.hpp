@@ -28,6 +28,9 @@ struct PlannedRender {
   SceneSpec spec;
 };
 
+/// One of Ascent's filters as a step of an object's pipeline (`pipeline` names it in messages).
+PipelineStep pipeline_step(const FilterStep& filter, const std::string& pipeline);
+
 /// The filter chain of pipeline `name` (with the pipelines it starts from, first), as
 /// PipelineSteps; "" is the empty chain. A cycle of pipelines is a strata::Error.
 std::vector<PipelineStep> pipeline_steps(const Actions& actions, const std::string& name);

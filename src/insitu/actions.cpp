@@ -228,6 +228,13 @@ void parse_clip(const Reader& p, FilterStep& step) {
   step.invert = p.flag("invert", false);
 }
 
+// Ascent's association names: "vertex" (points) or "element" (cells).
+std::string association_of(const Reader& p) {
+  const std::string a = name_of(p.need("association"), p.path_of("association"));
+  if (a != "vertex" && a != "element") fail("{}: '{}' is not vertex or element", p.path_of("association"), a);
+  return a;
+}
+
 FilterStep parse_filter(const Node& node, const std::string& name, const std::string& path) {
   const Reader r(&node, path, {"type", "params"});
   FilterStep step;
@@ -265,8 +272,44 @@ FilterStep parse_filter(const Node& node, const std::string& name, const std::st
                    "(strata's clip cuts by a plane: use 'plane')");
     parse_clip(p, step);
     step.topology = p.optional_name("topology");
+  } else if (type == "recenter") {
+    step.type = FilterStep::Type::Recenter;
+    const Reader p(params, params_path, {"field", "association"});
+    step.field = name_of(p.need("field"), p.path_of("field"));
+    step.association = association_of(p);
+  } else if (type == "vector_magnitude") {
+    step.type = FilterStep::Type::Calculator;
+    const Reader p(params, params_path, {"field", "output_name"});
+    step.field = name_of(p.need("field"), p.path_of("field"));
+    step.expressions = {fmt::format("mag(\"{}\")", step.field)};
+    step.output_name = p.has("output_name") ? p.optional_name("output_name") : step.field + "_magnitude";
+  } else if (type == "composite_vector") {
+    step.type = FilterStep::Type::Calculator;
+    const Reader p(params, params_path, {"field1", "field2", "field3", "output_name"});
+    for (const char* key : {"field1", "field2", "field3"})
+      if (p.has(key)) step.expressions.push_back(fmt::format("\"{}\"", name_of(p.need(key), p.path_of(key))));
+    if (step.expressions.size() < 2) fail("{}: composite_vector needs field1 and field2 (and field3)", p.path());
+    step.output_name = p.optional_name("output_name");
+    if (step.output_name.empty()) fail("{}: missing 'output_name'", p.path());
+  } else if (type == "calculator") {
+    step.type = FilterStep::Type::Calculator;
+    const Reader p(params, params_path, {"expression", "output_name", "association"});
+    const Node& e = p.need("expression");
+    if (e.is_list()) {
+      for (const Node& c : e.children()) step.expressions.push_back(text_of(c, p.path_of("expression")));
+    } else {
+      step.expressions = {p.text("expression")};
+    }
+    step.output_name = p.has("output_name") ? p.optional_name("output_name") : "Result";
+    if (p.has("association")) step.association = association_of(p);
+  } else if (type == "warp") {
+    step.type = FilterStep::Type::Warp;
+    const Reader p(params, params_path, {"field", "scale"});
+    step.field = name_of(p.need("field"), p.path_of("field"));
+    step.scale = p.optional_number("scale").value_or(1.0);
   } else {
-    fail("{}: filter type '{}' is not supported by strata (it runs contour, slice, 3slice, threshold and clip)",
+    fail("{}: filter type '{}' is not supported by strata (it runs contour, slice, 3slice, threshold, clip, "
+         "recenter, vector_magnitude, composite_vector, calculator and warp)",
          r.path_of("type"), written);
   }
   return step;
@@ -598,6 +641,10 @@ Actions parse_list(const Node& list, const std::string& path) {
 
 }  // namespace actions_detail
 
+FilterStep parse_filter_step(const Node& node, const std::string& name, const std::string& path) {
+  return actions_detail::parse_filter(node, name, path);
+}
+
 std::string_view filter_type_name(FilterStep::Type type) {
   switch (type) {
     case FilterStep::Type::Contour:
@@ -610,6 +657,12 @@ std::string_view filter_type_name(FilterStep::Type type) {
       return "threshold";
     case FilterStep::Type::Clip:
       return "clip";
+    case FilterStep::Type::Recenter:
+      return "recenter";
+    case FilterStep::Type::Calculator:
+      return "calculator";
+    case FilterStep::Type::Warp:
+      return "warp";
   }
   return "?";
 }

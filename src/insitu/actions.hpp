@@ -34,7 +34,7 @@ struct Rgb {
 
 /// One filter of a pipeline; the pipeline applies its filters in order.
 struct FilterStep {
-  enum class Type { Contour, Slice, ThreeSlice, Threshold, Clip };
+  enum class Type { Contour, Slice, ThreeSlice, Threshold, Clip, Recenter, Calculator, Warp };
   Type type = Type::Contour;
   std::string name, path;  ///< the filter's name in its pipeline ("f1") and its path
   std::string topology;    ///< "" = the mesh's only (or first) topology
@@ -52,9 +52,22 @@ struct FilterStep {
   Vec3d offsets{};
   double min_value = 0, max_value = 0;
   bool invert = false;
+  // recenter: `field` to the `association` ("vertex" or "element"), as Ascent's recenter;
+  // calculator: `expressions` (filters/expression.hpp, one per component) into
+  // `output_name` over the association's fields (Ascent's vector_magnitude is one:
+  // mag(field); its composite_vector another: the three fields); warp: the points moved by
+  // `scale` times the vector `field`.
+  std::string association = "vertex";
+  std::vector<std::string> expressions;
+  std::string output_name;
+  double scale = 1.0;
 };
-/// "contour", "slice", "3slice", "threshold" or "clip" (Ascent's names).
+/// "contour", "slice", "3slice", "threshold", "clip" (Ascent's names), "recenter",
+/// "calculator" or "warp".
 std::string_view filter_type_name(FilterStep::Type type);
+
+/// One filter in Ascent's form ({"type": ..., "params": {...}}) named `name` at `path`.
+FilterStep parse_filter_step(const Node& node, const std::string& name, const std::string& path);
 
 struct PipelineAction {
   std::string name, path;

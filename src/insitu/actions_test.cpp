@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "insitu/action_scenes.hpp"
 #include "insitu/insitu_test_support.hpp"
 
 namespace strata::insitu {
@@ -230,12 +231,42 @@ TEST(Actions, FilterErrors) {
             "actions[0]/pipelines/pl/f/params/plane/normal: expected an object, got a list of 3 numbers");
   EXPECT_EQ(filter_error("isovolume", R"({})"),
             "actions[0]/pipelines/pl/f/type: filter type 'isovolume' is not supported by strata (it runs contour, "
-            "slice, 3slice, threshold and clip)");
+            "slice, 3slice, threshold, clip, recenter, vector_magnitude, composite_vector, calculator and warp)");
+  EXPECT_EQ(filter_error("recenter", R"({"field": "p", "association": "cell"})"),
+            "actions[0]/pipelines/pl/f/params/association: 'cell' is not vertex or element");
+  EXPECT_EQ(filter_error("composite_vector", R"({"field1": "a", "output_name": "v"})"),
+            "actions[0]/pipelines/pl/f/params: composite_vector needs field1 and field2 (and field3)");
+  EXPECT_EQ(filter_error("warp", R"({"scale": 2})"), "actions[0]/pipelines/pl/f/params: missing 'field'");
   EXPECT_EQ(
       parse_error(R"([{"action": "add_pipelines", "pipelines": {"pl": {"type": "contour"}}}])"),
       "actions[0]/pipelines/pl/type: a filter's 'type' goes inside a named filter (actions[0]/pipelines/pl/f1/type)");
   EXPECT_EQ(parse_error(R"([{"action": "add_pipelines", "pipelines": {"pl": {}}}])"),
             "actions[0]/pipelines/pl: the pipeline has no filters");
+}
+
+TEST(Actions, FieldFiltersBecomePipelineSteps) {
+  const Actions a = parse(R"json([{"action": "add_pipelines", "pipelines": {"pl": {
+      "f1": {"type": "recenter", "params": {"field": "material", "association": "vertex"}},
+      "f2": {"type": "vector_magnitude", "params": {"field": "velocity"}},
+      "f3": {"type": "composite_vector", "params": {"field1": "u", "field2": "v", "field3": "w",
+                                                    "output_name": "uvw"}},
+      "f4": {"type": "calculator", "params": {"expression": ["coordsX", "0", "sqrt(T)"], "output_name": "d",
+                                              "association": "element"}},
+      "f5": {"type": "warp", "params": {"field": "d", "scale": 0.5}}}}}])json");
+  const auto steps = pipeline_steps(a, "pl");
+  ASSERT_EQ(steps.size(), 5u);
+  using Kind = PipelineStep::Kind;
+  EXPECT_EQ(steps[0].kind, Kind::Recenter);
+  EXPECT_EQ(steps[0].association, mesh::Association::Point);
+  EXPECT_EQ(steps[1].kind, Kind::Calculator);
+  EXPECT_EQ(steps[1].expressions, (std::vector<std::string>{"mag(\"velocity\")"}));
+  EXPECT_EQ(steps[1].output_name, "velocity_magnitude");
+  EXPECT_EQ(steps[2].expressions, (std::vector<std::string>{"\"u\"", "\"v\"", "\"w\""}));
+  EXPECT_EQ(steps[3].expressions, (std::vector<std::string>{"coordsX", "0", "sqrt(T)"}));
+  EXPECT_EQ(steps[3].association, mesh::Association::Cell);
+  EXPECT_EQ(steps[4].kind, Kind::Warp);
+  EXPECT_EQ(steps[4].field, "d");
+  EXPECT_EQ(steps[4].scale, 0.5);
 }
 
 /// One render's error: scene s with a mesh plot and render r.

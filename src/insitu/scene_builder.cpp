@@ -9,11 +9,14 @@
 #include "core/fault_injection.hpp"
 #include "core/timer.hpp"
 #include "filters/boundary.hpp"
+#include "filters/calculator.hpp"
 #include "filters/contour.hpp"
 #include "filters/edges.hpp"
+#include "filters/recenter.hpp"
 #include "filters/shrink.hpp"
 #include "filters/slice.hpp"
 #include "filters/threshold.hpp"
+#include "filters/warp.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/point_locator.hpp"
 #include "render/annotations.hpp"
@@ -224,6 +227,23 @@ mesh::Mesh run_step(const mesh::Mesh& m, const PipelineStep& step, FilterRun& ru
       c.planes = step.planes;
       c.inside_out = step.inside_out;
       return run([&](auto* r) { return filters::clip_cells(m, c, r); });
+    }
+    case Kind::Recenter: {
+      const filters::RecenterOptions r{{step.field}, false};
+      if (step.association == mesh::Association::Point) {
+        if (m.fields().find(step.field, mesh::Association::Point)) return m;  // (already there)
+        return run([&](auto* report) { return filters::cell_to_point(m, r, report); });
+      }
+      if (m.fields().find(step.field, mesh::Association::Cell)) return m;
+      return run([&](auto* report) { return filters::point_to_cell(m, r, report); });
+    }
+    case Kind::Calculator: {
+      const filters::CalculatorOptions c{step.expressions, step.output_name, step.association};
+      return run([&](auto* r) { return filters::calculate(m, c, r); });
+    }
+    case Kind::Warp: {
+      const filters::WarpOptions w{step.field, step.scale};
+      return run([&](auto* r) { return filters::warp_by_vector(m, w, r); });
     }
   }
   fail("unknown pipeline step");

@@ -9,6 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "insitu/action_scenes.hpp"
+#include "insitu/actions.hpp"
+#include "insitu/node.hpp"
 
 namespace strata::insitu {
 namespace {
@@ -216,16 +219,28 @@ void read_style(const SceneValue& n, ObjectSpec& o) {
   if (n.has("shading")) o.shading = n["shading"].choice(render::kShadingNames);
 }
 
+// "pipeline": filters in Ascent's form, in order, run on the input before the object's own
+// extraction: [{"type": "calculator", "params": {"expression": ..., "output_name": ...}}, ...].
+void read_pipeline(const SceneValue& n, ObjectSpec& o) {
+  if (!n.value().is_array()) n.error("expected a list of filters ({{\"type\": ..., \"params\": {{...}}}})");
+  for (std::size_t i = 0; i < n.value().size(); ++i) {
+    const std::string path = fmt::format("{}[{}]", n.path(), i);
+    const Node filter = Node::parse_json(n.value()[i].dump());
+    o.pipeline.push_back(pipeline_step(parse_filter_step(filter, fmt::format("f{}", i), path), ""));
+  }
+}
+
 ObjectSpec read_object(const SceneValue& n, const std::string& what, const std::string& base_dir) {
-  n.expect_object({"input", "boundary", "contour", "slice", "texture_slice", "clip", "mode", "shrink_factor",
-                   "partition_field", "color_by", "component", "colormap", "range", "color", "edge_color", "line_width",
-                   "opacity", "shading", "cull_back_faces"});
+  n.expect_object({"input", "pipeline", "boundary", "contour", "slice", "texture_slice", "clip", "mode",
+                   "shrink_factor", "partition_field", "color_by", "component", "colormap", "range", "color",
+                   "edge_color", "line_width", "opacity", "shading", "cull_back_faces"});
   ObjectSpec o;
   o.name = what + ": " + n.path();
   if (!n.has("input")) n.error("needs \"input\": a mesh file");
   o.input = n["input"].string();
   if (!base_dir.empty() && std::filesystem::path(o.input).is_relative())
     o.input = (std::filesystem::path(base_dir) / o.input).string();
+  if (n.has("pipeline")) read_pipeline(n["pipeline"], o);
   read_source(n, o);
   if (n.has("clip")) read_clip(n["clip"], o);
   read_style(n, o);

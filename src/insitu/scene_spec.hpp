@@ -50,7 +50,8 @@ inline constexpr NameTable<filters::ClipOptions::Mode, 2> kClipModeNames{
 /// boundary, a surface as it is. Filters that keep cells (Threshold, Clip) give volumes;
 /// Contour and slices give surfaces.
 struct PipelineStep {
-  enum class Kind : std::uint8_t { Contour, Slice, ThreeSlice, Threshold, Clip } kind = Kind::Contour;
+  enum class Kind : std::uint8_t { Contour, Slice, ThreeSlice, Threshold, Clip, Recenter, Calculator, Warp } kind =
+      Kind::Contour;
   std::string name;                    ///< for messages: "pipelines/pl1/f1"
   std::string field;                   ///< Contour, Threshold: a point field (Threshold: or cell)
   std::vector<double> values;          ///< Contour: isovalues
@@ -62,6 +63,11 @@ struct PipelineStep {
   Vec3d offsets{};
   bool relative = false;
   double min = 0, max = 0;  ///< Threshold: the kept range
+  /// Recenter: `field` becomes of this association; Calculator: the fields it reads.
+  mesh::Association association = mesh::Association::Point;
+  std::vector<std::string> expressions;  ///< Calculator: one per component of `output_name`
+  std::string output_name;
+  double scale = 1.0;                   ///< Warp: the points move by scale times the vector `field`
 };
 
 /// One thing to draw: a filter applied to an input mesh, and its style.

@@ -1,0 +1,76 @@
+#!/usr/bin/python3
+"""The field filters end to end: the calculator's vectors feed warp, and scene objects run
+the same filters in a "pipeline" (Ascent's filter form), with errors naming the key path.
+
+usage: field_filters_test.py --strata PATH --workdir DIR"""
+import argparse, json, os, subprocess, sys, unittest
+
+ARGS = None
+
+
+def run(*args, check=True):
+    r = subprocess.run([ARGS.strata, *args], capture_output=True, text=True, timeout=300)
+    if check and r.returncode != 0:
+        raise AssertionError(f"strata {' '.join(args)} exited {r.returncode}: {r.stderr}")
+    return r
+
+
+def work(name):
+    os.makedirs(ARGS.workdir, exist_ok=True)
+    return os.path.join(ARGS.workdir, name)
+
+
+def info(path):
+    return json.loads(run("info", path, "--json").stdout)
+
+
+class FieldFilters(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.box = work("box.vtu")
+        run("generate", "box", "--shape", "hex", "--n", "4", "-o", cls.box)
+
+    def test_a_vector_from_three_expressions_warps_the_box(self):
+        d = work("d.vtu")
+        run("calculator", self.box, "-e", "coordsX", "-e", "0", "-e", "-coordsZ / 2", "--result", "d", "-o", d)
+        field = [f for f in info(d)["fields"] if f["name"] == "d"][0]
+        self.assertEqual(field["components"], 3)
+        warped = work("warped.vtu")
+        run("warp", d, "--vector", "d", "--scale", "1", "-o", warped)
+        self.assertEqual(info(warped)["bounds"], [0.0, 2.0, 0.0, 1.0, 0.0, 0.5])
+        self.assertAlmostEqual(json.loads(run("boundary", warped, "--json").stdout)["area"], 2 * (2 + 1 + 0.5), places=5)
+
+    def scene(self, name, pipeline, color_by):
+        path = work(name)
+        with open(path, "w") as fh:
+            json.dump({"objects": [{"input": self.box, "pipeline": pipeline, "color_by": color_by}]}, fh)
+        return path
+
+    def test_scene_objects_run_a_pipeline(self):
+        pipeline = [{"type": "composite_vector", "params": {"field1": "gauss", "field2": "gauss", "field3": "gauss",
+                                                            "output_name": "g"}},
+                    {"type": "warp", "params": {"field": "g", "scale": 0.5}},
+                    {"type": "vector_magnitude", "params": {"field": "g", "output_name": "speed"}},
+                    {"type": "recenter", "params": {"field": "speed", "association": "element"}}]
+        j = json.loads(run("render", self.scene("ok.json", pipeline, "speed"), "-o",
+                           work("ok.png"), "--json").stdout)
+        self.assertGreater(j["triangles"], 0)
+
+    def test_pipeline_errors_name_the_key_path(self):
+        bad = self.scene("bad.json", [{"type": "warp", "params": {"field": "gauss"}}], "gauss")
+        r = run("render", bad, "-o", work("bad.png"), check=False)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("pipeline[0]", r.stderr)
+        self.assertIn("'gauss' has 1 components", r.stderr)
+        typo = self.scene("typo.json", [{"type": "wrap", "params": {}}], "gauss")
+        r = run("render", typo, "-o", work("typo.png"), check=False)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("pipeline[0]/type: filter type 'wrap' is not supported", r.stderr)
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--strata", required=True)
+    parser.add_argument("--workdir", required=True)
+    ARGS, rest = parser.parse_known_args()
+    unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)
