@@ -3,9 +3,11 @@
 //   strata point-to-cell IN [--fields a,b] [--keep] -o OUT.vtu
 //   strata warp IN --vector F [--scale S] -o OUT.vtu
 //   strata calculator IN -e E [-e E2 -e E3] [--result NAME] [--cells] -o OUT.vtu
+//   strata glyph IN --vector F [--scale S] [--max N] [--fixed-length] -o OUT.vtp
 #include "apps/strata/commands.hpp"
 #include "apps/strata/filter_command.hpp"
 #include "filters/calculator.hpp"
+#include "filters/glyph.hpp"
 #include "filters/recenter.hpp"
 #include "filters/warp.hpp"
 #include "io/mesh_io.hpp"
@@ -22,6 +24,12 @@ struct RecenterCommand {
 struct WarpCommand {
   FilterIo io;
   filters::WarpOptions options;
+};
+
+struct GlyphCommand {
+  FilterIo io;
+  filters::GlyphOptions options;
+  bool fixed = false;
 };
 
 struct CalculatorCommand {
@@ -66,6 +74,21 @@ void add_derive_commands(CLI::App& app) {
     const mesh::Mesh input = io::read_mesh(w->io.input);
     filters::FilterReport report;
     finish_filter(w->io, filters::warp_by_vector(input, w->options, &report), report);
+  });
+
+  auto g = std::make_shared<GlyphCommand>();
+  CLI::App* glyph = app.add_subcommand("glyph", "Arrows along a vector field at a subsample of the points");
+  add_filter_io(glyph, g->io);
+  glyph->add_option("--vector", g->options.vector, "Point field of 2 or 3 components")->required();
+  glyph->add_option("--scale", g->options.scale, "Arrow length per unit of the vector")->capture_default_str();
+  glyph->add_option("--max", g->options.max_glyphs, "At most this many arrows (every Nth point)")
+      ->capture_default_str();
+  glyph->add_flag("--fixed-length", g->fixed, "Every arrow --scale long, whatever the vector's length");
+  glyph->callback([g] {
+    g->options.scale_by_magnitude = !g->fixed;
+    const mesh::Mesh input = io::read_mesh(g->io.input);
+    filters::FilterReport report;
+    finish_filter(g->io, filters::glyphs(input, g->options, &report), report);
   });
 
   auto c = std::make_shared<CalculatorCommand>();

@@ -21,7 +21,7 @@ void add_edges_command(CLI::App& app);
 void add_quality_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_partition_command(CLI::App& app);
-/// cell-to-point, point-to-cell, warp and calculator.
+/// cell-to-point, point-to-cell, warp, calculator and glyph.
 void add_derive_commands(CLI::App& app);
 
 /// Parses "ox,oy,oz,nx,ny,nz" into a plane with a unit normal.

@@ -55,8 +55,10 @@ PipelineStep step_of(const FilterStep& f, const std::string& pipeline) {
       s.output_name = f.output_name;
       break;
     case Type::Warp:
-      s.kind = Kind::Warp;
+    case Type::Glyph:
+      s.kind = f.type == Type::Warp ? Kind::Warp : Kind::Glyph;
       s.scale = f.scale;
+      s.count = f.count;
       break;
   }
   return s;

@@ -307,9 +307,15 @@ FilterStep parse_filter(const Node& node, const std::string& name, const std::st
     const Reader p(params, params_path, {"field", "scale"});
     step.field = name_of(p.need("field"), p.path_of("field"));
     step.scale = p.optional_number("scale").value_or(1.0);
+  } else if (type == "glyph") {
+    step.type = FilterStep::Type::Glyph;
+    const Reader p(params, params_path, {"field", "scale", "count"});
+    step.field = name_of(p.need("field"), p.path_of("field"));
+    step.scale = p.optional_number("scale").value_or(1.0);
+    if (const Node* count = p.get("count")) step.count = integer_in(*count, p.path_of("count"), 1, 10000000);
   } else {
     fail("{}: filter type '{}' is not supported by strata (it runs contour, slice, 3slice, threshold, clip, "
-         "recenter, vector_magnitude, composite_vector, calculator and warp)",
+         "recenter, vector_magnitude, composite_vector, calculator, warp and glyph)",
          r.path_of("type"), written);
   }
   return step;
@@ -663,6 +669,8 @@ std::string_view filter_type_name(FilterStep::Type type) {
       return "calculator";
     case FilterStep::Type::Warp:
       return "warp";
+    case FilterStep::Type::Glyph:
+      return "glyph";
   }
   return "?";
 }

@@ -34,7 +34,7 @@ struct Rgb {
 
 /// One filter of a pipeline; the pipeline applies its filters in order.
 struct FilterStep {
-  enum class Type { Contour, Slice, ThreeSlice, Threshold, Clip, Recenter, Calculator, Warp };
+  enum class Type { Contour, Slice, ThreeSlice, Threshold, Clip, Recenter, Calculator, Warp, Glyph };
   Type type = Type::Contour;
   std::string name, path;  ///< the filter's name in its pipeline ("f1") and its path
   std::string topology;    ///< "" = the mesh's only (or first) topology
@@ -56,14 +56,16 @@ struct FilterStep {
   // calculator: `expressions` (filters/expression.hpp, one per component) into
   // `output_name` over the association's fields (Ascent's vector_magnitude is one:
   // mag(field); its composite_vector another: the three fields); warp: the points moved by
-  // `scale` times the vector `field`.
+  // `scale` times the vector `field`; glyph: arrows along the vector `field`, `scale` long
+  // per unit, at most `count` of them.
   std::string association = "vertex";
   std::vector<std::string> expressions;
   std::string output_name;
   double scale = 1.0;
+  int count = 5000;
 };
 /// "contour", "slice", "3slice", "threshold", "clip" (Ascent's names), "recenter",
-/// "calculator" or "warp".
+/// "calculator", "warp" or "glyph".
 std::string_view filter_type_name(FilterStep::Type type);
 
 /// One filter in Ascent's form ({"type": ..., "params": {...}}) named `name` at `path`.

@@ -231,7 +231,7 @@ TEST(Actions, FilterErrors) {
             "actions[0]/pipelines/pl/f/params/plane/normal: expected an object, got a list of 3 numbers");
   EXPECT_EQ(filter_error("isovolume", R"({})"),
             "actions[0]/pipelines/pl/f/type: filter type 'isovolume' is not supported by strata (it runs contour, "
-            "slice, 3slice, threshold, clip, recenter, vector_magnitude, composite_vector, calculator and warp)");
+            "slice, 3slice, threshold, clip, recenter, vector_magnitude, composite_vector, calculator, warp and glyph)");
   EXPECT_EQ(filter_error("recenter", R"({"field": "p", "association": "cell"})"),
             "actions[0]/pipelines/pl/f/params/association: 'cell' is not vertex or element");
   EXPECT_EQ(filter_error("composite_vector", R"({"field1": "a", "output_name": "v"})"),

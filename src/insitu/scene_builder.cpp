@@ -12,6 +12,7 @@
 #include "filters/calculator.hpp"
 #include "filters/contour.hpp"
 #include "filters/edges.hpp"
+#include "filters/glyph.hpp"
 #include "filters/recenter.hpp"
 #include "filters/shrink.hpp"
 #include "filters/slice.hpp"
@@ -244,6 +245,13 @@ mesh::Mesh run_step(const mesh::Mesh& m, const PipelineStep& step, FilterRun& ru
     case Kind::Warp: {
       const filters::WarpOptions w{step.field, step.scale};
       return run([&](auto* r) { return filters::warp_by_vector(m, w, r); });
+    }
+    case Kind::Glyph: {
+      filters::GlyphOptions g;
+      g.vector = step.field;
+      g.scale = step.scale;
+      g.max_glyphs = static_cast<std::size_t>(step.count);
+      return run([&](auto* r) { return filters::glyphs(m, g, r); });
     }
   }
   fail("unknown pipeline step");

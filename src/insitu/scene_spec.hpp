@@ -50,8 +50,9 @@ inline constexpr NameTable<filters::ClipOptions::Mode, 2> kClipModeNames{
 /// boundary, a surface as it is. Filters that keep cells (Threshold, Clip) give volumes;
 /// Contour and slices give surfaces.
 struct PipelineStep {
-  enum class Kind : std::uint8_t { Contour, Slice, ThreeSlice, Threshold, Clip, Recenter, Calculator, Warp } kind =
-      Kind::Contour;
+  enum class Kind : std::uint8_t {
+    Contour, Slice, ThreeSlice, Threshold, Clip, Recenter, Calculator, Warp, Glyph
+  } kind = Kind::Contour;
   std::string name;                    ///< for messages: "pipelines/pl1/f1"
   std::string field;                   ///< Contour, Threshold: a point field (Threshold: or cell)
   std::vector<double> values;          ///< Contour: isovalues
@@ -67,7 +68,8 @@ struct PipelineStep {
   mesh::Association association = mesh::Association::Point;
   std::vector<std::string> expressions;  ///< Calculator: one per component of `output_name`
   std::string output_name;
-  double scale = 1.0;                   ///< Warp: the points move by scale times the vector `field`
+  double scale = 1.0;  ///< Warp: the points move by scale times the vector `field`; Glyph: arrow length per unit
+  int count = 5000;    ///< Glyph: at most this many arrows
 };
 
 /// One thing to draw: a filter applied to an input mesh, and its style.

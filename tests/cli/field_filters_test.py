@@ -40,6 +40,25 @@ class FieldFilters(unittest.TestCase):
         self.assertEqual(info(warped)["bounds"], [0.0, 2.0, 0.0, 1.0, 0.0, 0.5])
         self.assertAlmostEqual(json.loads(run("boundary", warped, "--json").stdout)["area"], 2 * (2 + 1 + 0.5), places=5)
 
+    def test_glyphs_point_along_the_vector_and_are_as_long_as_asked(self):
+        d = work("up.vtu")
+        run("calculator", self.box, "-e", "0", "-e", "0", "-e", "gauss", "--result", "up", "-o", d)
+        one = work("one_arrow.vtp")
+        # One arrow (at point 0, the corner (0, 0, 0)), of fixed length 0.5 along +z.
+        j = json.loads(run("glyph", d, "--vector", "up", "--scale", "0.5", "--fixed-length", "--max", "1",
+                           "-o", one, "--json").stdout)
+        sides = 8
+        self.assertEqual(j["triangles"], 3 * sides + 2 * (sides - 2))
+        b = info(one)["bounds"]
+        self.assertAlmostEqual(b[4], 0.0, places=6)
+        self.assertAlmostEqual(b[5], 0.5, places=6)
+        self.assertLessEqual(max(abs(v) for v in b[:4]), 0.05 + 1e-6)  # the tip's radius: 0.1 of the length
+        names = [f["name"] for f in info(one)["fields"]]
+        self.assertIn("gauss", names)  # arrows carry the point's values, to colour by
+        many = json.loads(run("glyph", d, "--vector", "up", "--max", "40", "--json").stdout)
+        self.assertLessEqual(many["triangles"], 40 * j["triangles"])
+        self.assertGreater(many["triangles"], 20 * j["triangles"])
+
     def scene(self, name, pipeline, color_by):
         path = work(name)
         with open(path, "w") as fh:
@@ -52,6 +71,12 @@ class FieldFilters(unittest.TestCase):
                     {"type": "warp", "params": {"field": "g", "scale": 0.5}},
                     {"type": "vector_magnitude", "params": {"field": "g", "output_name": "speed"}},
                     {"type": "recenter", "params": {"field": "speed", "association": "element"}}]
+        arrows = [{"type": "composite_vector", "params": {"field1": "gauss", "field2": "distance",
+                                                          "output_name": "g"}},
+                  {"type": "glyph", "params": {"field": "g", "scale": 0.2, "count": 50}}]
+        j = json.loads(run("render", self.scene("arrows.json", arrows, "gauss"), "-o", work("arrows.png"),
+                           "--json").stdout)
+        self.assertGreater(j["triangles"], 0)
         j = json.loads(run("render", self.scene("ok.json", pipeline, "speed"), "-o",
                            work("ok.png"), "--json").stdout)
         self.assertGreater(j["triangles"], 0)
