@@ -65,6 +65,12 @@ endforeach()
 target_link_libraries(strata_core PUBLIC fmt::fmt PRIVATE TBB::tbb)  # core/error.hpp formats with fmt
 target_compile_definitions(strata_core PUBLIC STRATA_VERSION="${PROJECT_VERSION}")
 target_link_libraries(strata_io PRIVATE ZLIB::ZLIB PNG::PNG pugixml::pugixml)
+# Exodus II: private (only io/exodus_*.cpp include exodusII.h); installed, strata-config.cmake
+# finds the library again as strata::exodus.
+if(STRATA_EXODUS)
+  target_link_libraries(strata_io PRIVATE $<BUILD_INTERFACE:strata_exodus> $<INSTALL_INTERFACE:strata::exodus>)
+  target_compile_definitions(strata_io PRIVATE STRATA_EXODUS=1)
+endif()
 target_link_libraries(strata_filters PRIVATE TBB::tbb)  # parallel_sort
 target_link_libraries(strata_render PRIVATE TBB::tbb nlohmann_json::nlohmann_json Freetype::Freetype)
 # parallel/: MPI is public (communicator.hpp includes mpi.h); the partitioners are private.

@@ -44,11 +44,15 @@ install(FILES ${CMAKE_BINARY_DIR}/strata-config.cmake ${CMAKE_BINARY_DIR}/strata
 # (Requires) where Debian has them, MPI as FindMPI found it, the partitioners by path, and the
 # C++ runtime for C and Fortran programs.
 set(STRATA_PC_LIBS "-L\${libdir}")
+set(EXODUS_LIBRARY_FOR_PC)  # (the io layer's Exodus II library, when built with it)
+if(STRATA_EXODUS)
+  set(EXODUS_LIBRARY_FOR_PC ${EXODUS_LIBRARY})
+endif()
 foreach(library IN LISTS STRATA_LIBRARIES)
   string(PREPEND STRATA_PC_LIBS_LAYERS "-l${library} ")  # (reversed: insitu first, core last)
 endforeach()
 string(APPEND STRATA_PC_LIBS " ${STRATA_PC_LIBS_LAYERS}")
-foreach(library IN ITEMS ${METIS_LIBRARY} ${PTSCOTCH_LIBRARY} ${PTSCOTCHERR_LIBRARY} ${SCOTCH_LIBRARY}
+foreach(library IN ITEMS ${EXODUS_LIBRARY_FOR_PC} ${METIS_LIBRARY} ${PTSCOTCH_LIBRARY} ${PTSCOTCHERR_LIBRARY} ${SCOTCH_LIBRARY}
                          ${SCOTCHERR_LIBRARY} ${MPI_C_LIBRARIES})
   string(APPEND STRATA_PC_LIBS "${library} ")
 endforeach()
