@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
 
+#include <fmt/format.h>
+
+#include "io/exodus_reader.hpp"
 #include "io/gmsh_reader.hpp"
 #include "io/legacy_vtk_reader.hpp"
 #include "io/pvtu.hpp"
@@ -19,16 +23,37 @@ std::string extension(const std::string& path) {
   return ext;
 }
 
+bool is_known_extension(const std::string& ext) {
+  return ext == ".vtu" || ext == ".pvtu" || ext == ".vtp" || ext == ".vtk" || ext == ".msh";
+}
+
 }  // namespace
 
-mesh::Mesh read_mesh(const std::string& path) {
+void report_warning(const ReadOptions& options, const std::string& message) {
+  if (options.warn) return options.warn(message);
+  fmt::print(stderr, "strata: warning: {}\n", message);
+}
+
+mesh::Mesh read_mesh(const std::string& path, const ReadOptions& options) {
   const std::string ext = extension(path);
+  if (is_exodus_extension(ext) || (!is_known_extension(ext) && has_netcdf_signature(path)))
+    return read_exodus(path, options);
+  if (options.step.value_or(0) != 0 || options.time)
+    fail("{}: a {} file holds one state: no time step or time can be chosen", path, ext);
   if (ext == ".vtu") return read_vtu(path);
   if (ext == ".pvtu") return read_pvtu(path);
   if (ext == ".vtp") return read_vtp(path);
   if (ext == ".vtk") return read_legacy_vtk(path);
   if (ext == ".msh") return read_gmsh(path);
-  fail("{}: unknown mesh format '{}' (strata reads .vtu, .pvtu, .vtp, .vtk and .msh)", path, ext);
+  fail("{}: unknown mesh format '{}' (strata reads .vtu, .pvtu, .vtp, .vtk, .msh and Exodus II .e .ex2 .exo .g "
+       ".gen)",
+       path, ext);
+}
+
+std::vector<double> read_times(const std::string& path) {
+  const std::string ext = extension(path);
+  if (is_exodus_extension(ext) || (!is_known_extension(ext) && has_netcdf_signature(path))) return exodus_times(path);
+  return {};
 }
 
 void write_mesh(const mesh::Mesh& mesh, const std::string& path, const VtuWriteOptions& options) {

@@ -1,16 +1,22 @@
 // Reading and writing meshes by file name: the format follows the extension.
-//   read:  .vtu (VTK XML), .pvtu (its pieces merged), .vtk (legacy VTK), .msh (Gmsh 4.1)
+//   read:  .vtu (VTK XML), .pvtu (its pieces merged), .vtk (legacy VTK), .msh (Gmsh 4.1),
+//          .e .ex2 .exo .g .gen (Exodus II; also any other name whose content is netCDF/HDF5)
 //   write: .vtu (any mesh), .pvtu (one piece), .vtp (surfaces, lines and points)
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include "io/read_options.hpp"
 
 #include "io/vtu_writer.hpp"
 #include "mesh/mesh.hpp"
 
 namespace strata::io {
 
-mesh::Mesh read_mesh(const std::string& path);
+mesh::Mesh read_mesh(const std::string& path, const ReadOptions& options = {});
+/// The time of each step the file holds (Exodus); empty for a file of one state.
+std::vector<double> read_times(const std::string& path);
 void write_mesh(const mesh::Mesh& mesh, const std::string& path, const VtuWriteOptions& options = {});
 
 }  // namespace strata::io

@@ -1,0 +1,27 @@
+// ReadOptions: what io::read_mesh reads of a file that holds more than one mesh state (time
+// steps), and where the reader's warnings go.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace strata::io {
+
+struct ReadOptions {
+  /// The time step to read, 0-based (ParaView's time index). Unset: the first step, as
+  /// ParaView opens a file. A file without time steps has only step 0.
+  std::optional<std::size_t> step;
+  /// Read the step whose time is nearest this value (ties: the earlier step). Exclusive
+  /// with `step`.
+  std::optional<double> time;
+  /// Receives each warning (e.g. "curved edges drawn straight"), without a prefix. Unset:
+  /// warnings are printed on stderr as "strata: warning: ...".
+  std::function<void(const std::string&)> warn;
+};
+
+/// Sends `message` to options.warn, or prints it on stderr when that is unset.
+void report_warning(const ReadOptions& options, const std::string& message);
+
+}  // namespace strata::io
