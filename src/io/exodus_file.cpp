@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "io/netcdf_header.hpp"
+
 namespace strata::io::exodus {
 namespace {
 
@@ -27,8 +29,16 @@ ExodusFile::ExodusFile(std::string path) : path_(std::move(path)) {
   size_ = std::filesystem::file_size(path_, error);
   if (error) fail("{}: cannot open: {}", path_, error.message());
   if (size_ < 4) fail("{}: not an Exodus II file: {} bytes, too short for a netCDF header", path_, size_);
-  char magic[4] = {};
-  if (std::ifstream in(path_, std::ios::binary); in.read(magic, 4)) compressed_ = magic[0] != 'C';  // HDF5
+  {
+    // The header is checked before netCDF parses it (see netcdf_header.hpp); it is at most a
+    // few hundred KiB for any real file, so reading up to 64 MiB of it bounds the cost.
+    std::vector<std::uint8_t> head(static_cast<std::size_t>(std::min<std::uint64_t>(size_, 64u << 20)));
+    std::ifstream in(path_, std::ios::binary);
+    if (!in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size())))
+      fail("{}: cannot read the file", path_);
+    compressed_ = head[0] != 'C';  // HDF5 (netCDF-4)
+    check_netcdf_header(head, size_, path_);
+  }
   int cpu_word_size = 8, io_word_size = 0;
   float version = 0;
   id_ = ex_open(path_.c_str(), EX_READ, &cpu_word_size, &io_word_size, &version);
