@@ -37,6 +37,11 @@ foreach(layer IN LISTS STRATA_LAYERS)
                          ENVIRONMENT "GTEST_TOTAL_SHARDS=${shards};GTEST_SHARD_INDEX=${shard}" COST 10)
   endforeach()
 endforeach()
+# The Exodus reader's tests write their files with the Exodus library itself.
+if(STRATA_EXODUS AND TARGET strata_io_test)
+  target_link_libraries(strata_io_test PRIVATE strata_exodus)
+  target_compile_definitions(strata_io_test PRIVATE STRATA_EXODUS=1)
+endif()
 
 # The parallel layer's tests again under mpiexec, at 2 to 5 ranks on however few cores
 # (oversubscribed); Open MPI refuses root without the two variables. mpiexec's own timeout
