@@ -13,7 +13,7 @@
 //   variables      nodal -> point fields, element -> cell fields (NaN in the blocks where the
 //                  truth table leaves the variable out), global -> Global fields; names ending
 //                  x/y/z (`_x`, `X`, ...) of one stem, in that order, become one vector of the
-//                  mesh's dimension (ParaView's rule). Values of one time step: ReadOptions.
+//                  mesh's dimension named for the stem ("vel_x" -> "vel_", ParaView's rule). Values of one time step: ReadOptions.
 // Node sets, side sets, attributes and polyhedral (NSIDED/NFACED) blocks are not read.
 // Bad input (truncated or corrupt files, node ids out of range, zero-sized dimensions,
 // unknown element types) throws one strata::Error naming the file, the block and the element.

@@ -51,7 +51,7 @@ TEST(ExodusTypes, NamesAndAliasesMapToShapes) {
 TEST(ExodusVariables, ComponentsJoinAsParaViewDoes) {
   const auto groups = exodus::group_components({"vel_x", "vel_y", "vel_z", "T", "DISPLX", "DISPLY", "DISPLZ", "ax", "by"}, 3);
   ASSERT_EQ(groups.size(), 5u);
-  EXPECT_EQ(groups[0].name, "vel");
+  EXPECT_EQ(groups[0].name, "vel_");  // (VTK's name: the stem, underscore and all)
   EXPECT_EQ(groups[0].variables, (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(groups[1].name, "T");
   EXPECT_EQ(groups[2].name, "DISPL");
@@ -59,7 +59,7 @@ TEST(ExodusVariables, ComponentsJoinAsParaViewDoes) {
   EXPECT_EQ(groups[4].name, "by");
   const auto planar = exodus::group_components({"u_X", "u_Y", "p"}, 2);
   ASSERT_EQ(planar.size(), 2u);
-  EXPECT_EQ(planar[0].name, "u");
+  EXPECT_EQ(planar[0].name, "u_");
   EXPECT_EQ(planar[0].variables.size(), 2u);
   // Out of order, or one short of the dimension: scalars.
   EXPECT_EQ(exodus::group_components({"v_y", "v_x", "v_z"}, 3).size(), 3u);
@@ -272,7 +272,7 @@ TEST(ExodusReader, PlanarQuadsGetZeroZAndTwoComponentVectors) {
   EXPECT_EQ(m.bounds().hi.z, 0.0);
   EXPECT_EQ(m.dimension(), 2);
   for (double area : cell_measures(m)) EXPECT_NEAR(area, 1.0, 1e-12);
-  const mesh::Field& vel = m.fields().get("vel");
+  const mesh::Field& vel = m.fields().get("vel_");
   EXPECT_EQ(vel.data.components(), 2);
   EXPECT_EQ(value_at<double>(vel, 5, 1), Writer::value(1, 1, 5));
   EXPECT_EQ(m.fields().get("p").data.components(), 1);
@@ -317,7 +317,7 @@ TEST(ExodusReader, VariablesAndTimeSteps) {
   }
   EXPECT_EQ(read_times(path), (std::vector<double>{0.5, 1.5}));
   const auto check_step = [&](const mesh::Mesh& m, int step) {
-    const mesh::Field& disp = m.fields().get("disp");
+    const mesh::Field& disp = m.fields().get("disp_");
     EXPECT_EQ(disp.association, Association::Point);
     EXPECT_EQ(disp.data.components(), 3);
     EXPECT_EQ(value_at<double>(disp, 4, 2), Writer::value(2, step, 4));

@@ -25,9 +25,7 @@ std::vector<FieldGroup> group_components(const std::vector<std::string>& names, 
                name.size() == names[static_cast<std::size_t>(i)].size();
     }
     if (vector) {
-      std::string stem = names[static_cast<std::size_t>(i)].substr(0, names[static_cast<std::size_t>(i)].size() - 1);
-      if (stem.size() > 1 && stem.back() == '_') stem.pop_back();
-      FieldGroup group{stem, {}};
+      FieldGroup group{names[static_cast<std::size_t>(i)].substr(0, names[static_cast<std::size_t>(i)].size() - 1), {}};
       for (int k = 0; k < dimension; ++k) group.variables.push_back(i + k);
       groups.push_back(std::move(group));
       i += dimension;

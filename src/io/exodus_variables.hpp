@@ -14,9 +14,9 @@ struct FieldGroup {
 };
 
 /// Groups `names` into fields: `dimension` consecutive names (2 or 3) that end x, y[, z] (either
-/// case) after one common stem become one vector named for the stem without a trailing '_'
-/// ("vel_x vel_y vel_z" -> "vel", "DISPLX DISPLY" -> "DISPL" in 2D); every other name is a
-/// scalar field of its own.
+/// case) after one common stem become one vector named for the stem, as VTK's Exodus reader
+/// names it ("vel_x vel_y vel_z" -> "vel_", "DISPLX DISPLY" -> "DISPL" in 2D); every other name
+/// is a scalar field of its own.
 std::vector<FieldGroup> group_components(const std::vector<std::string>& names, int dimension);
 
 }  // namespace strata::io::exodus
