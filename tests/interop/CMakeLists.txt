@@ -26,3 +26,11 @@ set_tests_properties(interop_filters_vtk PROPERTIES LABELS interop TIMEOUT 900)
 add_test(NAME interop_render_vtk COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/render_vtk.py
                                          --strata $<TARGET_FILE:strata_cli> --workdir ${CMAKE_CURRENT_BINARY_DIR}/render)
 set_tests_properties(interop_render_vtk PROPERTIES LABELS interop TIMEOUT 600)
+
+# Exodus II files written with the Exodus library (ctypes) read by strata and by VTK's
+# vtkExodusIIReader: counts, field names and ranges, boundary areas within 0.5 %.
+if(STRATA_EXODUS)
+  add_test(NAME interop_exodus COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/exodus_interop.py
+                                       --strata $<TARGET_FILE:strata_cli>)
+  set_tests_properties(interop_exodus PROPERTIES LABELS interop TIMEOUT 300)
+endif()
