@@ -61,6 +61,13 @@ void print_text(const std::string& file, const nlohmann::json& j) {
     fmt::print("    {:<20} {:<6} {} x {:<7} {}\n", f["name"].get<std::string>(), f["association"].get<std::string>(),
                f["components"].get<int>(), f["type"].get<std::string>(), range);
   }
+  if (j.contains("times")) {
+    const auto& times = j["times"];
+    std::string list;
+    for (std::size_t i = 0; i < times.size() && i < 8; ++i) list += fmt::format("{}{:.6g}", i ? ", " : "", times[i].get<double>());
+    if (times.size() > 8) list += fmt::format(", ... {:.6g}", times.back().get<double>());
+    fmt::print("  times:  {} step{}: {} (the fields are step 0's)\n", times.size(), times.size() == 1 ? "" : "s", list);
+  }
   fmt::print("  memory: {} owned, {} viewed\n", mib(j["memory"]["owned_bytes"].get<std::size_t>()),
              mib(j["memory"]["viewed_bytes"].get<std::size_t>()));
 }
@@ -70,11 +77,12 @@ void print_text(const std::string& file, const nlohmann::json& j) {
 void add_info_command(CLI::App& app) {
   auto options = std::make_shared<InfoOptions>();
   CLI::App* cmd = app.add_subcommand("info", "Print cells by shape, points, fields, bounds and memory of a mesh file");
-  cmd->add_option("file", options->file, "Mesh file (.vtu, .vtk, .msh)")->required();
+  cmd->add_option("file", options->file, "Mesh file (.vtu, .vtk, .msh, Exodus .e)")->required();
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
   cmd->callback([options] {
     const mesh::Mesh m = io::read_mesh(options->file);
-    const nlohmann::json j = describe(m);
+    nlohmann::json j = describe(m);
+    if (const std::vector<double> times = io::read_times(options->file); !times.empty()) j["times"] = times;
     if (options->json) fmt::print("{}\n", j.dump());
     else print_text(options->file, j);
   });
