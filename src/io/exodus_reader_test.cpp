@@ -393,6 +393,21 @@ TEST(ExodusReader, UnknownTypesNameTheBlockAndType) {
   std::filesystem::remove(path);
 }
 
+TEST(ExodusReader, ZeroSizedDimensionsThrow) {
+  const std::string path = temp_path("empty.e");
+  {
+    int cpu = 8, io = 8;
+    const int id = ex_create(path.c_str(), EX_CLOBBER, &cpu, &io);
+    ASSERT_GE(id, 0);
+    EXPECT_EQ(ex_put_init(id, "no nodes", 3, 0, 0, 0, 0, 0), 0);
+    ex_close(id);
+  }
+  const std::string message = error_of(path);
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("0 nodes"), std::string::npos) << message;
+  std::filesystem::remove(path);
+}
+
 TEST(ExodusReader, TruncatedAndCorruptFilesThrow) {
   const std::string path = temp_path("whole.e");
   {
