@@ -66,6 +66,7 @@ Blocks read_blocks(const ExodusFile& file, std::int64_t node_count) {
   const std::int64_t block_count = file.inquire(EX_INQ_ELEM_BLK, "the number of element blocks");
   if (block_count < 0 || block_count > std::numeric_limits<int>::max())
     fail("{}: the file declares {} element blocks", file.path(), block_count);
+  file.check_count(block_count, 4, "the element block count");
   std::vector<std::int64_t> ids(static_cast<std::size_t>(block_count));
   if (block_count > 0) file.check(ex_get_ids(file.id(), EX_ELEM_BLOCK, ids.data()), "reading the element block ids");
 

@@ -106,6 +106,7 @@ mesh::Mesh read_exodus(const std::string& path, const ReadOptions& options) {
   if (nodes <= 0) fail("{}: the header gives {} nodes: nothing to read", path, nodes);
   if (elements < 0 || block_count < 0) fail("{}: the header gives {} elements in {} blocks", path, elements, block_count);
   file.check_count(nodes * dimension, 4, "the coordinates");
+  file.check_count(elements, 4, "the element count");  // (each element stores at least one node id)
   const std::vector<double> times = exodus::read_times(file);
   const int step = exodus::select_step(path, times, options);
 
