@@ -393,6 +393,35 @@ TEST(ExodusReader, UnknownTypesNameTheBlockAndType) {
   std::filesystem::remove(path);
 }
 
+TEST(ExodusReader, NetCdf4FilesReadAndTheirTruncationIsCaught) {
+  const std::string path = temp_path("hdf5.e");
+  {
+    int cpu = 8, io = 8;
+    const int id = ex_create(path.c_str(), EX_CLOBBER | EX_NETCDF4, &cpu, &io);
+    ASSERT_GE(id, 0);
+    EXPECT_EQ(ex_put_init(id, "hdf5", 3, 4, 1, 1, 0, 0), 0);
+    std::vector<double> x{0, 1, 0, 0}, y{0, 0, 1, 0}, z{0, 0, 0, 1};
+    EXPECT_EQ(ex_put_coord(id, x.data(), y.data(), z.data()), 0);
+    EXPECT_EQ(ex_put_elem_block(id, 3, "TET4", 1, 4, 0), 0);
+    std::vector<int> conn{1, 2, 3, 4};
+    EXPECT_EQ(ex_put_elem_conn(id, 3, conn.data()), 0);
+    ex_close(id);
+  }
+  EXPECT_TRUE(has_netcdf_signature(path));
+  const mesh::Mesh m = read_mesh(path);
+  EXPECT_EQ(m.cell_count(), 1u);
+  EXPECT_NEAR(cell_measures(m)[0], 1.0 / 6, 1e-12);
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  for (std::size_t length : {std::size_t{5}, std::size_t{40}, bytes.size() / 2, bytes.size() - 1}) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(length));
+    const std::string message = error_of(path);
+    EXPECT_NE(message.find("truncated"), std::string::npos) << length << ": " << message;
+  }
+  std::filesystem::remove(path);
+}
+
 TEST(ExodusReader, ZeroSizedDimensionsThrow) {
   const std::string path = temp_path("empty.e");
   {

@@ -1,5 +1,6 @@
 #include "io/netcdf_header.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -76,9 +77,40 @@ void skip_attributes(HeaderCursor& in) {
   }
 }
 
+// HDF5 (netCDF-4 files): the superblock at byte 0 records where the file ends; a file shorter
+// than that was cut. (HDF5 checks the rest; the Exodus library prints its own complaint about
+// a file it cannot open as netCDF-4 on stderr, whatever ex_opts says, so this is caught first.)
+void check_hdf5_superblock(std::span<const std::uint8_t> header, std::uint64_t file_size, const std::string& path) {
+  if (header.size() < 12) fail("{}: truncated HDF5 file: {} bytes", path, file_size);
+  const int version = header[8];
+  std::size_t at = 0;
+  int offset_size = 0;
+  if (version == 0 || version == 1) {
+    if (header.size() < 16) fail("{}: truncated HDF5 file: {} bytes", path, file_size);
+    offset_size = header[13];
+    at = 24 + (version == 1 ? 4 : 0);
+    at += 2 * static_cast<std::size_t>(offset_size);  // base address, free-space address
+  } else if (version == 2 || version == 3) {
+    offset_size = header[9];
+    at = 12 + 2 * static_cast<std::size_t>(offset_size);  // base address, superblock extension address
+  } else {
+    return;  // a later superblock: HDF5's to judge
+  }
+  if (offset_size != 2 && offset_size != 4 && offset_size != 8) fail("{}: corrupt HDF5 superblock (offsets of {} bytes)", path, offset_size);
+  if (header.size() < at + static_cast<std::size_t>(offset_size)) fail("{}: truncated HDF5 file: {} bytes", path, file_size);
+  std::uint64_t end = 0;
+  for (int k = offset_size - 1; k >= 0; --k) end = end << 8 | header[at + static_cast<std::size_t>(k)];  // little-endian
+  if (end > file_size && end != ~std::uint64_t{0})
+    fail("{}: truncated HDF5 (netCDF-4) file: its superblock says it ends at byte {}, the file has {}", path, end,
+         file_size);
+}
+
 }  // namespace
 
 void check_netcdf_header(std::span<const std::uint8_t> header, std::uint64_t file_size, const std::string& path) {
+  constexpr char kHdf5[] = "\x89HDF\r\n\x1a\n";
+  if (header.size() >= 4 && std::memcmp(header.data(), kHdf5, std::min<std::size_t>(header.size(), 8)) == 0)
+    return check_hdf5_superblock(header, file_size, path);
   if (header.size() < 4 || std::memcmp(header.data(), "CDF", 3) != 0) return;
   const int version = header[3];
   if (version != 1 && version != 2 && version != 5) fail("{}: unknown netCDF version {}", path, version);

@@ -13,7 +13,8 @@ namespace strata::io {
 
 /// Throws strata::Error when `header` (the file's first bytes: all of it, or enough for the
 /// header) is not a consistent classic netCDF header for a file of `file_size` bytes.
-/// Does nothing for other content (HDF5-based netCDF-4 files are HDF5's to check).
+/// For an HDF5 (netCDF-4) file only the superblock's end-of-file address is checked, which
+/// catches truncation; other content passes.
 void check_netcdf_header(std::span<const std::uint8_t> header, std::uint64_t file_size, const std::string& path);
 
 }  // namespace strata::io
