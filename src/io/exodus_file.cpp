@@ -1,8 +1,12 @@
 #if STRATA_EXODUS
 #include "io/exodus_file.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 
@@ -20,6 +24,34 @@ std::string library_message() {
   if (text.empty() && code != 0) text = fmt::format("error {}", code);
   return text.empty() ? "the Exodus library reported an error" : text;
 }
+
+// Sends stderr to /dev/null while it lives. The Exodus library prints "Attempting to open the
+// netcdf-4 file ... with a netcdf library that does not support netcdf-4" itself when netCDF
+// refuses an HDF5 file (a corrupt one, here), whatever ex_opts says; the reason reaches the
+// user in the strata::Error instead. Process-wide for the length of one ex_open call, so only
+// used for HDF5 files.
+class QuietStderr {
+ public:
+  QuietStderr() {
+    std::fflush(stderr);
+    saved_ = dup(STDERR_FILENO);
+    const int null = open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved_ >= 0 && null >= 0) dup2(null, STDERR_FILENO);
+    if (null >= 0) close(null);
+  }
+  ~QuietStderr() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      dup2(saved_, STDERR_FILENO);
+      close(saved_);
+    }
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_ = -1;
+};
 
 }  // namespace
 
@@ -41,7 +73,11 @@ ExodusFile::ExodusFile(std::string path) : path_(std::move(path)) {
   }
   int cpu_word_size = 8, io_word_size = 0;
   float version = 0;
-  id_ = ex_open(path_.c_str(), EX_READ, &cpu_word_size, &io_word_size, &version);
+  {
+    std::optional<QuietStderr> quiet;
+    if (compressed_) quiet.emplace();
+    id_ = ex_open(path_.c_str(), EX_READ, &cpu_word_size, &io_word_size, &version);
+  }
   if (id_ < 0) fail("{}: not a readable Exodus II file: {}", path_, library_message());
   ex_set_int64_status(id_, EX_ALL_INT64_API);
   const std::int64_t used = ex_inquire_int(id_, EX_INQ_DB_MAX_USED_NAME_LENGTH);
