@@ -88,7 +88,7 @@ class Writer {
  public:
   Writer(const std::string& path, int dimension, const std::vector<double>& coordinates,
          const std::vector<BlockSpec>& blocks)
-      : dimension_(dimension), nodes_(coordinates.size() / static_cast<std::size_t>(dimension)), blocks_(blocks) {
+      : nodes_(coordinates.size() / static_cast<std::size_t>(dimension)), blocks_(blocks) {
     int cpu = 8, io = 8;
     id_ = ex_create(path.c_str(), EX_CLOBBER, &cpu, &io);
     EXPECT_GE(id_, 0);
@@ -167,7 +167,6 @@ class Writer {
     EXPECT_EQ(ex_put_var_names(id_, type, static_cast<int>(names.size()), pointers.data()), 0);
   }
   int id_ = -1;
-  int dimension_;
   std::size_t nodes_;
   std::vector<BlockSpec> blocks_;
   VariableSpec spec_;

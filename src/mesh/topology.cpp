@@ -36,6 +36,7 @@ struct Entry {
 
 // Sorts a bucket; buckets hold about 20 entries, where insertion sort beats std::sort.
 void sort_bucket(Entry* first, Entry* last) {
+  if (last - first < 2) return;  // (an empty bucket may be two null pointers)
   if (last - first > 32) return std::sort(first, last);
   for (Entry* i = first + 1; i < last; ++i) {
     const Entry e = *i;

@@ -19,7 +19,10 @@ def run(*args, check=True, ranks=1):
     cmd = [ARGS.strata, *args]
     if ranks > 1:
         cmd = ["mpiexec", "-n", str(ranks), "--oversubscribe", "--timeout", "200"] + cmd
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=240, env=MPI_ENV)
+    # Under the sanitizers, ranks run without LeakSanitizer, as the MPI tests do
+    # (tests/CMakeLists.txt says why: Open MPI's own allocations at exit).
+    env = dict(MPI_ENV, ASAN_OPTIONS="detect_leaks=0") if ranks > 1 else MPI_ENV
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=240, env=env)
     if check and r.returncode != 0:
         raise AssertionError(f"strata {' '.join(args)} exited {r.returncode}: {r.stderr}")
     return r
