@@ -60,6 +60,9 @@ struct RenderCommand {
   // Distributed runs (mpiexec): scene key "parallel".
   std::string mode = "auto", composite = "auto", partition_method = "auto", partition_weights;
   int radix_k = 4;
+  // Lighting (scene keys "ambient", "diffuse", "specular", "lighting"): ParaView's defaults.
+  double ambient = 0, diffuse = 1, specular = 0, specular_power = 100;
+  bool no_lighting = false;
 };
 
 Vec3d parse_vec3(const std::string& text, const std::string& what) {
@@ -135,6 +138,18 @@ insitu::ObjectSpec style(const RenderCommand& o) {
   s.clip_mode = o.clip_mode == "element" ? filters::ClipOptions::Element : filters::ClipOptions::Exact;
   s.clip_inside_out = o.clip_inside_out;
   s.cull_back_faces = o.cull;
+  if (o.no_lighting) {
+    s.material = render::Material::unlit();
+  } else {
+    auto coefficient = [](double v, const char* flag, double most) {
+      if (!(v >= 0 && v <= most)) fail("{}: {} is not in 0..{}", flag, v, most);
+      return v;
+    };
+    s.material.ambient = coefficient(o.ambient, "--ambient", 1);
+    s.material.diffuse = coefficient(o.diffuse, "--diffuse", 1);
+    s.material.specular = coefficient(o.specular, "--specular", 1);
+    s.material.specular_power = coefficient(o.specular_power, "--specular-power", 1000);
+  }
   return s;
 }
 
@@ -373,6 +388,14 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--shading", o->shading, "phong (per pixel) or gouraud (per vertex)")
       ->check(CLI::IsMember(render::kShadingNames.names()))
       ->capture_default_str();
+  cmd->add_option("--ambient", o->ambient, "Ambient light term in 0..1 (added to every pixel's colour)")
+      ->capture_default_str();
+  cmd->add_option("--diffuse", o->diffuse, "Diffuse light term in 0..1 (1: a face-on surface shows its map colour)")
+      ->capture_default_str();
+  cmd->add_option("--specular", o->specular, "Specular (white highlight) term in 0..1")->capture_default_str();
+  cmd->add_option("--specular-power", o->specular_power, "Specular exponent (larger: smaller highlights)")
+      ->capture_default_str();
+  cmd->add_flag("--no-lighting", o->no_lighting, "Draw every pixel in its colour-map colour, unlit");
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--camera-position", o->position, "Camera position x,y,z (with --focal-point)");
   cmd->add_option("--focal-point", o->focal_point, "Point the camera looks at, x,y,z");

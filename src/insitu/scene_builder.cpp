@@ -284,6 +284,7 @@ render::Drawable make_drawable(const mesh::Mesh& input, const ObjectSpec& o, Ext
   d.line_width = o.line_width;
   d.opacity = o.opacity;
   d.shading = o.shading;
+  d.material = o.material;
   d.cull_back_faces = o.cull_back_faces;
   // Loaded even when unused, so that a misspelt map is reported, not ignored.
   render::ColorMap color_map = render::ColorMap::from_name_or_file(o.colormap);
@@ -352,6 +353,7 @@ void add_texture_slices(const mesh::Mesh& input, const ObjectSpec& o, const Scen
     d.color_map = color_map;
     d.range = range;
     d.shading = o.shading;
+    d.material = o.material;
     out.scene.add(std::move(d));
   }
 }

@@ -184,6 +184,21 @@ void read_source(const SceneValue& n, ObjectSpec& o) {
   if (sources > 1) n.error("give at most one of \"boundary\", \"contour\", \"slice\" and \"texture_slice\"");
 }
 
+/// "lighting": false (every pixel its colour), then "ambient", "diffuse", "specular" and
+/// "specular_power" over ParaView's defaults (0, 1, 0, 100).
+void read_lighting(const SceneValue& n, render::Material& m) {
+  if (n.has("lighting") && !n["lighting"].boolean()) m = render::Material::unlit();
+  auto coefficient = [&](const char* key, double& out, double most) {
+    if (!n.has(key)) return;
+    out = n[key].number();
+    if (!(out >= 0 && out <= most)) n[key].error("{} is not in 0..{}", out, most);
+  };
+  coefficient("ambient", m.ambient, 1);
+  coefficient("diffuse", m.diffuse, 1);
+  coefficient("specular", m.specular, 1);
+  coefficient("specular_power", m.specular_power, 1000);
+}
+
 void read_style(const SceneValue& n, ObjectSpec& o) {
   if (n.has("mode")) {
     o.mode = n["mode"].choice(kObjectModeNames);
@@ -214,12 +229,14 @@ void read_style(const SceneValue& n, ObjectSpec& o) {
   }
   if (n.has("cull_back_faces")) o.cull_back_faces = n["cull_back_faces"].boolean();
   if (n.has("shading")) o.shading = n["shading"].choice(render::kShadingNames);
+  read_lighting(n, o.material);
 }
 
 ObjectSpec read_object(const SceneValue& n, const std::string& what, const std::string& base_dir) {
   n.expect_object({"input", "boundary", "contour", "slice", "texture_slice", "clip", "mode", "shrink_factor",
                    "partition_field", "color_by", "component", "colormap", "range", "color", "edge_color", "line_width",
-                   "opacity", "shading", "cull_back_faces"});
+                   "opacity", "shading", "cull_back_faces", "lighting", "ambient", "diffuse", "specular",
+                   "specular_power"});
   ObjectSpec o;
   o.name = what + ": " + n.path();
   if (!n.has("input")) n.error("needs \"input\": a mesh file");

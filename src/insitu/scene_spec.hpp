@@ -100,6 +100,8 @@ struct ObjectSpec {
   float opacity = 1;  ///< in (0, 1]; below 1 the surface is transparent (edges stay opaque)
   render::Shading shading = render::Shading::Phong;
   bool cull_back_faces = false;  ///< skip triangles facing away (closed, outward-wound surfaces)
+  /// The headlight's terms (ParaView's defaults: a face-on surface shows its map colour).
+  render::Material material{};
 };
 
 /// The camera as vtkCamera is driven: explicit position and focal point, or fitted to the

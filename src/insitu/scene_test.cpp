@@ -85,6 +85,27 @@ TEST(SceneJson, ReadsEveryKey) {
   EXPECT_EQ(s.objects[3].partition_field, "rank");
 }
 
+TEST(SceneJson, ReadsLightingOverParaViewsDefaults) {
+  const SceneSpec s = parse_scene_json(R"({"objects": [
+    {"input": "a.vtu"},
+    {"input": "a.vtu", "specular": 0.3, "ambient": 0.1, "diffuse": 0.8, "specular_power": 20},
+    {"input": "a.vtu", "lighting": false}]})",
+                                       "scene.json");
+  const Material& plain = s.objects[0].material;
+  EXPECT_EQ(plain.ambient, 0);
+  EXPECT_EQ(plain.diffuse, 1);
+  EXPECT_EQ(plain.specular, 0);
+  const Material& shiny = s.objects[1].material;
+  EXPECT_EQ(shiny.specular, 0.3);
+  EXPECT_EQ(shiny.ambient, 0.1);
+  EXPECT_EQ(shiny.diffuse, 0.8);
+  EXPECT_EQ(shiny.specular_power, 20);
+  EXPECT_EQ(s.objects[2].material.ambient, 1);
+  EXPECT_EQ(s.objects[2].material.diffuse, 0);
+  EXPECT_THAT(error_of(R"({"objects": [{"input": "a", "specular": 2}]})"),
+              HasSubstr("objects[0].specular: 2 is not in 0..1"));
+}
+
 TEST(SceneJson, ErrorsNameTheKeyPath) {
   EXPECT_THAT(error_of(R"({"objects": [{"input": "a.vtu", "colour": "#fff"}]})"),
               HasSubstr("scene.json: objects[0].colour: unknown key (known: input,"));

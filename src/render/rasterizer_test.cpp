@@ -161,7 +161,8 @@ TEST(Rasterizer, NearPlaneCutsTrianglesInsteadOfDroppingThem) {
   c.focal_point = {0, 0, -1};
   c.near = 0.1;
   c.far = 1000;
-  RenderOptions options{.width = w, .height = h, .background = {0, 0, 0, 255}};
+  // (The floor is seen edge-on: unlit by the headlight with no ambient term, it is black.)
+  RenderOptions options{.width = w, .height = h, .background = {0, 0, 200, 255}};
   RenderStats stats;
   const Framebuffer fb = Renderer().render(scene, c, options, &stats);
   EXPECT_EQ(stats.clipped, 1u);

@@ -37,11 +37,16 @@ inline constexpr NameTable<Shading, 2> kShadingNames{{{{Shading::Phong, "phong"}
 
 /// Headlight lighting, VTK's vtkProperty terms: colour = ambient * c + diffuse * |n.l| * c
 /// + specular * |n.h|^power (white), two-sided (|.|: back faces are lit like front faces).
+/// The defaults are ParaView's (ambient 0, diffuse 1, specular 0, power 100): a surface
+/// facing the camera shows exactly its colour-map colour, the one the scalar bar shows.
 struct Material {
-  double ambient = 0.15;
-  double diffuse = 0.85;
-  double specular = 0.2;
-  double specular_power = 30;
+  double ambient = 0;
+  double diffuse = 1;
+  double specular = 0;
+  double specular_power = 100;
+
+  /// No lighting (ParaView's "Interpolation: Flat" with lighting off): every pixel its colour.
+  static Material unlit() { return {1, 0, 0, 100}; }
 };
 
 struct Drawable {

@@ -86,6 +86,27 @@ class Render(unittest.TestCase):
         self.assertEqual((w, h), (96, 64))
         self.assertGreater(covered(rows, (82, 87, 110)), 0.1 * w * h)
 
+    def test_face_on_surface_shows_the_maps_end_colours(self):
+        # A slice facing the camera, its range set above (then below) every value: each pixel
+        # shows viridis' minimum (then maximum), exactly as the scalar bar does, within 2 levels.
+        for rng, want in (("10,11", (68, 1, 84)), ("-11,-10", (253, 231, 37))):
+            out = work("face_on.png")
+            run("render", self.box, "--slice", "0.5,0.5,0.5,0,0,1", "--color-by", "gauss", "--range", rng,
+                "--size", "64x48", "-o", out)
+            w, h, rows = png_pixels(out)
+            got = tuple(rows[h // 2][4 * (w // 2):4 * (w // 2) + 3])
+            for g, e in zip(got, want):
+                self.assertLessEqual(abs(g - e), 2, f"range {rng}: {got} is not {want}")
+        # Lighting is a choice: specular adds white, --no-lighting shows the colour unlit.
+        out = work("face_on_shiny.png")
+        run("render", self.box, "--slice", "0.5,0.5,0.5,0,0,1", "--color-by", "gauss", "--range", "10,11",
+            "--specular", "0.2", "--size", "64x48", "-o", out)
+        w, h, rows = png_pixels(out)
+        self.assertEqual(tuple(rows[h // 2][4 * (w // 2):4 * (w // 2) + 3]), (68 + 51, 1 + 51, 84 + 51))
+        r = run("render", self.box, "--specular", "3", "-o", work("x.png"), check=False)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("--specular", r.stderr)
+
     def test_background_is_exact_and_corners_empty(self):
         out = work("shell.png")
         run("render", self.shell, "--size", "80x60", "--background", "#102030", "-o", out)
