@@ -63,6 +63,7 @@ struct RenderCommand {
   // Lighting (scene keys "ambient", "diffuse", "specular", "lighting"): ParaView's defaults.
   double ambient = 0, diffuse = 1, specular = 0, specular_power = 100;
   bool no_lighting = false;
+  double feature_angle = 30;
 };
 
 Vec3d parse_vec3(const std::string& text, const std::string& what) {
@@ -138,6 +139,9 @@ insitu::ObjectSpec style(const RenderCommand& o) {
   s.clip_mode = o.clip_mode == "element" ? filters::ClipOptions::Element : filters::ClipOptions::Exact;
   s.clip_inside_out = o.clip_inside_out;
   s.cull_back_faces = o.cull;
+  if (!(o.feature_angle >= 0 && o.feature_angle <= 180))
+    fail("--feature-angle: {} is not in 0..180 degrees", o.feature_angle);
+  s.feature_angle = o.feature_angle;
   if (o.no_lighting) {
     s.material = render::Material::unlit();
   } else {
@@ -396,6 +400,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--specular-power", o->specular_power, "Specular exponent (larger: smaller highlights)")
       ->capture_default_str();
   cmd->add_flag("--no-lighting", o->no_lighting, "Draw every pixel in its colour-map colour, unlit");
+  cmd->add_option("--feature-angle", o->feature_angle,
+                  "Degrees: a boundary's normals split where faces meet at a larger angle (180: all smooth)")
+      ->capture_default_str();
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--camera-position", o->position, "Camera position x,y,z (with --focal-point)");
   cmd->add_option("--focal-point", o->focal_point, "Point the camera looks at, x,y,z");

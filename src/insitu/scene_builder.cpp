@@ -11,6 +11,7 @@
 #include "filters/boundary.hpp"
 #include "filters/contour.hpp"
 #include "filters/edges.hpp"
+#include "filters/feature_normals.hpp"
 #include "filters/shrink.hpp"
 #include "filters/slice.hpp"
 #include "filters/threshold.hpp"
@@ -476,6 +477,10 @@ BuiltScene build_scene(const SceneSpec& spec, const SceneContext& context) {
       const bool volume =
           dimension == 3 && (o.source == ObjectSpec::Source::Auto || o.source == ObjectSpec::Source::Boundary);
       Extracted x = volume ? extract_volume(input, o, run) : extract_surface(input, o, run);
+      // The faces of cells meet at sharp edges (a box's, a clip's rim): split the normals
+      // there, after the seams' normals are finished (the split points are not shared).
+      if (volume && o.mode != ObjectMode::Shrink)
+        x.surface = run([&](auto* r) { return filters::split_feature_normals(x.surface, {o.feature_angle}, r); });
       out.scene.add(make_drawable(input, o, std::move(x), spec, out, context));
     } catch (const parallel::RemoteError&) {
       throw;  // another rank's, agreed already: passed on as it is, or the ranks fall out of step

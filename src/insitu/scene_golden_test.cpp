@@ -3,7 +3,10 @@
 // clipping, through build_scene. Regenerate with STRATA_UPDATE_GOLDEN=1 after a change that
 // is meant to move pixels, and look at the images before committing them. Tolerance:
 // render/golden_support.hpp.
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
+#include <map>
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -87,6 +90,40 @@ TEST_F(GoldenModes, ElementClipOpensTheGrid) {
   o.mode = ObjectMode::SurfaceWithEdges;
   o.color_by = "distance";
   expect_matches_golden(render(o), "clip");
+}
+
+/// A box of hexahedra has flat faces: every pixel of the solid-coloured boundary is within 2
+/// levels of one of the three colours its visible faces show (before feature normals, the
+/// normals averaged across the box's edges shaded each face in bands, like a pillow).
+TEST_F(GoldenModes, HexBoxFacesShadeFlat) {
+  ObjectSpec o;
+  o.color = {200, 200, 200, 255};
+  const Framebuffer fb = render(o);
+  const render::Rgba8 bg{82, 87, 110, 255};
+  std::map<std::uint32_t, int> counts;
+  auto pack = [](render::Rgba8 c) { return c.r | c.g << 8 | c.b << 16; };
+  for (int y = 0; y < fb.height(); ++y)
+    for (int x = 0; x < fb.width(); ++x)
+      if (fb.pixel(x, y) != bg) ++counts[pack(fb.pixel(x, y))];
+  std::vector<std::pair<int, std::uint32_t>> by_count;
+  for (const auto& [c, n] : counts) by_count.push_back({n, c});
+  std::sort(by_count.rbegin(), by_count.rend());
+  ASSERT_GE(by_count.size(), 3u);
+  int covered = 0, off = 0;
+  for (const auto& [c, n] : counts) {
+    covered += n;
+    bool near = false;
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t m = by_count[k].second;
+      bool all = true;
+      for (int shift : {0, 8, 16})
+        all &= std::abs(static_cast<int>((c >> shift) & 0xff) - static_cast<int>((m >> shift) & 0xff)) <= 2;
+      near |= all;
+    }
+    if (!near) off += n;
+  }
+  EXPECT_GT(covered, fb.width() * fb.height() / 5);
+  EXPECT_EQ(off, 0) << "of " << covered << " pixels, " << counts.size() << " colours";
 }
 
 }  // namespace scene_golden_test

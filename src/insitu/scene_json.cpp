@@ -230,13 +230,18 @@ void read_style(const SceneValue& n, ObjectSpec& o) {
   if (n.has("cull_back_faces")) o.cull_back_faces = n["cull_back_faces"].boolean();
   if (n.has("shading")) o.shading = n["shading"].choice(render::kShadingNames);
   read_lighting(n, o.material);
+  if (n.has("feature_angle")) {
+    o.feature_angle = n["feature_angle"].number();
+    if (!(o.feature_angle >= 0 && o.feature_angle <= 180))
+      n["feature_angle"].error("{} is not in 0..180 degrees", o.feature_angle);
+  }
 }
 
 ObjectSpec read_object(const SceneValue& n, const std::string& what, const std::string& base_dir) {
   n.expect_object({"input", "boundary", "contour", "slice", "texture_slice", "clip", "mode", "shrink_factor",
                    "partition_field", "color_by", "component", "colormap", "range", "color", "edge_color", "line_width",
                    "opacity", "shading", "cull_back_faces", "lighting", "ambient", "diffuse", "specular",
-                   "specular_power"});
+                   "specular_power", "feature_angle"});
   ObjectSpec o;
   o.name = what + ": " + n.path();
   if (!n.has("input")) n.error("needs \"input\": a mesh file");

@@ -102,6 +102,9 @@ struct ObjectSpec {
   bool cull_back_faces = false;  ///< skip triangles facing away (closed, outward-wound surfaces)
   /// The headlight's terms (ParaView's defaults: a face-on surface shows its map colour).
   render::Material material{};
+  /// Degrees: a boundary's (or clipped volume's) normals split where faces meet at a larger
+  /// angle, so sharp edges stay sharp (vtkPolyDataNormals' 30); 180 keeps every normal smooth.
+  double feature_angle = 30;
 };
 
 /// The camera as vtkCamera is driven: explicit position and focal point, or fitted to the
