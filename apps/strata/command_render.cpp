@@ -376,10 +376,10 @@ void add_render_command(CLI::App& app) {
       ->take_all();
   cmd->add_option("--color-by", o->color_by, "Point or cell field to colour the surfaces by");
   cmd->add_option("--component", o->component, "Component of a vector field (-1: magnitude)")->capture_default_str();
-  cmd->add_option("--colormap", o->colormap, "viridis, cool-warm, turbo, grayscale, blue-to-red, or a ParaView .json")
+  cmd->add_option("--colormap", o->colormap, "viridis, cool-warm, turbo, jet, inferno, ..., a ParaView preset name (\"Cool to Warm\"), or a ParaView .json")
       ->capture_default_str();
   cmd->add_option("--range", o->range, "Scalar range LO,HI of the colour map (default: the field's)");
-  cmd->add_option("--color", o->color, "Solid surface colour, #rrggbb or r,g,b in 0..1")->capture_default_str();
+  cmd->add_option("--color", o->color, "Solid surface colour: a CSS name (steelblue), #rrggbb or r,g,b in 0..1")->capture_default_str();
   cmd->add_flag("--edges", o->edges, "Draw the surfaces with their edges");
   cmd->add_flag("--wireframe", o->wireframe, "Draw only the edges");
   cmd->add_option("--edge-color", o->edge_color, "Edge colour")->capture_default_str();
@@ -412,7 +412,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--azimuth", o->azimuth, "Rotate the camera about the view-up through the focal point (degrees)");
   cmd->add_option("--elevation", o->elevation, "Rotate the camera up about its right axis (degrees)");
   cmd->add_option("--zoom", o->zoom, "Zoom factor (> 1 magnifies)");
-  cmd->add_option("--background", o->background, "Background colour, #rrggbb or r,g,b in 0..1")->capture_default_str();
+  cmd->add_option("--background", o->background, "Background colour: a CSS name, #rrggbb or r,g,b in 0..1")->capture_default_str();
   cmd->add_flag("--ssaa", o->ssaa, "2x2 supersampling (edges blend with the background)");
   cmd->add_option("--depth", o->depth_output, "Also write the depth buffer as raw float32, rows top to bottom");
   cmd->add_option("--rgba", o->rgba_output, "Also write the image as raw RGBA8 bytes, rows top to bottom");

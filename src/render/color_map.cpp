@@ -1,13 +1,16 @@
 #include "render/color_map.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/nearest_names.hpp"
 #include "io/file_buffer.hpp"
+#include "render/color_map_presets.hpp"
 
 namespace strata::render {
 namespace {
@@ -106,17 +109,76 @@ ColorMap::ColorMap(std::string name, std::vector<ColorPoint> points)
   std::stable_sort(points_.begin(), points_.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
 }
 
+namespace {
+
+/// A built-in map's canonical name and how to make it; the names that reach it (strata's,
+/// ParaView's preset names, older ParaView's "(matplotlib)" ones) are matched case-insensitively.
+struct BuiltinMap {
+  const char* name;
+  std::vector<const char*> aliases;
+  std::vector<ColorPoint> (*points)();
+};
+
+std::vector<ColorPoint> grayscale() { return {{0, 0, 0, 0, 1}, {1, 1, 1, 1, 1}}; }
+
+template <PresetMap M>
+std::vector<ColorPoint> preset() {
+  return paraview_preset_points(M);
+}
+
+const std::vector<BuiltinMap>& builtin_maps() {
+  static const std::vector<BuiltinMap> maps = {
+      {"viridis", {"Viridis (matplotlib)", "Viridis"}, viridis},
+      {"cool-warm", {"coolwarm", "Cool to Warm"}, cool_warm},
+      {"turbo", {"Turbo"}, turbo},
+      {"grayscale", {"gray", "grey", "Grayscale", "Greyscale"}, grayscale},
+      {"blue-to-red", {"rainbow", "Blue to Red Rainbow"}, blue_to_red},
+      {"jet", {"Jet"}, preset<PresetMap::Jet>},
+      {"rainbow-uniform", {"Rainbow Uniform"}, preset<PresetMap::RainbowUniform>},
+      {"black-body", {"Black-Body Radiation", "Black Body Radiation"}, preset<PresetMap::BlackBody>},
+      {"inferno", {"Inferno (matplotlib)", "Inferno"}, preset<PresetMap::Inferno>},
+      {"plasma", {"Plasma (matplotlib)", "Plasma"}, preset<PresetMap::Plasma>},
+      {"rainbow-desaturated", {"Rainbow Desaturated"}, preset<PresetMap::RainbowDesaturated>},
+      {"x-ray", {"X Ray"}, preset<PresetMap::XRay>},
+      {"blue-orange", {"Blue Orange (divergent)"}, preset<PresetMap::BlueOrange>},
+  };
+  return maps;
+}
+
+bool same_name(std::string_view a, std::string_view b) {
+  return a.size() == b.size() &&
+         std::equal(a.begin(), a.end(), b.begin(), [](unsigned char x, unsigned char y) { return std::tolower(x) == std::tolower(y); });
+}
+
+}  // namespace
+
 std::vector<std::string> ColorMap::builtin_names() {
-  return {"viridis", "cool-warm", "turbo", "grayscale", "blue-to-red"};
+  std::vector<std::string> names;
+  for (const BuiltinMap& m : builtin_maps()) names.emplace_back(m.name);
+  return names;
+}
+
+std::vector<std::string> ColorMap::accepted_names() {
+  std::vector<std::string> names;
+  for (const BuiltinMap& m : builtin_maps()) {
+    names.emplace_back(m.name);
+    for (const char* a : m.aliases) names.emplace_back(a);
+  }
+  return names;
 }
 
 ColorMap ColorMap::builtin(std::string_view name) {
-  if (name == "viridis") return {"viridis", viridis()};
-  if (name == "cool-warm" || name == "coolwarm") return {"cool-warm", cool_warm()};
-  if (name == "turbo") return {"turbo", turbo()};
-  if (name == "grayscale" || name == "gray" || name == "grey") return {"grayscale", {{0, 0, 0, 0, 1}, {1, 1, 1, 1, 1}}};
-  if (name == "blue-to-red" || name == "rainbow") return {"blue-to-red", blue_to_red()};
-  fail("unknown color map '{}' (built-ins: {}; or give a ParaView .json file)", name, fmt::join(builtin_names(), ", "));
+  for (const BuiltinMap& m : builtin_maps()) {
+    bool match = same_name(name, m.name);
+    for (const char* a : m.aliases) match |= same_name(name, a);
+    if (match) return {m.name, m.points()};
+  }
+  const std::vector<std::string> near = nearest_names(name, accepted_names());
+  if (!near.empty())
+    fail("unknown color map '{}'; did you mean {}? (built-ins: {}; ParaView's preset names; or a ParaView .json file)",
+         name, fmt::format("'{}'", fmt::join(near, "', '")), fmt::join(builtin_names(), ", "));
+  fail("unknown color map '{}' (built-ins: {}; ParaView's preset names; or a ParaView .json file)", name,
+       fmt::join(builtin_names(), ", "));
 }
 
 ColorMap ColorMap::from_paraview_json(std::string_view text, const std::string& what, std::string_view name) {

@@ -30,11 +30,16 @@ class ColorMap {
   ColorMap(std::string name, std::vector<ColorPoint> points);
 
   /// A built-in map: "viridis", "cool-warm" (Moreland's), "turbo", "grayscale" (or "gray"),
-  /// "blue-to-red" (ParaView's "Blue to Red Rainbow", HSV hue 240 to 0). Throws
-  /// strata::Error listing the names for an unknown one.
+  /// "blue-to-red" (ParaView's "Blue to Red Rainbow", HSV hue 240 to 0), "jet",
+  /// "rainbow-uniform", "black-body", "inferno", "plasma", "rainbow-desaturated", "x-ray",
+  /// "blue-orange"; or any of them by ParaView's preset name ("Cool to Warm", "Viridis
+  /// (matplotlib)", "Black-Body Radiation", ...). Names match case-insensitively. Throws
+  /// strata::Error naming the nearest names for an unknown one.
   static ColorMap builtin(std::string_view name);
-  /// Names of the built-ins.
+  /// Canonical names of the built-ins.
   static std::vector<std::string> builtin_names();
+  /// Every name builtin() accepts (canonical names and ParaView's).
+  static std::vector<std::string> accepted_names();
   /// The first map in a ParaView color-map JSON export (`[{"Name": …, "RGBPoints": [x, r, g,
   /// b, …]}]`, optionally with "Points" [x, opacity, mid, sharpness, …] for opacity), or
   /// the one called `name` when given. RGBPoints are rescaled from their own x range to

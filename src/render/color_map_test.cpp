@@ -1,3 +1,4 @@
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 
@@ -51,12 +52,56 @@ TEST(ColorMap, InterpolatesLinearlyAndMapsNaN) {
   EXPECT_EQ(channel(flat.lookup(2), 0), 0);
 }
 
-TEST(ColorMap, UnknownNameListsTheBuiltins) {
+std::string error_of_map(const char* name) {
   try {
-    ColorMap::builtin("plasma");
-    FAIL();
+    ColorMap::builtin(name);
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("viridis"), std::string::npos);
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ColorMap, UnknownNameListsTheNearestNames) {
+  EXPECT_NE(error_of_map("no-such-map").find("viridis"), std::string::npos);
+  const std::string e = error_of_map("Cool to Warn");
+  EXPECT_NE(e.find("did you mean 'Cool to Warm'"), std::string::npos) << e;
+  EXPECT_NE(error_of_map("viridsi").find("'viridis'"), std::string::npos);
+}
+
+TEST(ColorMap, ParaViewPresetNamesAreAcceptedCaseInsensitively) {
+  // Ends as ParaView's ColorMaps.json gives them (r, g, b in 0..255).
+  struct Expect {
+    const char* name;
+    const char* same_as;  ///< strata's own map of that name, or null
+    int lo[3], hi[3];
+  };
+  const Expect cases[] = {
+      {"Cool to Warm", "cool-warm", {59, 76, 192}, {180, 4, 38}},
+      {"Viridis (matplotlib)", "viridis", {68, 1, 84}, {253, 231, 37}},
+      {"Grayscale", "grayscale", {0, 0, 0}, {255, 255, 255}},
+      {"Jet", nullptr, {0, 0, 143}, {128, 0, 0}},
+      {"Rainbow Uniform", nullptr, {5, 97, 255}, {174, 13, 106}},
+      {"Black-Body Radiation", nullptr, {0, 0, 0}, {255, 255, 255}},
+      {"Inferno (matplotlib)", nullptr, {0, 0, 4}, {252, 255, 164}},
+      {"Plasma (matplotlib)", nullptr, {13, 8, 135}, {240, 249, 33}},
+      {"Rainbow Desaturated", nullptr, {71, 71, 219}, {224, 77, 77}},
+      {"X Ray", nullptr, {255, 255, 255}, {0, 0, 0}},
+      {"Blue Orange (divergent)", nullptr, {22, 1, 76}, {48, 0, 18}},
+  };
+  for (const auto& e : cases) {
+    std::string upper(e.name);
+    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    for (const std::string& name : {std::string(e.name), upper}) {
+      const ColorMap m = ColorMap::builtin(name);
+      const ColorLut lut(m, 0, 1);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(channel(lut.lookup(0), c), e.lo[c], 1) << name << " channel " << c;
+        EXPECT_NEAR(channel(lut.lookup(1), c), e.hi[c], 1) << name << " channel " << c;
+      }
+      if (e.same_as) {
+        EXPECT_EQ(m.name(), e.same_as);
+      }
+    }
   }
 }
 
@@ -104,13 +149,27 @@ TEST(Color, ParsesHexAndParaViewTriples) {
   EXPECT_EQ(parse_color("#01020304", "--background"), (Rgba8{1, 2, 3, 4}));
   EXPECT_EQ(parse_color("0.32,0.34,0.43", "--background"), (Rgba8{82, 87, 110, 255}));
   EXPECT_EQ(parse_color("1,0,0", "--background"), (Rgba8{255, 0, 0, 255}));
-  for (const char* bad : {"", "#12", "#gg0000", "1,0", "2,0,0", "a,b,c", "1,0,0,1,1", "1,,0"}) {
+  for (const char* bad : {"", "#12", "#gg0000", "1,0", "2,0,0", "a,b,c", "1,0,0,1,1", "1,,0", "notacolour"}) {
     try {
       parse_color(bad, "--background");
       FAIL() << bad;
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find("--background"), std::string::npos);
     }
+  }
+}
+
+TEST(Color, ParsesCssNames) {
+  EXPECT_EQ(parse_color("steelblue", "--color"), (Rgba8{70, 130, 180, 255}));
+  EXPECT_EQ(parse_color("White", "--color"), (Rgba8{255, 255, 255, 255}));
+  EXPECT_EQ(parse_color("black", "--color"), (Rgba8{0, 0, 0, 255}));
+  EXPECT_EQ(parse_color("red", "--color"), (Rgba8{255, 0, 0, 255}));
+  EXPECT_EQ(parse_color("rebeccapurple", "--color"), (Rgba8{102, 51, 153, 255}));
+  try {
+    parse_color("stelblue", "--color");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'steelblue'"), std::string::npos) << e.what();
   }
 }
 

@@ -1,22 +1,35 @@
 #include "render/framebuffer.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 
+#include <fmt/ranges.h>
+
 #include "core/error.hpp"
+#include "core/nearest_names.hpp"
 #include "core/parallel.hpp"
 #include "io/png_writer.hpp"
+#include "render/named_colors.hpp"
 
 namespace strata::render {
 
 Rgba8 parse_color(const std::string& text, const std::string& what) {
   auto bad = [&]() -> Rgba8 {
-    fail("{}: '{}' is not a colour (use #rrggbb or r,g,b with components in 0..1)", what, text);
+    fail("{}: '{}' is not a colour (use a CSS name such as steelblue, #rrggbb, or r,g,b with components in 0..1)",
+         what, text);
   };
+  // A CSS name: letters only.
+  if (!text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isalpha(c); })) {
+    if (const auto c = css_color(text)) return *c;
+    const std::vector<std::string> near = nearest_names(text, css_color_names());
+    if (near.empty()) fail("{}: '{}' is not a CSS colour name (or use #rrggbb, or r,g,b in 0..1)", what, text);
+    fail("{}: '{}' is not a CSS colour name; did you mean '{}'?", what, text, fmt::join(near, "', '"));
+  }
   if (!text.empty() && text[0] == '#') {
     if (text.size() != 7 && text.size() != 9) return bad();
     std::uint8_t c[4] = {0, 0, 0, 255};

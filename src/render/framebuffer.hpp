@@ -17,8 +17,9 @@ struct Rgba8 {
   std::uint32_t packed() const { return r | g << 8 | b << 16 | static_cast<std::uint32_t>(a) << 24; }
 };
 
-/// Parses "#rrggbb", "#rrggbbaa" or "r,g,b" with components in [0, 1] (as ParaView writes
-/// them); `what` names the option in the error.
+/// Parses a CSS colour name ("steelblue", case-insensitive), "#rrggbb", "#rrggbbaa" or
+/// "r,g,b" with components in [0, 1] (as ParaView writes them); `what` names the option in
+/// the error, which offers the nearest CSS names for a misspelt one.
 Rgba8 parse_color(const std::string& text, const std::string& what);
 
 class Framebuffer {

@@ -107,6 +107,23 @@ class Render(unittest.TestCase):
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("--specular", r.stderr)
 
+    def test_paraview_preset_names_and_css_colours(self):
+        def centre(*flags):
+            out = work("names.png")
+            run("render", self.box, "--slice", "0.5,0.5,0.5,0,0,1", "--size", "32x24", "-o", out, *flags)
+            w, h, rows = png_pixels(out)
+            return tuple(rows[h // 2][4 * (w // 2):4 * (w // 2) + 3])
+        # X Ray runs white to black; below its range a face-on slice is white.
+        self.assertEqual(centre("--color-by", "gauss", "--colormap", "X Ray", "--range", "10,11"), (255, 255, 255))
+        self.assertEqual(centre("--color-by", "gauss", "--colormap", "black-body radiation", "--range", "10,11"),
+                         (0, 0, 0))
+        self.assertEqual(centre("--color", "steelblue"), (70, 130, 180))
+        self.assertEqual(centre("--color", "#ff8000"), (255, 128, 0))
+        for flag, bad, near in (("--color", "stelblue", "steelblue"), ("--colormap", "Cool to Warn", "Cool to Warm")):
+            r = run("render", self.box, "--color-by", "gauss", flag, bad, "-o", work("x.png"), check=False)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn(f"did you mean '{near}'", r.stderr)
+
     def test_background_is_exact_and_corners_empty(self):
         out = work("shell.png")
         run("render", self.shell, "--size", "80x60", "--background", "#102030", "-o", out)
