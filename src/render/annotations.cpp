@@ -2,6 +2,7 @@
 
 #include <cstdint>
 
+#include "core/dtype.hpp"
 #include "core/error.hpp"
 #include "render/axes_triad.hpp"
 #include "render/scalar_bar.hpp"
@@ -15,22 +16,33 @@ std::string default_title(const Drawable& d) {
   return d.component == -1 ? d.color_by + " Magnitude" : d.color_by;
 }
 
+/// Whether the field a drawable is coloured by holds integers (ids, materials, counts).
+bool integer_field(const Drawable& d) {
+  const mesh::Field* f = d.mesh.fields().find(d.color_by);
+  return f && dtype_is_integer(f->data.dtype());
+}
+
 void scalar_bar(Framebuffer& image, const Scene& scene, const Annotations& a) {
-  const PreparedDrawable* coloured = nullptr;
-  for (const auto& d : scene.drawables())
-    if (d.scalars) {
-      coloured = &d;
-      break;
-    }
-  if (!coloured) fail("scalar bar: no surface is coloured by a field (colour one, e.g. --color-by FIELD)");
-  const ScalarBarLayout layout = scalar_bar_layout(image.width(), image.height());
-  // The drawable's own range when given (exact doubles for the labels), else the LUT's.
-  const auto [lo, hi] = coloured->source.range
-                            ? *coloured->source.range
-                            : std::pair<double, double>(coloured->lut.lo(), coloured->lut.hi());
-  Font font(layout.font_px, a.font_path);
-  const std::string title = a.scalar_bar_title.empty() ? default_title(coloured->source) : a.scalar_bar_title;
-  draw_scalar_bar(image, layout, coloured->lut, lo, hi, title, font, a.text_color);
+  // One bar per coloured field (and component), in the order the drawables first show them.
+  std::vector<const PreparedDrawable*> coloured;
+  for (const auto& d : scene.drawables()) {
+    if (!d.scalars) continue;
+    bool seen = false;
+    for (const PreparedDrawable* c : coloured)
+      seen |= c->source.color_by == d.source.color_by && c->source.component == d.source.component;
+    if (!seen) coloured.push_back(&d);
+  }
+  if (coloured.empty()) fail("scalar bar: no surface is coloured by a field (colour one, e.g. --color-by FIELD)");
+  for (std::size_t i = 0; i < coloured.size(); ++i) {
+    const PreparedDrawable& d = *coloured[i];
+    const ScalarBarLayout layout = scalar_bar_layout(image.width(), image.height(), static_cast<int>(i));
+    // The drawable's own range when given (exact doubles for the labels), else the LUT's.
+    const auto [lo, hi] = d.source.range ? *d.source.range : std::pair<double, double>(d.lut.lo(), d.lut.hi());
+    Font font(layout.font_px, a.font_path);
+    // The title given names the first bar; the others are their fields'.
+    const std::string title = i == 0 && !a.scalar_bar_title.empty() ? a.scalar_bar_title : default_title(d.source);
+    draw_scalar_bar(image, layout, d.lut, lo, hi, title, font, a.text_color, integer_field(d.source));
+  }
 }
 
 }  // namespace

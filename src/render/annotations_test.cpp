@@ -101,6 +101,77 @@ TEST(ScalarBar, SizesFollowTheImageHeight) {
   EXPECT_LT(large.x1, 1280);
 }
 
+TEST(ScalarBar, TextIsReadableAtSmallSizesAndInProportionAtLargeOnes) {
+  EXPECT_GE(scalar_bar_layout(400, 300).font_px, 12);
+  EXPECT_EQ(scalar_bar_layout(1920, 1080).font_px, 36);
+  EXPECT_EQ(scalar_bar_layout(1280, 960).font_px, 32);
+}
+
+/// Text pixels left of the bar in the rows within a third of a line of row `y`.
+std::size_t text_near_row(const Framebuffer& fb, const ScalarBarLayout& l, int y) {
+  std::size_t n = 0;
+  for (int yy = y - l.font_px / 3; yy <= y + l.font_px / 3; ++yy)
+    for (int x = 0; x < l.x0 - l.outline - l.tick_length; ++x) n += fb.pixel(x, yy) != kBackground;
+  return n;
+}
+
+TEST(ScalarBar, LabelsTheRangesEnds) {
+  // Nice ticks (0.2 ... 0.8) lie well inside [0.03, 0.97]: the ends get labels of their own.
+  const int w = 400, h = 300;
+  const Scene scene = coloured_scene(std::pair{0.03, 0.97});
+  Framebuffer fb = blank(w, h);
+  draw_annotations(fb, scene, Camera{}, {.scalar_bar = true});
+  const ScalarBarLayout l = scalar_bar_layout(w, h);
+  EXPECT_GT(text_near_row(fb, l, l.y1 - 1), 10u) << "no label at the minimum";
+  EXPECT_GT(text_near_row(fb, l, l.y0), 10u) << "no label at the maximum";
+  EXPECT_EQ(range_label(0.123456789), "0.123");
+  EXPECT_EQ(range_label(-0.0), "0");
+  EXPECT_EQ(range_label(42), "42");
+}
+
+TEST(ScalarBar, IntegerFieldsGetIntegerTicks) {
+  const Ticks plain = scalar_bar_ticks(0, 3, 11, false);
+  EXPECT_LT(plain.step, 1);  // 0, 0.5, 1, ...
+  const Ticks whole = scalar_bar_ticks(0, 3, 11, true);
+  EXPECT_EQ(whole.values, (std::vector<double>{0, 1, 2, 3}));
+  EXPECT_EQ(format_tick(2, whole), "2");
+  // Less room: coarser steps, still integers.
+  for (double v : scalar_bar_ticks(0, 3, 2, true).values) EXPECT_EQ(v, std::floor(v));
+  // Wide ranges keep their nice steps.
+  EXPECT_EQ(scalar_bar_ticks(0, 100, 6, true).step, 20);
+}
+
+TEST(ScalarBar, OneBarPerColouredField) {
+  Scene scene;
+  scene.add({.mesh = triangles({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2}, {0, 2, 1}),
+             .color_by = "s",
+             .range = std::pair{0.0, 2.0}});
+  mesh::Mesh other = triangles({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2}, {0, 2, 1});
+  other.add_field({"t", mesh::Association::Point, DataArray::owned(std::vector<float>{5, 6, 7})});
+  scene.add({.mesh = std::move(other), .color_by = "t", .color_map = ColorMap::builtin("turbo"),
+             .range = std::pair{5.0, 7.0}});
+  // A second surface coloured by "s" again adds no bar.
+  scene.add({.mesh = triangles({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2}, {0, 2, 1}), .color_by = "s",
+             .range = std::pair{0.0, 2.0}});
+  const int w = 640, h = 480;
+  Framebuffer fb = blank(w, h);
+  draw_annotations(fb, scene, Camera{}, {.scalar_bar = true});
+  for (int i = 0; i < 2; ++i) {
+    const ScalarBarLayout l = scalar_bar_layout(w, h, i);
+    const ColorLut& lut = scene.drawables()[i].lut;
+    const double lo = i == 0 ? 0 : 5, hi = i == 0 ? 2 : 7;
+    const int y = (l.y0 + l.y1) / 2;
+    EXPECT_EQ(fb.pixel((l.x0 + l.x1) / 2, y),
+              unpack(lut.lookup(static_cast<float>(scalar_bar_value(l, lo, hi, y))) | 0xff000000u))
+        << "bar " << i;
+  }
+  // No third bar.
+  const ScalarBarLayout third = scalar_bar_layout(w, h, 2);
+  EXPECT_EQ(fb.pixel((third.x0 + third.x1) / 2, (third.y0 + third.y1) / 2), kBackground);
+  // The bars do not overlap.
+  EXPECT_LT(scalar_bar_layout(w, h, 1).x1, scalar_bar_layout(w, h, 0).x0 - 2 * scalar_bar_layout(w, h).font_px);
+}
+
 TEST(ScalarBar, NeedsAColouredDrawable) {
   Scene scene;
   scene.add({.mesh = triangles({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2})});

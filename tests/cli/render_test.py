@@ -245,12 +245,13 @@ class Render(unittest.TestCase):
         run(*common, "-o", bar)
         self.assertEqual(png_pixels(bar)[2], plain_rows)
         self.assertEqual(covered(png_pixels(bar)[2], background), n_plain)
-        # With the bar, only more pixels differ from the background, all in the right third.
+        # With the bar, only more pixels differ from the background, all in the right half
+        # (at 160x120 the text's least size, 12 px, and the range labels take that much).
         run(*common, "--scalar-bar", "--scalar-bar-title", "Gauss", "-o", bar)
         w, h, rows = png_pixels(bar)
         self.assertGreater(covered(rows, background), n_plain + 200)
         for y in range(h):
-            for x in range(0, 2 * w // 3):
+            for x in range(0, w // 2):
                 self.assertEqual(rows[y][4 * x:4 * x + 4], plain_rows[y][4 * x:4 * x + 4], (x, y))
         # The triad changes only the bottom-left corner; the box adds lines.
         triad = work("triad.png")
