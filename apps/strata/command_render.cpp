@@ -1,5 +1,5 @@
 // strata render IN [--boundary] [--contour F=v1,v2]... [--slice o,n]... [--texture-slice o,n]...
-//               [--color-by F] ... -o OUT.png
+//               [--color-by F] [--color-by-boundary F] [--color-by-contour F] [--color-by-slice F] ... -o OUT.png
 //               [--scalar-bar [--scalar-bar-title T]] [--axes] [--bounding-box]
 // strata render SCENE.json -o OUT.png
 //
@@ -45,6 +45,10 @@ struct RenderCommand {
   bool boundary = false, edges = false, wireframe = false, ssaa = false, json = false, parallel = false;
   std::vector<std::string> contours, slices, texture_slices;
   std::string color_by, colormap = "viridis", range, size = "1280x1024";
+  // Per object: a field (and map) for the boundary, the contours or the slices alone, over
+  // --color-by and --colormap.
+  std::string color_by_boundary, color_by_contour, color_by_slice;
+  std::string colormap_boundary, colormap_contour, colormap_slice;
   std::string background = "0.32,0.34,0.43", color = "1,1,1", edge_color = "0,0,0", shading = "phong";
   int component = 0, frames = 1;
   float line_width = 1;
@@ -157,8 +161,17 @@ insitu::ObjectSpec style(const RenderCommand& o) {
   return s;
 }
 
+/// An object's own colouring flags over the shared ones.
+void colour_object(insitu::ObjectSpec& s, const std::string& color_by, const std::string& colormap) {
+  if (!color_by.empty()) s.color_by = color_by;
+  if (!colormap.empty()) s.colormap = colormap;
+}
+
 void annotations_from_flags(const RenderCommand& o, insitu::SceneSpec& spec) {
-  if (o.scalar_bar && o.color_by.empty()) fail("--scalar-bar needs --color-by FIELD (the bar shows that field's map)");
+  bool coloured = false;
+  for (const auto& object : spec.objects) coloured |= !object.color_by.empty();
+  if (o.scalar_bar && !coloured)
+    fail("--scalar-bar needs --color-by FIELD (the bar shows that field's map)");
   if (!o.scalar_bar_title.empty() && !o.scalar_bar) fail("--scalar-bar-title needs --scalar-bar");
   spec.annotations.scalar_bar = o.scalar_bar;
   spec.annotations.scalar_bar_title = o.scalar_bar_title;
@@ -180,6 +193,7 @@ insitu::SceneSpec scene_from_flags(const RenderCommand& o) {
     insitu::ObjectSpec b = base;
     b.name = o.boundary ? "--boundary" : o.input;
     b.source = o.boundary ? insitu::ObjectSpec::Source::Boundary : insitu::ObjectSpec::Source::Auto;
+    colour_object(b, o.color_by_boundary, o.colormap_boundary);
     spec.objects.push_back(b);
   }
   for (const auto& text : o.contours) {
@@ -187,6 +201,7 @@ insitu::SceneSpec scene_from_flags(const RenderCommand& o) {
     c.name = "--contour " + text;
     c.source = insitu::ObjectSpec::Source::Contour;
     std::tie(c.contour_field, c.contour_values) = parse_contour(text);
+    colour_object(c, o.color_by_contour, o.colormap_contour);
     spec.objects.push_back(c);
   }
   if (!o.slices.empty()) {
@@ -197,6 +212,7 @@ insitu::SceneSpec scene_from_flags(const RenderCommand& o) {
       fail("--slice-opacity: {} is not in (0, 1] (1 is opaque)", o.slice_opacity);
     sl.opacity = o.slice_opacity;
     for (const auto& p : o.slices) sl.slices.push_back(parse_plane(p, "--slice"));
+    colour_object(sl, o.color_by_slice, o.colormap_slice);
     spec.objects.push_back(sl);
   }
   if (!o.texture_slices.empty()) {
@@ -375,6 +391,12 @@ void add_render_command(CLI::App& app) {
                   "for more)")
       ->take_all();
   cmd->add_option("--color-by", o->color_by, "Point or cell field to colour the surfaces by");
+  cmd->add_option("--color-by-boundary", o->color_by_boundary, "Field to colour the boundary by (over --color-by)");
+  cmd->add_option("--color-by-contour", o->color_by_contour, "Field to colour the isosurfaces by (over --color-by)");
+  cmd->add_option("--color-by-slice", o->color_by_slice, "Field to colour the slices by (over --color-by)");
+  cmd->add_option("--colormap-boundary", o->colormap_boundary, "Colour map of the boundary (over --colormap)");
+  cmd->add_option("--colormap-contour", o->colormap_contour, "Colour map of the isosurfaces (over --colormap)");
+  cmd->add_option("--colormap-slice", o->colormap_slice, "Colour map of the slices (over --colormap)");
   cmd->add_option("--component", o->component, "Component of a vector field (-1: magnitude)")->capture_default_str();
   cmd->add_option("--colormap", o->colormap, "viridis, cool-warm, turbo, jet, inferno, ..., a ParaView preset name (\"Cool to Warm\"), or a ParaView .json")
       ->capture_default_str();

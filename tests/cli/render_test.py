@@ -124,6 +124,29 @@ class Render(unittest.TestCase):
             self.assertEqual(r.returncode, 2, r.stderr)
             self.assertIn(f"did you mean '{near}'", r.stderr)
 
+    def test_per_object_colouring_flags(self):
+        def centre(*flags):
+            out = work("per_object.png")
+            run("render", self.box, "--slice", "0.5,0.5,0.5,0,0,1", "--size", "32x24", "-o", out, *flags)
+            w, h, rows = png_pixels(out)
+            return tuple(rows[h // 2][4 * (w // 2):4 * (w // 2) + 3])
+        # The slice alone coloured (the shared colouring is none: white).
+        self.assertEqual(centre(), (255, 255, 255))
+        self.assertEqual(centre("--color-by-slice", "gauss", "--range", "10,11"), (68, 1, 84))
+        self.assertEqual(centre("--color-by-slice", "gauss", "--colormap-slice", "X Ray", "--range", "10,11"),
+                         (255, 255, 255))
+        # Over the shared --color-by: the slice's own map wins.
+        self.assertEqual(centre("--color-by", "gauss", "--colormap-slice", "Black-Body Radiation", "--range", "10,11"),
+                         (0, 0, 0))
+        # A contour coloured by another field, with a bar for each field shown.
+        run("render", self.box, "--boundary", "--color-by-boundary", "gauss", "--contour", "gauss=0.5",
+            "--color-by-contour", "distance", "--clip", "0.5,0.5,0.5,-1,0,0", "--scalar-bar", "--size", "200x150",
+            "-o", work("two_fields.png"))
+        r = run("render", self.box, "--contour", "gauss=0.5", "--color-by-contour", "nosuch", "-o", work("x.png"),
+                check=False)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("nosuch", r.stderr)
+
     def test_background_is_exact_and_corners_empty(self):
         out = work("shell.png")
         run("render", self.shell, "--size", "80x60", "--background", "#102030", "-o", out)
