@@ -170,8 +170,7 @@ void colour_object(insitu::ObjectSpec& s, const std::string& color_by, const std
 void annotations_from_flags(const RenderCommand& o, insitu::SceneSpec& spec) {
   bool coloured = false;
   for (const auto& object : spec.objects) coloured |= !object.color_by.empty();
-  if (o.scalar_bar && !coloured)
-    fail("--scalar-bar needs --color-by FIELD (the bar shows that field's map)");
+  if (o.scalar_bar && !coloured) fail("--scalar-bar needs --color-by FIELD (the bar shows that field's map)");
   if (!o.scalar_bar_title.empty() && !o.scalar_bar) fail("--scalar-bar-title needs --scalar-bar");
   spec.annotations.scalar_bar = o.scalar_bar;
   spec.annotations.scalar_bar_title = o.scalar_bar_title;
@@ -398,10 +397,13 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--colormap-contour", o->colormap_contour, "Colour map of the isosurfaces (over --colormap)");
   cmd->add_option("--colormap-slice", o->colormap_slice, "Colour map of the slices (over --colormap)");
   cmd->add_option("--component", o->component, "Component of a vector field (-1: magnitude)")->capture_default_str();
-  cmd->add_option("--colormap", o->colormap, "viridis, cool-warm, turbo, jet, inferno, ..., a ParaView preset name (\"Cool to Warm\"), or a ParaView .json")
+  cmd->add_option(
+         "--colormap", o->colormap,
+         "viridis, cool-warm, turbo, jet, inferno, ..., a ParaView preset name (\"Cool to Warm\"), or a ParaView .json")
       ->capture_default_str();
   cmd->add_option("--range", o->range, "Scalar range LO,HI of the colour map (default: the field's)");
-  cmd->add_option("--color", o->color, "Solid surface colour: a CSS name (steelblue), #rrggbb or r,g,b in 0..1")->capture_default_str();
+  cmd->add_option("--color", o->color, "Solid surface colour: a CSS name (steelblue), #rrggbb or r,g,b in 0..1")
+      ->capture_default_str();
   cmd->add_flag("--edges", o->edges, "Draw the surfaces with their edges");
   cmd->add_flag("--wireframe", o->wireframe, "Draw only the edges");
   cmd->add_option("--edge-color", o->edge_color, "Edge colour")->capture_default_str();
@@ -434,7 +436,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--azimuth", o->azimuth, "Rotate the camera about the view-up through the focal point (degrees)");
   cmd->add_option("--elevation", o->elevation, "Rotate the camera up about its right axis (degrees)");
   cmd->add_option("--zoom", o->zoom, "Zoom factor (> 1 magnifies)");
-  cmd->add_option("--background", o->background, "Background colour: a CSS name, #rrggbb or r,g,b in 0..1")->capture_default_str();
+  cmd->add_option("--background", o->background, "Background colour: a CSS name, #rrggbb or r,g,b in 0..1")
+      ->capture_default_str();
   cmd->add_flag("--ssaa", o->ssaa, "2x2 supersampling (edges blend with the background)");
   cmd->add_option("--depth", o->depth_output, "Also write the depth buffer as raw float32, rows top to bottom");
   cmd->add_option("--rgba", o->rgba_output, "Also write the image as raw RGBA8 bytes, rows top to bottom");

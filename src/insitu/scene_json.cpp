@@ -238,10 +238,11 @@ void read_style(const SceneValue& n, ObjectSpec& o) {
 }
 
 ObjectSpec read_object(const SceneValue& n, const std::string& what, const std::string& base_dir) {
-  n.expect_object({"input", "boundary", "contour", "slice", "texture_slice", "clip", "mode", "shrink_factor",
-                   "partition_field", "color_by", "component", "colormap", "range", "color", "edge_color", "line_width",
-                   "opacity", "shading", "cull_back_faces", "lighting", "ambient", "diffuse", "specular",
-                   "specular_power", "feature_angle"});
+  n.expect_object({"input",      "boundary", "contour",       "slice",           "texture_slice",
+                   "clip",       "mode",     "shrink_factor", "partition_field", "color_by",
+                   "component",  "colormap", "range",         "color",           "edge_color",
+                   "line_width", "opacity",  "shading",       "cull_back_faces", "lighting",
+                   "ambient",    "diffuse",  "specular",      "specular_power",  "feature_angle"});
   ObjectSpec o;
   o.name = what + ": " + n.path();
   if (!n.has("input")) n.error("needs \"input\": a mesh file");

@@ -148,10 +148,13 @@ TEST(ScalarBar, OneBarPerColouredField) {
              .range = std::pair{0.0, 2.0}});
   mesh::Mesh other = triangles({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2}, {0, 2, 1});
   other.add_field({"t", mesh::Association::Point, DataArray::owned(std::vector<float>{5, 6, 7})});
-  scene.add({.mesh = std::move(other), .color_by = "t", .color_map = ColorMap::builtin("turbo"),
+  scene.add({.mesh = std::move(other),
+             .color_by = "t",
+             .color_map = ColorMap::builtin("turbo"),
              .range = std::pair{5.0, 7.0}});
   // A second surface coloured by "s" again adds no bar.
-  scene.add({.mesh = triangles({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2}, {0, 2, 1}), .color_by = "s",
+  scene.add({.mesh = triangles({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2}, {0, 2, 1}),
+             .color_by = "s",
              .range = std::pair{0.0, 2.0}});
   const int w = 640, h = 480;
   Framebuffer fb = blank(w, h);

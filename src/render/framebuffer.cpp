@@ -20,8 +20,8 @@ namespace strata::render {
 
 Rgba8 parse_color(const std::string& text, const std::string& what) {
   auto bad = [&]() -> Rgba8 {
-    fail("{}: '{}' is not a colour (use a CSS name such as steelblue, #rrggbb, or r,g,b with components in 0..1)",
-         what, text);
+    fail("{}: '{}' is not a colour (use a CSS name such as steelblue, #rrggbb, or r,g,b with components in 0..1)", what,
+         text);
   };
   // A CSS name: letters only.
   if (!text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isalpha(c); })) {

@@ -169,7 +169,8 @@ constexpr std::array<CssColor, 148> kCssColors{{
 
 std::optional<Rgba8> css_color(std::string_view name) {
   std::string lower(name);
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   const auto it = std::lower_bound(kCssColors.begin(), kCssColors.end(), lower,
                                    [](const CssColor& c, const std::string& n) { return c.name < n; });
   if (it == kCssColors.end() || it->name != lower) return std::nullopt;
