@@ -8,35 +8,17 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "core/nearest_names.hpp"
+
 namespace strata::cli {
 namespace {
 
-/// Levenshtein distance: insertions, deletions and substitutions.
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 /// The candidate nearest to `given`, if it is near enough to be what was meant (a third of
-/// the letters wrong, at least two, or `given` a prefix of it).
+/// the letters wrong, at least two, or `given` a prefix of it): core/nearest_names.hpp.
 std::optional<std::string> nearest(const std::string& given, const std::vector<std::string>& candidates) {
-  std::optional<std::string> best;
-  std::size_t best_distance = std::max<std::size_t>(2, given.size() / 3) + 1;
-  for (const auto& c : candidates) {
-    const std::size_t d = c.starts_with(given) ? 1 : edit_distance(given, c);
-    if (d < best_distance) best = c, best_distance = d;
-  }
-  return best;
+  const std::vector<std::string> near = nearest_names(given, candidates, 1);
+  if (near.empty()) return std::nullopt;
+  return near.front();
 }
 
 /// The subcommands of `app` that can be named.
