@@ -106,6 +106,19 @@ TEST(SceneJson, ReadsLightingOverParaViewsDefaults) {
               HasSubstr("objects[0].specular: 2 is not in 0..1"));
 }
 
+TEST(SceneJson, ReadsCssColoursAndTheFeatureAngle) {
+  const SceneSpec s = parse_scene_json(
+      R"({"background": "white", "objects": [{"input": "a.vtu", "color": "SteelBlue", "feature_angle": 45}]})",
+      "scene.json");
+  EXPECT_EQ(s.background, (Rgba8{255, 255, 255, 255}));
+  EXPECT_EQ(s.objects[0].color, (Rgba8{70, 130, 180, 255}));
+  EXPECT_EQ(s.objects[0].feature_angle, 45);
+  EXPECT_EQ(parse_scene_json(R"({"objects": [{"input": "a.vtu"}]})", "scene.json").objects[0].feature_angle, 30);
+  EXPECT_THAT(error_of(R"({"objects": [{"input": "a", "feature_angle": 200}]})"),
+              HasSubstr("objects[0].feature_angle: 200 is not in 0..180 degrees"));
+  EXPECT_THAT(error_of(R"({"objects": [{"input": "a", "color": "stelblue"}]})"), HasSubstr("did you mean 'steelblue'"));
+}
+
 TEST(SceneJson, ErrorsNameTheKeyPath) {
   EXPECT_THAT(error_of(R"({"objects": [{"input": "a.vtu", "colour": "#fff"}]})"),
               HasSubstr("scene.json: objects[0].colour: unknown key (known: input,"));
