@@ -4,6 +4,7 @@
 // is meant to move pixels, and look at the images before committing them. Tolerance:
 // render/golden_support.hpp.
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -124,6 +125,40 @@ TEST_F(GoldenModes, HexBoxFacesShadeFlat) {
   }
   EXPECT_GT(covered, fb.width() * fb.height() / 5);
   EXPECT_EQ(off, 0) << "of " << covered << " pixels, " << counts.size() << " colours";
+}
+
+/// A shell clipped through its centre, seen face-on from the cut: the cut is one flat
+/// colour up to its rims (before feature normals, the rims' normals were averaged with the
+/// spheres' and shaded the cut's edges dark, and with specular light, in white specks).
+TEST_F(GoldenModes, ClippedShellsCutIsFlatUpToItsRims) {
+  const std::string shell = (dir_ / "shell.vtu").string();
+  io::write_mesh(mesh::generate_shell(8, 4), shell);
+  SceneSpec s;
+  s.width = 96;
+  s.height = 96;
+  s.camera.position = Vec3d{5, 0, 0};
+  s.camera.focal_point = Vec3d{0, 0, 0};
+  s.camera.view_up = Vec3d{0, 0, 1};
+  ObjectSpec o;
+  o.input = shell;
+  o.color = {200, 200, 200, 255};
+  o.clip = {filters::Plane{{0, 0, 0}, {-1, 0, 0}}};
+  s.objects.push_back(o);
+  const BuiltScene b = build_scene(s);
+  const Framebuffer fb = Renderer().render(b.scene, b.camera, b.options);
+  // The cut is the annulus 0.55 < r < 1, about 19.7 to 35.8 pixels from the centre (30
+  // degrees of view at distance 5); inside it the inner sphere shows through the hole.
+  int covered = 0, off = 0;
+  for (int y = 0; y < fb.height(); ++y)
+    for (int x = 0; x < fb.width(); ++x) {
+      const double r = std::hypot(x + 0.5 - 48, y + 0.5 - 48);
+      if (r < 21 || r > 34.5) continue;
+      const render::Rgba8 c = fb.pixel(x, y);
+      ++covered;
+      off += std::abs(c.r - 200) > 2 || std::abs(c.g - 200) > 2 || std::abs(c.b - 200) > 2;
+    }
+  EXPECT_GT(covered, 1500);
+  EXPECT_EQ(off, 0) << "of " << covered << " pixels";
 }
 
 }  // namespace scene_golden_test
