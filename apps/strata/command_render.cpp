@@ -1,5 +1,5 @@
 // strata render IN [--boundary] [--contour F=v1,v2]... [--slice o,n]... [--texture-slice o,n]...
-//               [--color-by F] ... -o OUT.png
+//               [--color-by F] [--color-by-boundary F] [--color-by-contour F] [--color-by-slice F] ... -o OUT.png
 //               [--scalar-bar [--scalar-bar-title T]] [--axes] [--bounding-box]
 // strata render SCENE.json -o OUT.png
 //
@@ -45,6 +45,10 @@ struct RenderCommand {
   bool boundary = false, edges = false, wireframe = false, ssaa = false, json = false, parallel = false;
   std::vector<std::string> contours, slices, texture_slices;
   std::string color_by, colormap = "viridis", range, size = "1280x1024";
+  // Per object: a field (and map) for the boundary, the contours or the slices alone, over
+  // --color-by and --colormap.
+  std::string color_by_boundary, color_by_contour, color_by_slice;
+  std::string colormap_boundary, colormap_contour, colormap_slice;
   std::string background = "0.32,0.34,0.43", color = "1,1,1", edge_color = "0,0,0", shading = "phong";
   int component = 0, frames = 1;
   float line_width = 1;
@@ -60,6 +64,10 @@ struct RenderCommand {
   // Distributed runs (mpiexec): scene key "parallel".
   std::string mode = "auto", composite = "auto", partition_method = "auto", partition_weights;
   int radix_k = 4;
+  // Lighting (scene keys "ambient", "diffuse", "specular", "lighting"): ParaView's defaults.
+  double ambient = 0, diffuse = 1, specular = 0, specular_power = 100;
+  bool no_lighting = false;
+  double feature_angle = 30;
 };
 
 Vec3d parse_vec3(const std::string& text, const std::string& what) {
@@ -135,11 +143,34 @@ insitu::ObjectSpec style(const RenderCommand& o) {
   s.clip_mode = o.clip_mode == "element" ? filters::ClipOptions::Element : filters::ClipOptions::Exact;
   s.clip_inside_out = o.clip_inside_out;
   s.cull_back_faces = o.cull;
+  if (!(o.feature_angle >= 0 && o.feature_angle <= 180))
+    fail("--feature-angle: {} is not in 0..180 degrees", o.feature_angle);
+  s.feature_angle = o.feature_angle;
+  if (o.no_lighting) {
+    s.material = render::Material::unlit();
+  } else {
+    auto coefficient = [](double v, const char* flag, double most) {
+      if (!(v >= 0 && v <= most)) fail("{}: {} is not in 0..{}", flag, v, most);
+      return v;
+    };
+    s.material.ambient = coefficient(o.ambient, "--ambient", 1);
+    s.material.diffuse = coefficient(o.diffuse, "--diffuse", 1);
+    s.material.specular = coefficient(o.specular, "--specular", 1);
+    s.material.specular_power = coefficient(o.specular_power, "--specular-power", 1000);
+  }
   return s;
 }
 
+/// An object's own colouring flags over the shared ones.
+void colour_object(insitu::ObjectSpec& s, const std::string& color_by, const std::string& colormap) {
+  if (!color_by.empty()) s.color_by = color_by;
+  if (!colormap.empty()) s.colormap = colormap;
+}
+
 void annotations_from_flags(const RenderCommand& o, insitu::SceneSpec& spec) {
-  if (o.scalar_bar && o.color_by.empty()) fail("--scalar-bar needs --color-by FIELD (the bar shows that field's map)");
+  bool coloured = false;
+  for (const auto& object : spec.objects) coloured |= !object.color_by.empty();
+  if (o.scalar_bar && !coloured) fail("--scalar-bar needs --color-by FIELD (the bar shows that field's map)");
   if (!o.scalar_bar_title.empty() && !o.scalar_bar) fail("--scalar-bar-title needs --scalar-bar");
   spec.annotations.scalar_bar = o.scalar_bar;
   spec.annotations.scalar_bar_title = o.scalar_bar_title;
@@ -161,6 +192,7 @@ insitu::SceneSpec scene_from_flags(const RenderCommand& o) {
     insitu::ObjectSpec b = base;
     b.name = o.boundary ? "--boundary" : o.input;
     b.source = o.boundary ? insitu::ObjectSpec::Source::Boundary : insitu::ObjectSpec::Source::Auto;
+    colour_object(b, o.color_by_boundary, o.colormap_boundary);
     spec.objects.push_back(b);
   }
   for (const auto& text : o.contours) {
@@ -168,6 +200,7 @@ insitu::SceneSpec scene_from_flags(const RenderCommand& o) {
     c.name = "--contour " + text;
     c.source = insitu::ObjectSpec::Source::Contour;
     std::tie(c.contour_field, c.contour_values) = parse_contour(text);
+    colour_object(c, o.color_by_contour, o.colormap_contour);
     spec.objects.push_back(c);
   }
   if (!o.slices.empty()) {
@@ -178,6 +211,7 @@ insitu::SceneSpec scene_from_flags(const RenderCommand& o) {
       fail("--slice-opacity: {} is not in (0, 1] (1 is opaque)", o.slice_opacity);
     sl.opacity = o.slice_opacity;
     for (const auto& p : o.slices) sl.slices.push_back(parse_plane(p, "--slice"));
+    colour_object(sl, o.color_by_slice, o.colormap_slice);
     spec.objects.push_back(sl);
   }
   if (!o.texture_slices.empty()) {
@@ -356,11 +390,20 @@ void add_render_command(CLI::App& app) {
                   "for more)")
       ->take_all();
   cmd->add_option("--color-by", o->color_by, "Point or cell field to colour the surfaces by");
+  cmd->add_option("--color-by-boundary", o->color_by_boundary, "Field to colour the boundary by (over --color-by)");
+  cmd->add_option("--color-by-contour", o->color_by_contour, "Field to colour the isosurfaces by (over --color-by)");
+  cmd->add_option("--color-by-slice", o->color_by_slice, "Field to colour the slices by (over --color-by)");
+  cmd->add_option("--colormap-boundary", o->colormap_boundary, "Colour map of the boundary (over --colormap)");
+  cmd->add_option("--colormap-contour", o->colormap_contour, "Colour map of the isosurfaces (over --colormap)");
+  cmd->add_option("--colormap-slice", o->colormap_slice, "Colour map of the slices (over --colormap)");
   cmd->add_option("--component", o->component, "Component of a vector field (-1: magnitude)")->capture_default_str();
-  cmd->add_option("--colormap", o->colormap, "viridis, cool-warm, turbo, grayscale, blue-to-red, or a ParaView .json")
+  cmd->add_option(
+         "--colormap", o->colormap,
+         "viridis, cool-warm, turbo, jet, inferno, ..., a ParaView preset name (\"Cool to Warm\"), or a ParaView .json")
       ->capture_default_str();
   cmd->add_option("--range", o->range, "Scalar range LO,HI of the colour map (default: the field's)");
-  cmd->add_option("--color", o->color, "Solid surface colour, #rrggbb or r,g,b in 0..1")->capture_default_str();
+  cmd->add_option("--color", o->color, "Solid surface colour: a CSS name (steelblue), #rrggbb or r,g,b in 0..1")
+      ->capture_default_str();
   cmd->add_flag("--edges", o->edges, "Draw the surfaces with their edges");
   cmd->add_flag("--wireframe", o->wireframe, "Draw only the edges");
   cmd->add_option("--edge-color", o->edge_color, "Edge colour")->capture_default_str();
@@ -373,6 +416,17 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--shading", o->shading, "phong (per pixel) or gouraud (per vertex)")
       ->check(CLI::IsMember(render::kShadingNames.names()))
       ->capture_default_str();
+  cmd->add_option("--ambient", o->ambient, "Ambient light term in 0..1 (added to every pixel's colour)")
+      ->capture_default_str();
+  cmd->add_option("--diffuse", o->diffuse, "Diffuse light term in 0..1 (1: a face-on surface shows its map colour)")
+      ->capture_default_str();
+  cmd->add_option("--specular", o->specular, "Specular (white highlight) term in 0..1")->capture_default_str();
+  cmd->add_option("--specular-power", o->specular_power, "Specular exponent (larger: smaller highlights)")
+      ->capture_default_str();
+  cmd->add_flag("--no-lighting", o->no_lighting, "Draw every pixel in its colour-map colour, unlit");
+  cmd->add_option("--feature-angle", o->feature_angle,
+                  "Degrees: a boundary's normals split where faces meet at a larger angle (180: all smooth)")
+      ->capture_default_str();
   cmd->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--camera-position", o->position, "Camera position x,y,z (with --focal-point)");
   cmd->add_option("--focal-point", o->focal_point, "Point the camera looks at, x,y,z");
@@ -382,7 +436,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--azimuth", o->azimuth, "Rotate the camera about the view-up through the focal point (degrees)");
   cmd->add_option("--elevation", o->elevation, "Rotate the camera up about its right axis (degrees)");
   cmd->add_option("--zoom", o->zoom, "Zoom factor (> 1 magnifies)");
-  cmd->add_option("--background", o->background, "Background colour, #rrggbb or r,g,b in 0..1")->capture_default_str();
+  cmd->add_option("--background", o->background, "Background colour: a CSS name, #rrggbb or r,g,b in 0..1")
+      ->capture_default_str();
   cmd->add_flag("--ssaa", o->ssaa, "2x2 supersampling (edges blend with the background)");
   cmd->add_option("--depth", o->depth_output, "Also write the depth buffer as raw float32, rows top to bottom");
   cmd->add_option("--rgba", o->rgba_output, "Also write the image as raw RGBA8 bytes, rows top to bottom");

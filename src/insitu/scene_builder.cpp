@@ -12,6 +12,7 @@
 #include "filters/calculator.hpp"
 #include "filters/contour.hpp"
 #include "filters/edges.hpp"
+#include "filters/feature_normals.hpp"
 #include "filters/glyph.hpp"
 #include "filters/recenter.hpp"
 #include "filters/shrink.hpp"
@@ -312,6 +313,7 @@ render::Drawable make_drawable(const mesh::Mesh& input, const ObjectSpec& o, Ext
   d.line_width = o.line_width;
   d.opacity = o.opacity;
   d.shading = o.shading;
+  d.material = o.material;
   d.cull_back_faces = o.cull_back_faces;
   // Loaded even when unused, so that a misspelt map is reported, not ignored.
   render::ColorMap color_map = render::ColorMap::from_name_or_file(o.colormap);
@@ -380,6 +382,7 @@ void add_texture_slices(const mesh::Mesh& input, const ObjectSpec& o, const Scen
     d.color_map = color_map;
     d.range = range;
     d.shading = o.shading;
+    d.material = o.material;
     out.scene.add(std::move(d));
   }
 }
@@ -502,6 +505,10 @@ BuiltScene build_scene(const SceneSpec& spec, const SceneContext& context) {
       const bool volume =
           dimension == 3 && (o.source == ObjectSpec::Source::Auto || o.source == ObjectSpec::Source::Boundary);
       Extracted x = volume ? extract_volume(input, o, run) : extract_surface(input, o, run);
+      // The faces of cells meet at sharp edges (a box's, a clip's rim): split the normals
+      // there, after the seams' normals are finished (the split points are not shared).
+      if (volume && o.mode != ObjectMode::Shrink)
+        x.surface = run([&](auto* r) { return filters::split_feature_normals(x.surface, {o.feature_angle}, r); });
       out.scene.add(make_drawable(input, o, std::move(x), spec, out, context));
     } catch (const parallel::RemoteError&) {
       throw;  // another rank's, agreed already: passed on as it is, or the ranks fall out of step

@@ -108,6 +108,11 @@ struct ObjectSpec {
   float opacity = 1;  ///< in (0, 1]; below 1 the surface is transparent (edges stay opaque)
   render::Shading shading = render::Shading::Phong;
   bool cull_back_faces = false;  ///< skip triangles facing away (closed, outward-wound surfaces)
+  /// The headlight's terms (ParaView's defaults: a face-on surface shows its map colour).
+  render::Material material{};
+  /// Degrees: a boundary's (or clipped volume's) normals split where faces meet at a larger
+  /// angle, so sharp edges stay sharp (vtkPolyDataNormals' 30); 180 keeps every normal smooth.
+  double feature_angle = 30;
 };
 
 /// The camera as vtkCamera is driven: explicit position and focal point, or fitted to the

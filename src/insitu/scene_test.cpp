@@ -85,6 +85,40 @@ TEST(SceneJson, ReadsEveryKey) {
   EXPECT_EQ(s.objects[3].partition_field, "rank");
 }
 
+TEST(SceneJson, ReadsLightingOverParaViewsDefaults) {
+  const SceneSpec s = parse_scene_json(R"({"objects": [
+    {"input": "a.vtu"},
+    {"input": "a.vtu", "specular": 0.3, "ambient": 0.1, "diffuse": 0.8, "specular_power": 20},
+    {"input": "a.vtu", "lighting": false}]})",
+                                       "scene.json");
+  const Material& plain = s.objects[0].material;
+  EXPECT_EQ(plain.ambient, 0);
+  EXPECT_EQ(plain.diffuse, 1);
+  EXPECT_EQ(plain.specular, 0);
+  const Material& shiny = s.objects[1].material;
+  EXPECT_EQ(shiny.specular, 0.3);
+  EXPECT_EQ(shiny.ambient, 0.1);
+  EXPECT_EQ(shiny.diffuse, 0.8);
+  EXPECT_EQ(shiny.specular_power, 20);
+  EXPECT_EQ(s.objects[2].material.ambient, 1);
+  EXPECT_EQ(s.objects[2].material.diffuse, 0);
+  EXPECT_THAT(error_of(R"({"objects": [{"input": "a", "specular": 2}]})"),
+              HasSubstr("objects[0].specular: 2 is not in 0..1"));
+}
+
+TEST(SceneJson, ReadsCssColoursAndTheFeatureAngle) {
+  const SceneSpec s = parse_scene_json(
+      R"({"background": "white", "objects": [{"input": "a.vtu", "color": "SteelBlue", "feature_angle": 45}]})",
+      "scene.json");
+  EXPECT_EQ(s.background, (Rgba8{255, 255, 255, 255}));
+  EXPECT_EQ(s.objects[0].color, (Rgba8{70, 130, 180, 255}));
+  EXPECT_EQ(s.objects[0].feature_angle, 45);
+  EXPECT_EQ(parse_scene_json(R"({"objects": [{"input": "a.vtu"}]})", "scene.json").objects[0].feature_angle, 30);
+  EXPECT_THAT(error_of(R"({"objects": [{"input": "a", "feature_angle": 200}]})"),
+              HasSubstr("objects[0].feature_angle: 200 is not in 0..180 degrees"));
+  EXPECT_THAT(error_of(R"({"objects": [{"input": "a", "color": "stelblue"}]})"), HasSubstr("did you mean 'steelblue'"));
+}
+
 TEST(SceneJson, ErrorsNameTheKeyPath) {
   EXPECT_THAT(error_of(R"({"objects": [{"input": "a.vtu", "colour": "#fff"}]})"),
               HasSubstr("scene.json: objects[0].colour: unknown key (known: input,"));

@@ -86,6 +86,67 @@ class Render(unittest.TestCase):
         self.assertEqual((w, h), (96, 64))
         self.assertGreater(covered(rows, (82, 87, 110)), 0.1 * w * h)
 
+    def test_face_on_surface_shows_the_maps_end_colours(self):
+        # A slice facing the camera, its range set above (then below) every value: each pixel
+        # shows viridis' minimum (then maximum), exactly as the scalar bar does, within 2 levels.
+        for rng, want in (("10,11", (68, 1, 84)), ("-11,-10", (253, 231, 37))):
+            out = work("face_on.png")
+            run("render", self.box, "--slice", "0.5,0.5,0.5,0,0,1", "--color-by", "gauss", "--range", rng,
+                "--size", "64x48", "-o", out)
+            w, h, rows = png_pixels(out)
+            got = tuple(rows[h // 2][4 * (w // 2):4 * (w // 2) + 3])
+            for g, e in zip(got, want):
+                self.assertLessEqual(abs(g - e), 2, f"range {rng}: {got} is not {want}")
+        # Lighting is a choice: specular adds white, --no-lighting shows the colour unlit.
+        out = work("face_on_shiny.png")
+        run("render", self.box, "--slice", "0.5,0.5,0.5,0,0,1", "--color-by", "gauss", "--range", "10,11",
+            "--specular", "0.2", "--size", "64x48", "-o", out)
+        w, h, rows = png_pixels(out)
+        self.assertEqual(tuple(rows[h // 2][4 * (w // 2):4 * (w // 2) + 3]), (68 + 51, 1 + 51, 84 + 51))
+        r = run("render", self.box, "--specular", "3", "-o", work("x.png"), check=False)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("--specular", r.stderr)
+
+    def test_paraview_preset_names_and_css_colours(self):
+        def centre(*flags):
+            out = work("names.png")
+            run("render", self.box, "--slice", "0.5,0.5,0.5,0,0,1", "--size", "32x24", "-o", out, *flags)
+            w, h, rows = png_pixels(out)
+            return tuple(rows[h // 2][4 * (w // 2):4 * (w // 2) + 3])
+        # X Ray runs white to black; below its range a face-on slice is white.
+        self.assertEqual(centre("--color-by", "gauss", "--colormap", "X Ray", "--range", "10,11"), (255, 255, 255))
+        self.assertEqual(centre("--color-by", "gauss", "--colormap", "black-body radiation", "--range", "10,11"),
+                         (0, 0, 0))
+        self.assertEqual(centre("--color", "steelblue"), (70, 130, 180))
+        self.assertEqual(centre("--color", "#ff8000"), (255, 128, 0))
+        for flag, bad, near in (("--color", "stelblue", "steelblue"), ("--colormap", "Cool to Warn", "Cool to Warm")):
+            r = run("render", self.box, "--color-by", "gauss", flag, bad, "-o", work("x.png"), check=False)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn(f"did you mean '{near}'", r.stderr)
+
+    def test_per_object_colouring_flags(self):
+        def centre(*flags):
+            out = work("per_object.png")
+            run("render", self.box, "--slice", "0.5,0.5,0.5,0,0,1", "--size", "32x24", "-o", out, *flags)
+            w, h, rows = png_pixels(out)
+            return tuple(rows[h // 2][4 * (w // 2):4 * (w // 2) + 3])
+        # The slice alone coloured (the shared colouring is none: white).
+        self.assertEqual(centre(), (255, 255, 255))
+        self.assertEqual(centre("--color-by-slice", "gauss", "--range", "10,11"), (68, 1, 84))
+        self.assertEqual(centre("--color-by-slice", "gauss", "--colormap-slice", "X Ray", "--range", "10,11"),
+                         (255, 255, 255))
+        # Over the shared --color-by: the slice's own map wins.
+        self.assertEqual(centre("--color-by", "gauss", "--colormap-slice", "Black-Body Radiation", "--range", "10,11"),
+                         (0, 0, 0))
+        # A contour coloured by another field, with a bar for each field shown.
+        run("render", self.box, "--boundary", "--color-by-boundary", "gauss", "--contour", "gauss=0.5",
+            "--color-by-contour", "distance", "--clip", "0.5,0.5,0.5,-1,0,0", "--scalar-bar", "--size", "200x150",
+            "-o", work("two_fields.png"))
+        r = run("render", self.box, "--contour", "gauss=0.5", "--color-by-contour", "nosuch", "-o", work("x.png"),
+                check=False)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("nosuch", r.stderr)
+
     def test_background_is_exact_and_corners_empty(self):
         out = work("shell.png")
         run("render", self.shell, "--size", "80x60", "--background", "#102030", "-o", out)
@@ -207,12 +268,13 @@ class Render(unittest.TestCase):
         run(*common, "-o", bar)
         self.assertEqual(png_pixels(bar)[2], plain_rows)
         self.assertEqual(covered(png_pixels(bar)[2], background), n_plain)
-        # With the bar, only more pixels differ from the background, all in the right third.
+        # With the bar, only more pixels differ from the background, all in the right half
+        # (at 160x120 the text's least size, 12 px, and the range labels take that much).
         run(*common, "--scalar-bar", "--scalar-bar-title", "Gauss", "-o", bar)
         w, h, rows = png_pixels(bar)
         self.assertGreater(covered(rows, background), n_plain + 200)
         for y in range(h):
-            for x in range(0, 2 * w // 3):
+            for x in range(0, w // 2):
                 self.assertEqual(rows[y][4 * x:4 * x + 4], plain_rows[y][4 * x:4 * x + 4], (x, y))
         # The triad changes only the bottom-left corner; the box adds lines.
         triad = work("triad.png")
