@@ -11,13 +11,13 @@ namespace {
 
 /// A seam vertex, named the same on every rank: a boundary vertex by its global point id
 /// (b = c = -1), a contour vertex by its edge's two global point ids and the isovalue's index.
-struct Key {
+struct EdgeKey {
   std::int64_t a, b, c;
-  friend bool operator==(const Key&, const Key&) = default;
+  friend bool operator==(const EdgeKey&, const EdgeKey&) = default;
 };
 
-struct KeyHash {
-  std::size_t operator()(const Key& k) const {
+struct EdgeKeyHash {
+  std::size_t operator()(const EdgeKey& k) const {
     // splitmix64 steps: the same on every rank, unlike std::hash's unspecified mixing.
     auto mix = [](std::uint64_t x) {
       x += 0x9e3779b97f4a7c15ull;
@@ -31,17 +31,17 @@ struct KeyHash {
 };
 
 struct Partial {
-  Key key;
+  EdgeKey key;
   double n[3];
 };
 
 /// Replaces each sum by the sum over all ranks of the sums with the same key.
-void exchange_sums(const Communicator& comm, const std::vector<Key>& keys, std::vector<Vec3d>& sums) {
+void exchange_sums(const Communicator& comm, const std::vector<EdgeKey>& keys, std::vector<Vec3d>& sums) {
   const int p = comm.size();
   std::vector<std::vector<Partial>> to(static_cast<std::size_t>(p));
   std::vector<std::vector<std::size_t>> origin(static_cast<std::size_t>(p));
   for (std::size_t i = 0; i < keys.size(); ++i) {
-    const auto home = KeyHash{}(keys[i]) % static_cast<std::size_t>(p);
+    const auto home = EdgeKeyHash{}(keys[i]) % static_cast<std::size_t>(p);
     to[home].push_back({keys[i], {sums[i].x, sums[i].y, sums[i].z}});
     origin[home].push_back(i);
   }
@@ -50,7 +50,7 @@ void exchange_sums(const Communicator& comm, const std::vector<Key>& keys, std::
   const auto in = comm.alltoall(out);
 
   // At the home: totals, added in rank order (deterministic), then one reply per request.
-  std::unordered_map<Key, Vec3d, KeyHash> total;
+  std::unordered_map<EdgeKey, Vec3d, EdgeKeyHash> total;
   std::vector<std::vector<Partial>> requests(static_cast<std::size_t>(p));
   for (int r = 0; r < p; ++r) {
     requests[r] = from_bytes<Partial>(in[r]);
@@ -73,7 +73,7 @@ void exchange_sums(const Communicator& comm, const std::vector<Key>& keys, std::
 
 /// The seam vertices of a boundary surface: those on shared points.
 void boundary_seams(const mesh::Mesh& surface, const SeamPoints& seams, std::vector<std::size_t>& vertices,
-                    std::vector<Key>& keys, std::vector<Vec3d>& sums) {
+                    std::vector<EdgeKey>& keys, std::vector<Vec3d>& sums) {
   const mesh::Field* ids = surface.fields().find(kGlobalPointIds, mesh::Association::Point);
   if (!ids) fail("seam normals: the boundary surface lacks '{}'", kGlobalPointIds);
   std::unordered_set<std::int64_t> shared;
@@ -91,7 +91,7 @@ void boundary_seams(const mesh::Mesh& surface, const SeamPoints& seams, std::vec
 
 /// The seam vertices of a contour: those on edges between two shared points.
 void contour_seams(const mesh::Mesh& surface, const SeamPoints& seams, std::vector<std::size_t>& vertices,
-                   std::vector<Key>& keys, std::vector<Vec3d>& sums) {
+                   std::vector<EdgeKey>& keys, std::vector<Vec3d>& sums) {
   const mesh::Field* ends = surface.fields().find("EdgeEnds", mesh::Association::Point);
   const mesh::Field* partial = surface.fields().find("NormalSums", mesh::Association::Point);
   if (!ends || !partial) fail("seam normals: the contour was extracted without seam keys");
@@ -115,7 +115,7 @@ void contour_seams(const mesh::Mesh& surface, const SeamPoints& seams, std::vect
 void finish_seam_normals(const Communicator& comm, mesh::Mesh& surface, SurfaceOrigin origin,
                          const SeamPoints& seams) {
   std::vector<std::size_t> vertices;
-  std::vector<Key> keys;
+  std::vector<EdgeKey> keys;
   std::vector<Vec3d> sums;
   if (surface.point_count() == 0)
     ;  // nothing here (a rank without cells may not even have the helper fields); still collective
