@@ -3,21 +3,10 @@
 the same filters in a "pipeline" (Ascent's filter form), with errors naming the key path.
 
 usage: field_filters_test.py --strata PATH --workdir DIR"""
-import argparse, json, os, subprocess, sys, unittest
+import argparse, json, os, sys, unittest
 
-ARGS = None
-
-
-def run(*args, check=True):
-    r = subprocess.run([ARGS.strata, *args], capture_output=True, text=True, timeout=300)
-    if check and r.returncode != 0:
-        raise AssertionError(f"strata {' '.join(args)} exited {r.returncode}: {r.stderr}")
-    return r
-
-
-def work(name):
-    os.makedirs(ARGS.workdir, exist_ok=True)
-    return os.path.join(ARGS.workdir, name)
+import render_test
+from render_test import run, work
 
 
 def info(path):
@@ -97,5 +86,5 @@ if __name__ == "__main__":
     parser = argparse.ArgumentParser()
     parser.add_argument("--strata", required=True)
     parser.add_argument("--workdir", required=True)
-    ARGS, rest = parser.parse_known_args()
+    render_test.ARGS, rest = parser.parse_known_args()
     unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)

@@ -4,25 +4,14 @@ pieces gives what it gives on the .vtu they were cut from. And the fields a user
 go through the filters: slices and contours carry cell fields, contours every field.
 
 usage: pieces_test.py --strata PATH --workdir DIR"""
-import argparse, json, os, subprocess, sys, unittest
+import argparse, json, os, sys, unittest
 
-ARGS = None
-
-
-def run(*args):
-    r = subprocess.run([ARGS.strata, *args], capture_output=True, text=True, timeout=300)
-    if r.returncode != 0:
-        raise AssertionError(f"strata {' '.join(args)} exited {r.returncode}: {r.stderr}")
-    return r
+import render_test
+from render_test import run, work
 
 
 def report(*args):
     return json.loads(run(*args, "--json").stdout)
-
-
-def work(name):
-    os.makedirs(ARGS.workdir, exist_ok=True)
-    return os.path.join(ARGS.workdir, name)
 
 
 def fields(path):
@@ -156,5 +145,5 @@ if __name__ == "__main__":
     parser = argparse.ArgumentParser()
     parser.add_argument("--strata", required=True)
     parser.add_argument("--workdir", required=True)
-    ARGS, rest = parser.parse_known_args()
+    render_test.ARGS, rest = parser.parse_known_args()
     unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)
