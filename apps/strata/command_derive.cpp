@@ -38,6 +38,14 @@ struct CalculatorCommand {
   bool cells = false;
 };
 
+// Reads the input, runs `filter(input, report)` on it and reports, as every filter command does.
+template <class Filter>
+void run_filter(const FilterIo& io, Filter&& filter) {
+  const mesh::Mesh input = io::read_mesh(io.input);
+  filters::FilterReport report;
+  finish_filter(io, filter(input, &report), report);
+}
+
 void add_recenter(CLI::App& app, const std::string& name, const std::string& help, mesh::Association from) {
   auto o = std::make_shared<RecenterCommand>();
   CLI::App* cmd = app.add_subcommand(name, help);
@@ -47,13 +55,11 @@ void add_recenter(CLI::App& app, const std::string& name, const std::string& hel
       ->capture_default_str();
   cmd->add_flag("--keep", o->keep, "Keep the fields as they were too (ParaView's Pass Cell/Point Data)");
   cmd->callback([o, from] {
-    const mesh::Mesh input = io::read_mesh(o->io.input);
-    filters::FilterReport report;
     const filters::RecenterOptions options{o->fields, o->keep};
-    finish_filter(o->io,
-                  from == mesh::Association::Cell ? filters::cell_to_point(input, options, &report)
-                                                  : filters::point_to_cell(input, options, &report),
-                  report);
+    run_filter(o->io, [&](const mesh::Mesh& input, filters::FilterReport* report) {
+      return from == mesh::Association::Cell ? filters::cell_to_point(input, options, report)
+                                             : filters::point_to_cell(input, options, report);
+    });
   });
 }
 
@@ -71,9 +77,9 @@ void add_derive_commands(CLI::App& app) {
   warp->add_option("--vector", w->options.vector, "Point field of 2 or 3 components")->required();
   warp->add_option("--scale", w->options.scale, "Scale factor")->capture_default_str();
   warp->callback([w] {
-    const mesh::Mesh input = io::read_mesh(w->io.input);
-    filters::FilterReport report;
-    finish_filter(w->io, filters::warp_by_vector(input, w->options, &report), report);
+    run_filter(w->io, [&](const mesh::Mesh& input, auto* report) {
+      return filters::warp_by_vector(input, w->options, report);
+    });
   });
 
   auto g = std::make_shared<GlyphCommand>();
@@ -86,9 +92,8 @@ void add_derive_commands(CLI::App& app) {
   glyph->add_flag("--fixed-length", g->fixed, "Every arrow --scale long, whatever the vector's length");
   glyph->callback([g] {
     g->options.scale_by_magnitude = !g->fixed;
-    const mesh::Mesh input = io::read_mesh(g->io.input);
-    filters::FilterReport report;
-    finish_filter(g->io, filters::glyphs(input, g->options, &report), report);
+    run_filter(g->io,
+               [&](const mesh::Mesh& input, auto* report) { return filters::glyphs(input, g->options, report); });
   });
 
   auto c = std::make_shared<CalculatorCommand>();
@@ -103,9 +108,8 @@ void add_derive_commands(CLI::App& app) {
   calc->add_flag("--cells", c->cells, "Over cell fields (coordsX/Y/Z: cell centres), giving a cell field");
   calc->callback([c] {
     if (c->cells) c->options.association = mesh::Association::Cell;
-    const mesh::Mesh input = io::read_mesh(c->io.input);
-    filters::FilterReport report;
-    finish_filter(c->io, filters::calculate(input, c->options, &report), report);
+    run_filter(c->io,
+               [&](const mesh::Mesh& input, auto* report) { return filters::calculate(input, c->options, report); });
   });
 }
 

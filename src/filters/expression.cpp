@@ -74,17 +74,23 @@ class ExpressionParser {
   NodePtr sum() {
     NodePtr left = product();
     for (;;) {
-      if (take('+')) left = operation("+", {left, product()});
-      else if (take('-')) left = operation("-", {left, product()});
-      else return left;
+      if (take('+'))
+        left = operation("+", {left, product()});
+      else if (take('-'))
+        left = operation("-", {left, product()});
+      else
+        return left;
     }
   }
   NodePtr product() {
     NodePtr left = unary();
     for (;;) {
-      if (take('*')) left = operation("*", {left, unary()});
-      else if (take('/')) left = operation("/", {left, unary()});
-      else return left;
+      if (take('*'))
+        left = operation("*", {left, unary()});
+      else if (take('/'))
+        left = operation("/", {left, unary()});
+      else
+        return left;
     }
   }
   NodePtr unary() {
@@ -159,28 +165,40 @@ class ExpressionParser {
   std::size_t pos_ = 0;
 };
 
-double apply(std::string_view op, double a, double b) {
-  if (op == "+") return a + b;
-  if (op == "-") return a - b;
-  if (op == "*") return a * b;
-  if (op == "/") return a / b;
-  if (op == "pow") return std::pow(a, b);
-  if (op == "min") return std::min(a, b);
-  if (op == "max") return std::max(a, b);
-  if (op == "neg") return -a;
-  if (op == "sqrt") return std::sqrt(a);
-  if (op == "abs") return std::abs(a);
-  if (op == "exp") return std::exp(a);
-  if (op == "log") return std::log(a);
-  if (op == "log10") return std::log10(a);
-  if (op == "sin") return std::sin(a);
-  if (op == "cos") return std::cos(a);
-  if (op == "tan") return std::tan(a);
-  if (op == "asin") return std::asin(a);
-  if (op == "acos") return std::acos(a);
-  if (op == "atan") return std::atan(a);
-  if (op == "floor") return std::floor(a);
-  return std::ceil(a);  // (the parser admits no other name)
+// The arithmetic of an operation (b is 0 for one argument), looked up once per node rather
+// than once per tuple.
+using Operation = double (*)(double, double);
+Operation operation_of(std::string_view op) {
+  struct Entry {
+    std::string_view name;
+    Operation f;
+  };
+  static constexpr Entry kOperations[] = {
+      {"+", [](double a, double b) { return a + b; }},
+      {"-", [](double a, double b) { return a - b; }},
+      {"*", [](double a, double b) { return a * b; }},
+      {"/", [](double a, double b) { return a / b; }},
+      {"pow", [](double a, double b) { return std::pow(a, b); }},
+      {"min", [](double a, double b) { return std::min(a, b); }},
+      {"max", [](double a, double b) { return std::max(a, b); }},
+      {"neg", [](double a, double) { return -a; }},
+      {"sqrt", [](double a, double) { return std::sqrt(a); }},
+      {"abs", [](double a, double) { return std::abs(a); }},
+      {"exp", [](double a, double) { return std::exp(a); }},
+      {"log", [](double a, double) { return std::log(a); }},
+      {"log10", [](double a, double) { return std::log10(a); }},
+      {"sin", [](double a, double) { return std::sin(a); }},
+      {"cos", [](double a, double) { return std::cos(a); }},
+      {"tan", [](double a, double) { return std::tan(a); }},
+      {"asin", [](double a, double) { return std::asin(a); }},
+      {"acos", [](double a, double) { return std::acos(a); }},
+      {"atan", [](double a, double) { return std::atan(a); }},
+      {"floor", [](double a, double) { return std::floor(a); }},
+      {"ceil", [](double a, double) { return std::ceil(a); }},
+  };
+  for (const Entry& e : kOperations)
+    if (e.name == op) return e.f;
+  fail("expression: unknown operation '{}'", op);  // (the parser admits no other name)
 }
 
 class Evaluator {
@@ -198,9 +216,10 @@ class Evaluator {
         break;
     }
     if (node.name == "mag") return magnitude(*node.args[0]);
+    const Operation f = operation_of(node.name);
     std::vector<double> a = (*this)(*node.args[0]);
-    const std::vector<double> b = node.args.size() > 1 ? (*this)(*node.args[1]) : std::vector<double>{};
-    for_each(IndexRange{0, n}, [&](std::size_t i) { a[i] = apply(node.name, a[i], b.empty() ? 0.0 : b[i]); });
+    const std::vector<double> b = node.args.size() > 1 ? (*this)(*node.args[1]) : std::vector<double>(n, 0.0);
+    for_each(IndexRange{0, n}, [&](std::size_t i) { a[i] = f(a[i], b[i]); });
     return a;
   }
 
