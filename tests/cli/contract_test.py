@@ -10,7 +10,7 @@ import argparse, json, os, shutil, subprocess, sys, unittest
 ARGS = None
 # Open MPI refuses root without these; --oversubscribe lets 2 ranks share fewer cores.
 MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1", OMPI_MCA_pml="ob1", OMPI_MCA_btl="self,vader")
+               OMPI_MCA_rmaps_base_oversubscribe="1")
 COMMANDS = ["info", "generate", "convert", "contour", "slice", "boundary", "clip", "threshold", "shrink", "edges",
             "quality", "render", "partition"]
 
