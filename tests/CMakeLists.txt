@@ -52,11 +52,11 @@ endif()
 # module>"). strata's own code is leak-checked by the one-rank runs of the same tests.
 # Ranks that wait yield the core (mpi_yield_when_idle): with more ranks than cores, a rank
 # spinning in MPI_Wait takes the core from the rank it waits for, which doubled these tests.
-# (Forcing the ob1 transport saves 0.2 s per mpiexec, but PT-Scotch's own threads then call
-# MPI in a job initialised MPI_THREAD_FUNNELED, and parallel_mpi_5 crashed in ob1 one run in
-# several: Open MPI's default transport is kept.)
+# One host: Open MPI's shared-memory path (ob1 + vader) rather than probing UCX at every
+# start, 0.2 s per mpiexec. (PT-Scotch's folding threads call MPI, so strata initialises
+# MPI_THREAD_MULTIPLE: under FUNNELED they crashed inside ob1 one run in several.)
 set(STRATA_MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-    OMPI_MCA_mpi_yield_when_idle=1 ASAN_OPTIONS=detect_leaks=0)
+    OMPI_MCA_mpi_yield_when_idle=1 OMPI_MCA_pml=ob1 OMPI_MCA_btl=self,vader ASAN_OPTIONS=detect_leaks=0)
 if(TARGET strata_parallel_test)
   foreach(ranks 2 3 4 5)
     add_test(NAME parallel_mpi_${ranks}

@@ -37,8 +37,10 @@ bool MpiSession::launched_by_mpiexec() {
 
 MpiSession::MpiSession(int* argc, char*** argv) {
   if (g_active || !launched_by_mpiexec()) return;
+  // MPI_THREAD_MULTIPLE, not FUNNELED: strata's own MPI calls come from one thread, but
+  // Debian's PT-Scotch is built with threads that call MPI while they fold the graph.
   int provided = 0;
-  MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided);
+  MPI_Init_thread(argc, argv, MPI_THREAD_MULTIPLE, &provided);
   g_active = true;
 }
 

@@ -93,6 +93,14 @@ Partition partition_distributed(const Communicator& comm, const LocalPiece& piec
         SCOTCH_graphExit(&graph);
         check(status, built ? "SCOTCH_graphBuild" : "SCOTCH_graphPart");
       } else {
+        // PT-Scotch's folding threads call MPI; a solver that initialised MPI with less than
+        // MPI_THREAD_MULTIPLE would crash inside MPI (seen as a SEGV in Open MPI's ob1).
+        int level = MPI_THREAD_SINGLE;
+        MPI_Query_thread(&level);
+        comm.agree(level >= MPI_THREAD_MULTIPLE ? std::string()
+                                                 : std::string("partition: PT-Scotch needs MPI initialised with "
+                                                               "MPI_THREAD_MULTIPLE (MPI_Init_thread); use the "
+                                                               "metis or blocks method otherwise"));
         SCOTCH_Dgraph graph;
         check(SCOTCH_dgraphInit(&graph, comm.handle()), "SCOTCH_dgraphInit");
         const auto edge_count = static_cast<SCOTCH_Num>(edges.size());
