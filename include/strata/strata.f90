@@ -40,9 +40,10 @@ module strata
   public :: strata_node_has_path, strata_node_remove_path
   public :: strata_node_fetch_path_as_int64, strata_node_fetch_path_as_float64, strata_node_fetch_path_as_char8_str
   public :: strata_node_to_json, strata_node_print
-  public :: strata_node_append, strata_node_fetch, strata_node_number_of_children
+  public :: strata_node_append, strata_node_fetch, strata_node_number_of_children, strata_node_child
   public :: strata_blueprint_verify, strata_blueprint_verify_info
   public :: strata_open, strata_publish, strata_execute, strata_close
+  public :: strata_post_command, strata_poll, strata_run_state
 
   ! The C functions, under c_ names; the module's functions of the C names wrap them.
   interface
@@ -222,6 +223,14 @@ module strata
       integer(c_size_t) :: count
     end function
 
+    ! The child at index (0-based) of an object or a list; c_null_ptr past the last.
+    function strata_node_child(node, index) result(child) bind(C, name="strata_node_child")
+      import :: c_ptr, c_size_t
+      type(c_ptr), value :: node
+      integer(c_size_t), value :: index
+      type(c_ptr) :: child
+    end function
+
     function c_strata_blueprint_verify(mesh, topology) result(status) bind(C, name="strata_blueprint_verify")
       import :: c_ptr, c_int
       type(c_ptr), value :: mesh, topology
@@ -261,6 +270,29 @@ module strata
     function strata_close(session) result(status) bind(C, name="strata_close")
       import :: c_ptr, c_int
       type(c_ptr), value :: session
+      integer(c_int) :: status
+    end function
+
+    ! Steering (docs/insitu.md): the C names' functions, with Fortran strings wrapped below.
+    function c_strata_post_command(session, command) result(status) bind(C, name="strata_post_command")
+      import :: c_ptr, c_char, c_int
+      type(c_ptr), value :: session
+      character(kind=c_char), dimension(*), intent(in) :: command
+      integer(c_int) :: status
+    end function
+
+    ! Collective: waits up to timeout_s for a command posted on rank 0, then reads them all.
+    function strata_poll(session, timeout_s) result(status) bind(C, name="strata_poll")
+      import :: c_ptr, c_int, c_double
+      type(c_ptr), value :: session
+      real(c_double), value :: timeout_s
+      integer(c_int) :: status
+    end function
+
+    ! The run's state into a node: paused, stop (0 or 1) and commands (a list of strings).
+    function strata_run_state(session, state) result(status) bind(C, name="strata_run_state")
+      import :: c_ptr, c_int
+      type(c_ptr), value :: session, state
       integer(c_int) :: status
     end function
 
@@ -336,6 +368,15 @@ contains
     integer, intent(in) :: status
     character(len=:), allocatable :: name
     name = f_string(c_strata_status_string(int(status, c_int)))
+  end function
+
+  ! ---- Steering --------------------------------------------------------------------------
+
+  ! Queues "pause", "resume", "step" or "stop" for the next step boundary (not collective).
+  integer function strata_post_command(session, command)
+    type(c_ptr), intent(in) :: session
+    character(*), intent(in) :: command
+    strata_post_command = c_strata_post_command(session, c_string(command))
   end function
 
   ! ---- Nodes -----------------------------------------------------------------------------

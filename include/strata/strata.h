@@ -120,6 +120,10 @@ strata_node* strata_node_fetch(strata_node* node, const char* path);
 /* The number of children of an object or a list (0 for a leaf); 0 on a NULL node (which sets the last error). */
 size_t strata_node_number_of_children(const strata_node* node);
 
+/* The child at index (0-based, in order) of an object or a list; NULL past the last (Conduit's
+ * conduit_node_child). */
+strata_node* strata_node_child(strata_node* node, size_t index);
+
 /* 1 when the node has a descendant at path, 0 when not or on a NULL argument (which sets the last error). */
 int strata_node_has_path(const strata_node* node, const char* path);
 
@@ -168,6 +172,20 @@ int strata_execute(strata_session* session, const strata_node* actions);
 
 /* Closes the session and frees it (NULL is ignored); MPI is left as the solver had it. */
 int strata_close(strata_session* session);
+
+/* ---- Steering (docs/insitu.md, "Steering") ---------------------------------------------- */
+/* Queues a command for the running simulation: "pause", "resume", "step" (one step, then
+ * paused again) or "stop". Not collective; callable from any thread (a viewer's). The
+ * commands are read at step boundaries: the end of strata_execute and strata_poll. */
+int strata_post_command(strata_session* session, const char* command);
+
+/* Collective: waits up to timeout_s seconds for a command posted on rank 0, then reads every
+ * rank's queued commands. What a paused solver calls in its wait loop. */
+int strata_poll(strata_session* session, double timeout_s);
+
+/* The run's state, the same on every rank, into state: "paused" and "stop" (int64 0 or 1)
+ * and "commands" (a list of the commands read at the last boundaries, as strings). */
+int strata_run_state(strata_session* session, strata_node* state);
 
 #ifdef __cplusplus
 }

@@ -23,9 +23,11 @@
 namespace strata {
 
 using insitu::Node;
+using insitu::RunState;
 using insitu::Session;
 using insitu::SessionOptions;
 using insitu::Status;
+using insitu::SteeringCommand;
 using insitu::StepReport;
 
 }  // namespace strata

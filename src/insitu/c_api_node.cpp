@@ -130,6 +130,11 @@ size_t strata_node_number_of_children(const strata_node* node) {
   return guard_value(__func__, std::size_t{0}, [&] { return node_of(node).child_count(); });
 }
 
+strata_node* strata_node_child(strata_node* node, size_t index) {
+  return guard_value(__func__, static_cast<strata_node*>(nullptr),
+                     [&] { return handle_of(&node_of(node).child_at(index)); });
+}
+
 int strata_node_has_path(const strata_node* node, const char* path) {
   return guard_value(__func__, 0, [&] {
     const Node& root = node_of(node);

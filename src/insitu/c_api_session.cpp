@@ -51,6 +51,29 @@ int strata_close(strata_session* session) {
   });
 }
 
+int strata_post_command(strata_session* session, const char* command) {
+  return guard("strata_post_command", [&] {
+    require(command, "command");
+    check(session_of(session).post(kSteeringCommandNames.parse(command, "command")));
+  });
+}
+
+int strata_poll(strata_session* session, double timeout_s) {
+  return guard("strata_poll", [&] { check(session_of(session).poll(timeout_s)); });
+}
+
+int strata_run_state(strata_session* session, strata_node* state) {
+  return guard("strata_run_state", [&] {
+    const Session& s = session_of(session);
+    Node& out = node_of(state, "state");
+    out["paused"].set(std::int64_t{s.run_state().paused});
+    out["stop"].set(std::int64_t{s.run_state().stop});
+    Node& list = out["commands"];
+    list.set_list();
+    for (const std::string& c : s.last_step().commands) list.append().set(c);
+  });
+}
+
 }  // extern "C"
 
 }  // namespace strata::insitu::c_api

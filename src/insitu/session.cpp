@@ -127,6 +127,10 @@ struct Session::State {
   double time = 0;
   bool published = false, closed = false;
   StepReport step;
+  CommandQueue commands;  ///< posted from any thread, read at step boundaries
+  RunState run_state;
+
+  void read_commands(bool at_step_end);
 
   void run_actions(const Actions& actions, int depth);
   void render(const PlannedRender& planned);
@@ -220,7 +224,7 @@ Status Session::publish(const Node& mesh) {
 
 Status Session::execute(const Node& actions) {
   State& s = *state_;
-  return run("execute", [&] {
+  const Status status = run("execute", [&] {
     Stopwatch clock;
     const double publish_s = s.step.publish_s;
     s.step = {};
@@ -237,6 +241,10 @@ Status Session::execute(const Node& actions) {
     s.run_actions(parsed, 0);
     s.step.execute_s = clock.seconds();
   });
+  // The step boundary: read even when the actions failed, so that a run whose pipeline
+  // keeps failing can still be paused and stopped.
+  const Status read = run("execute", [&] { s.read_commands(true); });
+  return status ? read : status;
 }
 
 Status Session::redraw(const std::string& render_name, const CameraSpec& camera, render::Framebuffer* image) {
@@ -261,6 +269,7 @@ Status Session::redraw(const std::string& render_name, const CameraSpec& camera,
 Status Session::close() {
   State& s = *state_;
   if (s.closed) return {};
+  s.commands.close();
   s.kept.clear();
   s.sources.reset();
   s.renderers.clear();
@@ -268,6 +277,46 @@ Status Session::close() {
   s.comm.release();
   s.closed = true;
   return {};
+}
+
+Status Session::post(SteeringCommand command) {
+  switch (state_->commands.post(command)) {
+    case CommandQueue::Posted::Closed:
+      return {STRATA_ERROR_INPUT, "post: the session is closed"};
+    case CommandQueue::Posted::Full:
+      return {STRATA_ERROR_INPUT,
+              fmt::format("post: {} commands are already waiting for the next step", CommandQueue::kCapacity)};
+    default:
+      return {};
+  }
+}
+
+Status Session::poll(double timeout_s) {
+  State& s = *state_;
+  return run("poll", [&] {
+    if (s.comm.is_root()) s.commands.wait(timeout_s);
+    s.read_commands(false);
+  });
+}
+
+const RunState& Session::run_state() const { return state_->run_state; }
+
+void Session::State::read_commands(bool at_step_end) {
+  const std::vector<SteeringCommand> mine = commands.drain();
+  std::vector<SteeringCommand> all = mine;
+  if (comm.size() > 1) {
+    // Every rank's commands, in rank order, then the same list on every rank.
+    std::vector<std::byte> bytes;
+    if (comm.is_root())
+      for (const auto& part : comm.gather(parallel::as_bytes_of(mine)))
+        bytes.insert(bytes.end(), part.begin(), part.end());
+    else
+      comm.gather(parallel::as_bytes_of(mine));
+    comm.broadcast(bytes);
+    all = parallel::from_bytes<SteeringCommand>(bytes);
+  }
+  apply_commands(run_state, all, at_step_end);
+  for (SteeringCommand c : all) step.commands.emplace_back(kSteeringCommandNames.name(c));
 }
 
 void Session::State::run_actions(const Actions& actions, int depth) {

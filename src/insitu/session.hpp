@@ -37,6 +37,7 @@
 #include <mpi.h>
 
 #include "insitu/node.hpp"
+#include "insitu/steering.hpp"
 #include "mesh/mesh.hpp"
 
 namespace strata::insitu {
@@ -82,6 +83,7 @@ struct StepReport {
   std::vector<std::string> extracts;    ///< .pvtu files written
   std::vector<std::string> triggers;    ///< triggers whose condition held
   std::vector<std::string> warnings;    ///< e.g. isovalues outside the field's range
+  std::vector<std::string> commands;    ///< steering commands read at this step's end
   double publish_s = 0, execute_s = 0;  ///< this rank's time in the last publish and execute
   double filter_s = 0, render_s = 0;    ///< of execute_s: filters (slowest rank) and frames
   std::size_t triangles = 0;            ///< drawn, over all ranks, in the last scene
@@ -109,6 +111,17 @@ class Session {
   Status redraw(const std::string& render_name, const CameraSpec& camera, render::Framebuffer* image);
   /// Frees the duplicated communicator and everything kept; further calls fail.
   Status close();
+
+  /// Queues a steering command (steering.hpp) for the next step boundary: the end of an
+  /// execute() or a poll(). Not collective; safe from any thread (a viewer's server thread).
+  /// Fails when the session is closed or 64 commands are already waiting.
+  Status post(SteeringCommand command);
+  /// Waits up to `timeout_s` for a command posted on rank 0, then reads every rank's queued
+  /// commands, as an execute() does at its end: what a paused solver calls in its wait loop.
+  /// Collective.
+  Status poll(double timeout_s);
+  /// The run's state after the commands read so far, the same on every rank.
+  const RunState& run_state() const;
 
   const StepReport& last_step() const;
   /// This rank's cells of published source `name` (a topology's name) as the pipeline reads

@@ -1,9 +1,11 @@
 ! A Fortran solver instrumented with strata, as a user would write it: under mpiexec each
 ! rank owns a slab of the unit box (split along x) as a uniform grid with a vertex field,
 ! opens a session on MPI_COMM_WORLD writing into the directory given as the first argument,
-! and for 3 steps updates the field, publishes it (read in place) and executes one scene: a
-! pseudocolor plot of the field rendered at 64 x 64 to step_<cycle>.png. Every status is
-! checked: a failure prints strata_last_error() and stops with 1.
+! and for up to 10 steps updates the field, publishes it (read in place) and executes one
+! scene: a pseudocolor plot of the field rendered at 64 x 64 to step_<cycle>.png. At step 3
+! the last rank posts a "stop" steering command (as a viewer would); every rank reads it at
+! that step's end and the loop ends after 3 steps. Every status is checked: a failure prints
+! strata_last_error() and stops with 1.
 !   mpiexec -n 2 heat_example OUTPUT_DIR
 program heat_example
   use, intrinsic :: iso_c_binding
@@ -13,7 +15,8 @@ program heat_example
 
   integer, parameter :: n = 9  ! points per side of each rank's slab
   real(c_double), target :: temperature(n * n * n)
-  type(c_ptr) :: session, options, mesh, actions, action, scene
+  type(c_ptr) :: session, options, mesh, actions, action, scene, state
+  integer(c_int64_t) :: stop
   character(len=1024) :: output_dir
   integer :: rank, ranks, ierr, step, i, j, k
   real(c_double) :: x0, dx, x, y, z
@@ -65,7 +68,8 @@ program heat_example
   call check(strata_node_set_path_int32(scene, "renders/r1/image_height", 64), "set image_height")
   if (strata_node_number_of_children(actions) /= 1) call fail("actions has not 1 child")
 
-  do step = 1, 3
+  state = strata_node_create()
+  do step = 1, 10
     ! A hot spot that moves along x, step by step.
     do k = 0, n - 1
       do j = 0, n - 1
@@ -80,14 +84,20 @@ program heat_example
     call check(strata_node_set_path_int32(mesh, "state/cycle", step), "set state/cycle")
     call check(strata_node_set_path_float64(mesh, "state/time", 0.1d0 * step), "set state/time")
     call check(strata_publish(session, mesh), "strata_publish")
+    if (step == 3 .and. rank == ranks - 1) call check(strata_post_command(session, "stop"), "strata_post_command")
     call check(strata_execute(session, actions), "strata_execute")
+    call check(strata_run_state(session, state), "strata_run_state")
+    call check(strata_node_fetch_path_as_int64(state, "stop", stop), "fetch stop")
+    if (stop == 1) exit
   end do
+  if (step /= 3) call fail("the stop command did not end the run at step 3")
 
   call check(strata_close(session), "strata_close")
+  call strata_node_destroy(state)
   call strata_node_destroy(actions)
   call strata_node_destroy(mesh)
   call strata_node_destroy(options)
-  if (rank == 0) print '(a)', "heat_example: 3 steps rendered"
+  if (rank == 0) print '(a)', "heat_example: 3 steps rendered, then stopped by a steering command"
   call MPI_Finalize(ierr)
 
 contains

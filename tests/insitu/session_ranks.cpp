@@ -5,16 +5,20 @@
 //   - every failure — a field missing on one rank, a malformed action, out of memory in a
 //     filter on one rank, an exception inside compositing on one rank — returns the same
 //     non-zero status and message on every rank within a bounded time, and the next execute
-//     works: the "solver" keeps stepping.
+//     works: the "solver" keeps stepping;
+//   - steering: a pause posted on the last rank pauses every rank at the step's end, the
+//     ranks wait in poll() until rank 0's viewer thread resumes them, and a stop ends the run.
 // The program exits non-zero (after printing why) on the first broken promise; alarm()
 // bounds the whole run, so a hang fails the test too.
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <mpi.h>
@@ -233,6 +237,29 @@ int main(int argc, char** argv) {
     slab.step(4);
     expect(static_cast<bool>(session.publish(slab.mesh)), "publish at the end");
     expect(static_cast<bool>(session.execute(good)), "execute at the end");
+
+    // Steering: the last rank pauses the run; rank 0's "viewer" resumes it from a thread of
+    // its own while every rank waits in poll(); then the last rank stops it.
+    if (rank == ranks - 1) expect(static_cast<bool>(session.post(strata::SteeringCommand::Pause)), "post pause");
+    expect(static_cast<bool>(session.execute(good)), "execute with a pause posted");
+    expect(session.run_state().paused, "not paused after the pause command");
+    std::thread viewer;
+    if (rank == 0)
+      viewer = std::thread([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        (void)session.post(strata::SteeringCommand::Resume);
+      });
+    int polls = 0;
+    while (session.run_state().paused && polls < 100) {
+      expect(static_cast<bool>(session.poll(0.05)), "poll");
+      ++polls;
+    }
+    if (viewer.joinable()) viewer.join();
+    expect(!session.run_state().paused, "still paused after the viewer's resume");
+    expect(same_everywhere(std::to_string(polls)), "the ranks polled a different number of times");
+    if (rank == ranks - 1) expect(static_cast<bool>(session.post(strata::SteeringCommand::Stop)), "post stop");
+    expect(static_cast<bool>(session.execute(good)), "execute with a stop posted");
+    expect(session.run_state().stop, "not stopped after the stop command");
     expect(static_cast<bool>(session.close()), "close");
   }
   int total = 0;
