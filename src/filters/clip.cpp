@@ -7,6 +7,7 @@
 #include "filters/cell_subset.hpp"
 #include "filters/plane_split.hpp"
 #include "filters/surface_output.hpp"
+#include "filters/triangle_clip.hpp"
 #include "mesh/cell_geometry.hpp"
 
 namespace strata::filters {
@@ -100,6 +101,8 @@ mesh::Mesh clip_cells(const mesh::Mesh& input, const ClipOptions& options, Filte
   mesh::Mesh out;
   if (options.mode == ClipOptions::Element) {
     out = extract_cells(input, element_mask(input, planes, options.inside_out));
+  } else if (is_triangle_surface(input) && planes.size() <= 8) {
+    out = clip_triangles(input, planes, options.inside_out);  // the surfaces a scene clips every frame
   } else {
     const ExactCells split = exact_cells(input, planes, options.inside_out);
     out = extract_cells(split.cells, split.keep);

@@ -1,6 +1,7 @@
 #include "filters/iso_surface.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <concepts>
 #include <type_traits>
@@ -233,38 +234,81 @@ struct VertexKey {
   std::uint32_t a, b, value;
 };
 
-// Merges corners on the same edge and value. Corners are bucketed by their smaller id (a
-// counting sort over the point ids), then each short bucket is sorted by (b, value).
-void merge_vertices(const std::vector<RawTriangle>& tris, std::size_t id_space, std::vector<VertexKey>& vertices,
-                    std::vector<std::int32_t>& corner_vertex) {
+// Merges corners on the same edge and value. Each corner's (a, b, value) is packed into one
+// 64-bit key, the keys are radix-sorted with their corners, and each run of equal keys is one
+// vertex: proportional to the corners, where a bucket per point id was proportional to the
+// id space (points plus cell centres, 15 times the corners of a typical contour). Vertices
+// come out ordered by (a, b, value), as before. Keys wider than 64 bits (more than 2^31
+// points with many isovalues) fall back to a comparison sort of the same order.
+void merge_vertices(const std::vector<RawTriangle>& tris, std::size_t id_space, std::size_t value_count,
+                    std::vector<VertexKey>& vertices, std::vector<std::int32_t>& corner_vertex) {
   const std::size_t corners = tris.size() * 3;
-  std::vector<std::uint32_t> start(id_space + 1, 0);
-  for (const auto& t : tris)
-    for (int j = 0; j < 3; ++j) ++start[t.a[j]];
-  exclusive_scan(start);
-  struct Slot {
-    std::uint32_t b, value, corner;
+  const int id_bits = std::bit_width(id_space > 0 ? id_space - 1 : 0);
+  const int value_bits = std::bit_width(value_count > 0 ? value_count - 1 : 0);
+  const int key_bits = 2 * id_bits + value_bits;
+  struct Entry {
+    std::uint64_t key;
+    std::uint32_t corner;
   };
-  std::vector<Slot> slots(corners);
-  {
-    std::vector<std::uint32_t> cursor(start);
-    for (std::size_t i = 0; i < tris.size(); ++i)
-      for (int j = 0; j < 3; ++j)
-        slots[cursor[tris[i].a[j]]++] = {tris[i].b[j], tris[i].value, static_cast<std::uint32_t>(3 * i + j)};
+  std::vector<Entry> entries(corners), scratch(corners);
+  for_each(IndexRange{0, tris.size()}, [&](std::size_t i) {
+    const RawTriangle& t = tris[i];
+    for (int j = 0; j < 3; ++j) {
+      const std::uint64_t key = key_bits <= 64 ? (std::uint64_t{t.a[j]} << (id_bits + value_bits)) |
+                                                     (std::uint64_t{t.b[j]} << value_bits) | t.value
+                                               : 0;
+      entries[3 * i + j] = {key, static_cast<std::uint32_t>(3 * i + j)};
+    }
+  });
+  auto triple = [&](const Entry& e) {
+    const RawTriangle& t = tris[e.corner / 3];
+    const int j = static_cast<int>(e.corner % 3);
+    return std::array<std::uint32_t, 3>{t.a[j], t.b[j], t.value};
+  };
+  if (key_bits <= 64) {
+    // Least significant digit first, 14 bits a pass (three passes for a million points),
+    // over fixed chunks in parallel: stable, so equal keys keep their corner order.
+    constexpr int kDigit = 14;
+    constexpr std::size_t kBuckets = std::size_t{1} << kDigit, kChunks = 16;
+    const std::size_t chunk = (corners + kChunks - 1) / kChunks;
+    std::vector<std::uint32_t> count(kChunks * kBuckets);
+    for (int shift = 0; shift < key_bits; shift += kDigit) {
+      auto digit = [&](const Entry& e) { return static_cast<std::size_t>((e.key >> shift) & (kBuckets - 1)); };
+      std::fill(count.begin(), count.end(), 0u);
+      for_each_task(kChunks, [&](std::size_t k) {
+        std::uint32_t* c = count.data() + k * kBuckets;
+        for (std::size_t i = k * chunk, end = std::min(corners, i + chunk); i < end; ++i) ++c[digit(entries[i])];
+      });
+      // Where each chunk's run of each digit starts: digit-major, then chunk order.
+      std::uint32_t at = 0;
+      for (std::size_t d = 0; d < kBuckets; ++d)
+        for (std::size_t k = 0; k < kChunks; ++k) {
+          const std::uint32_t n = count[k * kBuckets + d];
+          count[k * kBuckets + d] = at;
+          at += n;
+        }
+      for_each_task(kChunks, [&](std::size_t k) {
+        std::uint32_t* c = count.data() + k * kBuckets;
+        for (std::size_t i = k * chunk, end = std::min(corners, i + chunk); i < end; ++i)
+          scratch[c[digit(entries[i])]++] = entries[i];
+      });
+      entries.swap(scratch);
+    }
+  } else {
+    std::stable_sort(entries.begin(), entries.end(),
+                     [&](const Entry& x, const Entry& y) { return triple(x) < triple(y); });
   }
   corner_vertex.resize(corners);
   vertices.clear();
   vertices.reserve(corners / 5);
-  for (std::size_t a = 0; a < id_space; ++a) {
-    const std::uint32_t begin = start[a], end = start[a + 1];
-    if (begin == end) continue;
-    std::sort(slots.begin() + begin, slots.begin() + end,
-              [](const Slot& x, const Slot& y) { return x.b != y.b ? x.b < y.b : x.value < y.value; });
-    for (std::uint32_t i = begin; i < end; ++i) {
-      if (i == begin || slots[i].b != slots[i - 1].b || slots[i].value != slots[i - 1].value)
-        vertices.push_back({static_cast<std::uint32_t>(a), slots[i].b, slots[i].value});
-      corner_vertex[slots[i].corner] = static_cast<std::int32_t>(vertices.size() - 1);
+  for (std::size_t i = 0; i < corners; ++i) {
+    const bool same = i > 0 && (key_bits <= 64 ? entries[i].key == entries[i - 1].key
+                                               : triple(entries[i]) == triple(entries[i - 1]));
+    if (!same) {
+      const auto [a, b, value] = triple(entries[i]);
+      vertices.push_back({a, b, value});
     }
+    corner_vertex[entries[i].corner] = static_cast<std::int32_t>(vertices.size() - 1);
   }
 }
 
@@ -310,7 +354,7 @@ mesh::Mesh assemble(const Source& source, ScalarArray<S> scalars, const IsoOptio
   const std::size_t id_space = source.point_count() + (centers ? source.cell_count() : 0);
   std::vector<VertexKey> keys;
   std::vector<std::int32_t> connectivity;
-  merge_vertices(tris, id_space, keys, connectivity);
+  merge_vertices(tris, id_space, options.values.size(), keys, connectivity);
   const std::size_t nv = keys.size();
   const PointResolver<Source> resolver(source);
 
