@@ -4,17 +4,44 @@
 #include <cmath>
 #include <type_traits>
 
+#include "render/transparency.hpp"
+
 namespace strata::render {
 namespace {
+
+// What a covered sample is shown to before the depth test, as a type, so that the per-sample
+// call inlines: nothing (opaque surfaces), a FragmentHook (tests), or the transparent pass's
+// fragment lists.
+struct NoHook {
+  static constexpr bool kActive = false;
+  void operator()(int, int, float, std::uint32_t) const {}
+};
+struct CallHook {
+  static constexpr bool kActive = true;
+  const FragmentHook& hook;
+  void operator()(int x, int y, float z, std::uint32_t id) const { hook(x, y, z, id); }
+};
+struct ListHook {
+  static constexpr bool kActive = true;
+  const FragmentLists& lists;
+  void operator()(int x, int y, float z, std::uint32_t id) const {
+    const TileBuffer& opaque = *lists.opaque;
+    const int i = (y - opaque.y0) * kTileSize + (x - opaque.x0);
+    if (!(z < opaque.depth[static_cast<std::size_t>(i)])) return;  // behind the opaque surface
+    const std::uint32_t triangle = (id & kExplicitBit) ? (*lists.extra)[id & ~kExplicitBit].source : id;
+    lists.list->insert(i, {z, triangle, id});
+  }
+};
 
 /// Rasterizes one triangle, given in fixed point, into the tile. With kSlice (a texture
 /// slice's polygon) a sample that wins the depth test is kept only where its plane point lies
 /// in a cell, with the field value there: holes in the mesh leave what is behind visible.
-template <bool kHook, bool kSlice = false>
+template <class Hook, bool kSlice = false>
 inline void draw_triangle(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, std::int64_t x2,
                           std::int64_t y2, float z0, float z1, float z2, std::uint32_t id, bool offset,
-                          const RasterSettings& settings, TileBuffer& tile,
+                          const RasterSettings& settings, const Hook& hook, TileBuffer& tile,
                           const TextureSliceFrame* slice = nullptr) {
+  constexpr bool kHook = Hook::kActive;
   std::int64_t area = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
   if (area == 0) return;
   if (area < 0) {
@@ -67,7 +94,7 @@ inline void draw_triangle(std::int64_t x0, std::int64_t y0, std::int64_t x1, std
           // The locate is the expensive part: only for samples that would be seen (or hooked).
           float value;
           if ((kHook || z < depth[base + x]) && slice->sample(tile.x0 + x, tile.y0 + y, value, at)) {
-            if constexpr (kHook) (*settings.hook)(tile.x0 + x, tile.y0 + y, z, id);
+            if constexpr (kHook) hook(tile.x0 + x, tile.y0 + y, z, id);
             if (z < depth[base + x]) {
               depth[base + x] = z;
               ids[base + x] = id;
@@ -75,7 +102,7 @@ inline void draw_triangle(std::int64_t x0, std::int64_t y0, std::int64_t x1, std
             }
           }
         } else {
-          if constexpr (kHook) (*settings.hook)(tile.x0 + x, tile.y0 + y, z, id);
+          if constexpr (kHook) hook(tile.x0 + x, tile.y0 + y, z, id);
           if (z < depth[base + x]) {
             depth[base + x] = z;
             ids[base + x] = id;
@@ -92,9 +119,10 @@ inline void draw_triangle(std::int64_t x0, std::int64_t y0, std::int64_t x1, std
   }
 }
 
-template <bool kHook>
+template <class Hook>
 void rasterize_bin(const std::uint32_t* begin, const std::uint32_t* end, const Binner& bins,
-                   const std::vector<FrameDrawable>& draws, const RasterSettings& settings, TileBuffer& tile) {
+                   const std::vector<FrameDrawable>& draws, const RasterSettings& settings, const Hook& hook,
+                   TileBuffer& tile) {
   const std::vector<ExplicitTriangle>& extra = bins.explicit_triangles();
   // Scene ids rise through a bin (chunks are in drawable order), so the drawable of an
   // indexed triangle is found by moving a cursor forward.
@@ -107,11 +135,11 @@ void rasterize_bin(const std::uint32_t* begin, const std::uint32_t* end, const B
       const ExplicitTriangle& t = extra[id & ~kExplicitBit];
       const TextureSliceFrame* slice = t.kind == ExplicitKind::ClippedTriangle ? draws[drawable_index(draws, t.source)].slice : nullptr;
       if (slice)
-        draw_triangle<kHook, true>(t.x[0], t.y[0], t.x[1], t.y[1], t.x[2], t.y[2], t.z[0], t.z[1], t.z[2], id,
-                                   t.polygon_offset, settings, tile, slice);
+        draw_triangle<Hook, true>(t.x[0], t.y[0], t.x[1], t.y[1], t.x[2], t.y[2], t.z[0], t.z[1], t.z[2], id,
+                                  t.polygon_offset, settings, hook, tile, slice);
       else
-        draw_triangle<kHook>(t.x[0], t.y[0], t.x[1], t.y[1], t.x[2], t.y[2], t.z[0], t.z[1], t.z[2], id,
-                             t.polygon_offset, settings, tile);
+        draw_triangle<Hook>(t.x[0], t.y[0], t.x[1], t.y[1], t.x[2], t.y[2], t.z[0], t.z[1], t.z[2], id,
+                            t.polygon_offset, settings, hook, tile);
       continue;
     }
     while (id >= drawable_end(k)) fd = &draws[++k];
@@ -120,17 +148,17 @@ void rasterize_bin(const std::uint32_t* begin, const std::uint32_t* end, const B
     const ScreenVertex& b = fd->screen->v[tri[1]];
     const ScreenVertex& c = fd->screen->v[tri[2]];
     if (fd->slice)
-      draw_triangle<kHook, true>(a.x, a.y, b.x, b.y, c.x, c.y, a.z, b.z, c.z, id, settings.polygon_offset, settings,
-                                 tile, fd->slice);
+      draw_triangle<Hook, true>(a.x, a.y, b.x, b.y, c.x, c.y, a.z, b.z, c.z, id, settings.polygon_offset, settings,
+                                hook, tile, fd->slice);
     else
-      draw_triangle<kHook>(a.x, a.y, b.x, b.y, c.x, c.y, a.z, b.z, c.z, id, settings.polygon_offset, settings, tile);
+      draw_triangle<Hook>(a.x, a.y, b.x, b.y, c.x, c.y, a.z, b.z, c.z, id, settings.polygon_offset, settings, hook,
+                          tile);
   }
 }
 
-}  // namespace
-
-void rasterize_tile(int tile, const TileGrid& grid, const Binner& bins, const std::vector<FrameDrawable>& draws,
-                    const RasterSettings& settings, TileBuffer& buffer) {
+// Clears `buffer` for the tile and returns its bin's entries.
+std::pair<const std::uint32_t*, const std::uint32_t*> begin_tile(int tile, const TileGrid& grid, const Binner& bins,
+                                                                 TileBuffer& buffer) {
   const int tx = tile % grid.tiles_x, ty = tile / grid.tiles_x;
   buffer.x0 = tx * kTileSize;
   buffer.y0 = ty * kTileSize;
@@ -139,12 +167,24 @@ void rasterize_tile(int tile, const TileGrid& grid, const Binner& bins, const st
   buffer.depth.fill(1.0f);
   buffer.id.fill(kNoPrimitive);
   const std::uint32_t* entries = bins.entries().data();
-  const std::uint32_t* begin = entries + bins.tile_begin(tile);
-  const std::uint32_t* end = entries + bins.tile_begin(tile + 1);
+  return {entries + bins.tile_begin(tile), entries + bins.tile_begin(tile + 1)};
+}
+
+}  // namespace
+
+void rasterize_tile(int tile, const TileGrid& grid, const Binner& bins, const std::vector<FrameDrawable>& draws,
+                    const RasterSettings& settings, TileBuffer& buffer) {
+  const auto [begin, end] = begin_tile(tile, grid, bins, buffer);
   if (settings.hook)
-    rasterize_bin<true>(begin, end, bins, draws, settings, buffer);
+    rasterize_bin(begin, end, bins, draws, settings, CallHook{*settings.hook}, buffer);
   else
-    rasterize_bin<false>(begin, end, bins, draws, settings, buffer);
+    rasterize_bin(begin, end, bins, draws, settings, NoHook{}, buffer);
+}
+
+void rasterize_tile(int tile, const TileGrid& grid, const Binner& bins, const std::vector<FrameDrawable>& draws,
+                    const RasterSettings& settings, TileBuffer& buffer, const FragmentLists& lists) {
+  const auto [begin, end] = begin_tile(tile, grid, bins, buffer);
+  rasterize_bin(begin, end, bins, draws, settings, ListHook{lists}, buffer);
 }
 
 }  // namespace strata::render

@@ -8,8 +8,9 @@
 // that lines drawn over them win. What a pixel shows is resolved afterwards by the shading
 // pass, once per pixel, however many triangles covered it (deferred shading).
 //
-// The fragment hook is the extension point for fragment lists (transparency): when set, it
-// sees every covered sample with its depth and primitive before the depth test.
+// The fragment hook sees every covered sample with its depth and primitive before the depth
+// test (tests use it); the transparent pass's fragment lists get the same samples through a
+// type the rasterizer knows, so that the per-sample call inlines.
 #pragma once
 
 #include <array>
@@ -43,5 +44,18 @@ struct RasterSettings {
 /// Clears `buffer` for tile `tile` and rasterizes the tile's bin into it.
 void rasterize_tile(int tile, const TileGrid& grid, const Binner& bins, const std::vector<FrameDrawable>& draws,
                     const RasterSettings& settings, TileBuffer& buffer);
+
+class KBuffer;
+/// The transparent pass's fragment lists (transparency.hpp): a covered sample in front of the
+/// tile's opaque depth goes into `list`, its triangle the source triangle of a clipped piece.
+/// (Every fragment passes here, so this is a type the rasterizer knows, not a FragmentHook.)
+struct FragmentLists {
+  KBuffer* list = nullptr;
+  const TileBuffer* opaque = nullptr;
+  const std::vector<ExplicitTriangle>* extra = nullptr;
+};
+/// The same, with every covered sample also given to `lists` (settings.hook is not used).
+void rasterize_tile(int tile, const TileGrid& grid, const Binner& bins, const std::vector<FrameDrawable>& draws,
+                    const RasterSettings& settings, TileBuffer& buffer, const FragmentLists& lists);
 
 }  // namespace strata::render

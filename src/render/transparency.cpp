@@ -11,11 +11,6 @@
 namespace strata::render {
 namespace {
 
-/// The order of the k-buffer: nearer first, then the lower scene triangle id.
-inline bool nearer(const Fragment& a, const Fragment& b) {
-  return a.depth < b.depth || (a.depth == b.depth && a.triangle < b.triangle);
-}
-
 }  // namespace
 
 void composite_fragments(const ShadedFragment* s, int n, const float* opacity, std::uint8_t* under) {
@@ -39,21 +34,6 @@ KBuffer::KBuffer(int layers)
       count_(static_cast<std::size_t>(kTileSize) * kTileSize, 0) {}
 
 void KBuffer::clear() { std::fill(count_.begin(), count_.end(), std::uint8_t{0}); }
-
-void KBuffer::insert(int pixel, const Fragment& f) {
-  Fragment* list = slots_.data() + static_cast<std::size_t>(pixel) * layers_;
-  int n = count_[static_cast<std::size_t>(pixel)];
-  if (n == layers_) {
-    // Full: the new fragment displaces the farthest, or is itself the farthest and dropped.
-    ++dropped_;
-    if (!nearer(f, list[n - 1])) return;
-    --n;
-  }
-  int j = n;
-  for (; j > 0 && nearer(f, list[j - 1]); --j) list[j] = list[j - 1];
-  list[j] = f;
-  count_[static_cast<std::size_t>(pixel)] = static_cast<std::uint8_t>(n + 1);
-}
 
 std::size_t KBuffer::kept() const {
   std::size_t n = 0;
@@ -118,21 +98,8 @@ void TransparentPass::composite_tile(int tile, const TileGrid& grid, const std::
   kb.clear();
   const std::size_t dropped_before = kb.dropped();
   const int x0 = opaque.x0, y0 = opaque.y0;
-  struct Target {
-    KBuffer& kb;
-    const TileBuffer& opaque;
-    const std::vector<ExplicitTriangle>& extra;
-  } sink{kb, opaque, binner_.explicit_triangles()};
-  // One pointer captured: the std::function needs no allocation.
-  const FragmentHook keep = [s = &sink](int x, int y, float z, std::uint32_t id) {
-    const int i = (y - s->opaque.y0) * kTileSize + (x - s->opaque.x0);
-    if (!(z < s->opaque.depth[static_cast<std::size_t>(i)])) return;  // behind the opaque surface
-    const std::uint32_t triangle = (id & kExplicitBit) ? s->extra[id & ~kExplicitBit].source : id;
-    s->kb.insert(i, {z, triangle, id});
-  };
-  RasterSettings settings = opaque_settings;
-  settings.hook = &keep;
-  rasterize_tile(tile, grid, binner_, draws, settings, p.scratch);
+  const FragmentLists lists{&kb, &opaque, &binner_.explicit_triangles()};
+  rasterize_tile(tile, grid, binner_, draws, opaque_settings, p.scratch, lists);
 
   std::vector<ShadedFragment>& shaded = p.shaded;
   Captured* captured = capture_ ? &captured_[static_cast<std::size_t>(tile)] : nullptr;

@@ -66,6 +66,27 @@ class KBuffer {
   std::size_t dropped_ = 0;
 };
 
+/// The order of the k-buffer: nearer first, then the lower scene triangle id.
+inline bool kbuffer_order(const Fragment& a, const Fragment& b) {
+  return a.depth < b.depth || (a.depth == b.depth && a.triangle < b.triangle);
+}
+
+// (Inline: the rasterizer calls it for every transparent fragment.)
+inline void KBuffer::insert(int pixel, const Fragment& f) {
+  Fragment* list = slots_.data() + static_cast<std::size_t>(pixel) * layers_;
+  int n = count_[static_cast<std::size_t>(pixel)];
+  if (n == layers_) {
+    // Full: the new fragment displaces the farthest, or is itself the farthest and dropped.
+    ++dropped_;
+    if (!kbuffer_order(f, list[n - 1])) return;
+    --n;
+  }
+  int j = n;
+  for (; j > 0 && kbuffer_order(f, list[j - 1]); --j) list[j] = list[j - 1];
+  list[j] = f;
+  count_[static_cast<std::size_t>(pixel)] = static_cast<std::uint8_t>(n + 1);
+}
+
 inline constexpr int kMaxTransparentLayers = 64;
 
 /// A transparent fragment after shading: what is composited, here and across ranks.
