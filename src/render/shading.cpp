@@ -22,18 +22,21 @@ inline void barycentrics(const std::int32_t* x, const std::int32_t* y, const flo
     b[1] = b[2] = 0;
     return;
   }
-  // Clamped: a centre on an edge may read a hair outside.
-  const double q0 = std::max(0.0, e0 / area) * inv_w[0], q1 = std::max(0.0, e1 / area) * inv_w[1],
-               q2 = std::max(0.0, e2 / area) * inv_w[2];
+  // Clamped: a centre on an edge may read a hair outside. (One division for the area, one
+  // for the sum: this runs for every shaded sample.)
+  const double inv_area = 1.0 / area;
+  const double q0 = std::max(0.0, e0 * inv_area) * inv_w[0], q1 = std::max(0.0, e1 * inv_area) * inv_w[1],
+               q2 = std::max(0.0, e2 * inv_area) * inv_w[2];
   const double sum = q0 + q1 + q2;
   if (!(sum > 0)) {
     b[0] = 1;
     b[1] = b[2] = 0;
     return;
   }
-  b[0] = static_cast<float>(q0 / sum);
-  b[1] = static_cast<float>(q1 / sum);
-  b[2] = static_cast<float>(q2 / sum);
+  const double inv_sum = 1.0 / sum;
+  b[0] = static_cast<float>(q0 * inv_sum);
+  b[1] = static_cast<float>(q1 * inv_sum);
+  b[2] = static_cast<float>(q2 * inv_sum);
 }
 
 inline std::uint32_t modulate(std::uint32_t rgba, float diffuse, float specular) {
@@ -81,11 +84,10 @@ inline std::uint32_t shade_triangle(const FrameDrawable& fd, std::uint32_t local
       n[1] = u[2] * v[0] - u[0] * v[2];
       n[2] = u[0] * v[1] - u[1] * v[0];
     }
+    // The view rotation keeps lengths: only the normal's eye-space z is needed.
     const float* r = frame.rotation;
-    const float nx = r[0] * n[0] + r[1] * n[1] + r[2] * n[2];
-    const float ny = r[3] * n[0] + r[4] * n[1] + r[5] * n[2];
     const float nz = r[6] * n[0] + r[7] * n[1] + r[8] * n[2];
-    const float len2 = nx * nx + ny * ny + nz * nz;
+    const float len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
     const float c = len2 > 0 ? std::abs(nz) / std::sqrt(len2) : 1.0f;
     const int k = std::min(PreparedDrawable::kLightSize, static_cast<int>(c * PreparedDrawable::kLightSize + 0.5f));
     diffuse = d.light_diffuse[k];
