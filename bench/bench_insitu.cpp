@@ -11,7 +11,8 @@
 //                    transparent isosurface, a core surface; 1280x1024, seed 001) through
 //                    one Session: publish + execute (aim: 100 ms)
 //   pipeline_rebuilt the same with a new Session every step: everything found again
-// Usage: mpiexec -n 2 bench_insitu [STEPS] [OUT_DIR]
+// Usage: mpiexec -n 2 bench_insitu [STEPS] [OUT_DIR] [THREADS]  (THREADS per rank; 0: its cores.
+// One thread makes a profile deterministic: valgrind --tool=callgrind bench_insitu 2 DIR 1)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -143,6 +144,7 @@ int main(int argc, char** argv) {
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   const int steps = argc > 1 ? std::max(2, std::atoi(argv[1])) : 6;
   const std::string dir = argc > 2 ? argv[2] : "build/bench-data/insitu";
+  const int threads = argc > 3 ? std::max(0, std::atoi(argv[3])) : 0;
   {
     // The solver's piece: the shell partitioned as TERRA's ranks hold it.
     const strata::mesh::Mesh shell = strata::mesh::generate_shell(32, 64);
@@ -154,6 +156,7 @@ int main(int argc, char** argv) {
     options.comm = MPI_COMM_WORLD;
     options.default_dir = dir;
     options.static_topology = true;
+    options.threads = threads;
     const Node idle = Node::parse_json(R"([{"action": "add_triggers", "triggers": {"never": {"params": {
         "condition": "cycle() < 0", "actions": [{"action": "add_scenes", "scenes": {"s": {"plots": {"p": {
         "type": "mesh"}}, "renders": {"r": {"image_prefix": "never"}}}}}]}}}}])");

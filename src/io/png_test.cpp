@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 #include "io/png_reader.hpp"
 #include "io/png_writer.hpp"
 
@@ -34,6 +35,27 @@ TEST(Png, RoundTripInMemoryKeepsEveryPixel) {
       EXPECT_EQ(image.height, h);
       EXPECT_EQ(image.rgba, rgba) << "level " << level;
     }
+}
+
+TEST(Png, ManyBandsRoundTripAndTheBytesDoNotDependOnTheThreadCount) {
+  const int w = 301, h = 1000;  // bands of rows are deflated in parallel and joined
+  const auto rgba = pattern(w, h);
+  for (bool alpha : {true, false}) {
+    const auto parallel = encode_png(rgba.data(), w, h, {1, true, alpha});
+    std::vector<std::uint8_t> serial;
+    {
+      ThreadLimit one(1);
+      serial = encode_png(rgba.data(), w, h, {1, true, alpha});
+    }
+    EXPECT_EQ(parallel, serial);
+    const RgbaImage image = decode_png(parallel.data(), parallel.size());
+    ASSERT_EQ(image.height, h);
+    for (std::size_t i = 0; i < rgba.size(); ++i)
+      if ((i % 4 != 3 || alpha) && image.rgba[i] != rgba[i]) {
+        ADD_FAILURE() << "byte " << i << " differs (alpha " << alpha << ")";
+        break;
+      }
+  }
 }
 
 TEST(Png, RgbOutputDropsAlphaOnly) {

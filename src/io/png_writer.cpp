@@ -1,63 +1,106 @@
 #include "io/png_writer.hpp"
 
+#include <zlib.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 
-#include <png.h>
-
 #include "core/error.hpp"
-#include "io/png_errors.hpp"
+#include "core/parallel.hpp"
 
 namespace strata::io {
 namespace {
 
-void on_write(png_structp png, png_bytep data, png_size_t length) {
-  auto* out = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(png));
-  out->insert(out->end(), data, data + length);
+constexpr int kBandRows = 64;  // rows deflated together; fixed, so the bytes are too
+
+void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(v >> shift));
 }
 
-void on_flush(png_structp) {}
+// A PNG chunk: length, type, data and the CRC of type and data.
+void put_chunk(std::vector<std::uint8_t>& out, const char* type, const std::uint8_t* data, std::size_t size) {
+  if (size > 0x7fffffffu) fail("png: a chunk of {} bytes is too large", size);
+  put_u32(out, static_cast<std::uint32_t>(size));
+  const std::size_t at = out.size();
+  out.insert(out.end(), type, type + 4);
+  if (size) out.insert(out.end(), data, data + size);
+  put_u32(out, static_cast<std::uint32_t>(
+                   crc32(0, out.data() + at, static_cast<uInt>(out.size() - at))));  // (chunks stay far below 4 GiB)
+}
+
+// One band of rows, filtered ("sub": each byte less the same channel of the pixel to its
+// left) and raw-deflated; all but the last band end on a flush, so the bands join into one
+// deflate stream.
+struct Band {
+  std::vector<std::uint8_t> deflated;
+  uLong adler = 0;
+  std::size_t raw_bytes = 0;
+};
+
+Band deflate_band(const std::uint8_t* rgba, int width, int y0, int y1, bool last, const PngOptions& options) {
+  const int channels = options.keep_alpha ? 4 : 3;
+  const std::size_t w = static_cast<std::size_t>(width), row = 1 + w * static_cast<std::size_t>(channels);
+  std::vector<std::uint8_t> raw(row * static_cast<std::size_t>(y1 - y0));
+  for (int y = y0; y < y1; ++y) {
+    std::uint8_t* out = raw.data() + row * static_cast<std::size_t>(y - y0);
+    const std::uint8_t* in = rgba + static_cast<std::size_t>(y) * w * 4;
+    out[0] = options.sub_filter ? 1 : 0;
+    for (std::size_t x = 0; x < w; ++x)
+      for (int c = 0; c < channels; ++c) {
+        const std::uint8_t left = options.sub_filter && x > 0 ? in[(x - 1) * 4 + static_cast<std::size_t>(c)] : 0;
+        out[1 + x * static_cast<std::size_t>(channels) + static_cast<std::size_t>(c)] =
+            static_cast<std::uint8_t>(in[x * 4 + static_cast<std::size_t>(c)] - left);
+      }
+  }
+  Band band;
+  band.raw_bytes = raw.size();
+  band.adler = adler32(adler32(0, nullptr, 0), raw.data(), static_cast<uInt>(raw.size()));
+  z_stream z{};
+  if (deflateInit2(&z, options.level, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) fail("png: out of memory");
+  band.deflated.resize(deflateBound(&z, static_cast<uLong>(raw.size())) + 16);
+  z.next_in = raw.data();
+  z.avail_in = static_cast<uInt>(raw.size());
+  z.next_out = band.deflated.data();
+  z.avail_out = static_cast<uInt>(band.deflated.size());
+  const int status = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
+  const std::size_t produced = band.deflated.size() - z.avail_out;
+  deflateEnd(&z);
+  if (status != (last ? Z_STREAM_END : Z_OK) || z.avail_in != 0) fail("png: deflate failed ({})", status);
+  band.deflated.resize(produced);
+  return band;
+}
 
 }  // namespace
 
+// Bands of rows are filtered and deflated in parallel, and their Adler-32 sums combined: the
+// encoding was most of a frame's cost to a solver (libpng deflates on one core).
 std::vector<std::uint8_t> encode_png(const std::uint8_t* rgba, int width, int height, const PngOptions& options) {
   if (width <= 0 || height <= 0) fail("png: image size {}x{} is empty", width, height);
   if (options.level < 0 || options.level > 9) fail("png: zlib level {} is not in 0..9", options.level);
-  std::vector<std::uint8_t> out;
-  out.reserve(static_cast<std::size_t>(width) * height / 2 + 1024);
-  PngErrorSink sink;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, png_error_to_sink, png_ignore_warning);
-  if (!png) fail("png: out of memory");
-  png_infop info = png_create_info_struct(png);
-  // RGB output needs its own rows (libpng's strip-filler transform works on the fly too, but
-  // an explicit copy keeps the row pointers const-correct).
-  std::vector<std::uint8_t> rgb;
-  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    fail("png: {}", sink.message);
+  const std::size_t bands = (static_cast<std::size_t>(height) + kBandRows - 1) / kBandRows;
+  std::vector<Band> band(bands);
+  for_each_task(bands, [&](std::size_t b) {
+    const int y0 = static_cast<int>(b) * kBandRows, y1 = std::min(height, y0 + kBandRows);
+    band[b] = deflate_band(rgba, width, y0, y1, b + 1 == bands, options);
+  });
+  std::vector<std::uint8_t> idat = {0x78, 0x01};  // zlib header: deflate, 32 KiB window (no preset dictionary)
+  uLong adler = adler32(0, nullptr, 0);
+  for (const Band& b : band) {
+    idat.insert(idat.end(), b.deflated.begin(), b.deflated.end());
+    adler = adler32_combine(adler, b.adler, static_cast<z_off_t>(b.raw_bytes));
   }
-  if (!info) png_error(png, "out of memory");
-  png_set_write_fn(png, &out, on_write, on_flush);
-  const bool alpha = options.keep_alpha;
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-               alpha ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, options.level);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, options.sub_filter ? PNG_FILTER_SUB : PNG_FILTER_NONE);
-  const std::size_t w = static_cast<std::size_t>(width);
-  if (alpha) {
-    for (int y = 0; y < height; ++y) rows[y] = const_cast<png_bytep>(rgba + y * w * 4);
-  } else {
-    rgb.resize(w * height * 3);
-    for (std::size_t i = 0; i < w * height; ++i) std::memcpy(&rgb[i * 3], rgba + i * 4, 3);
-    for (int y = 0; y < height; ++y) rows[y] = rgb.data() + y * w * 3;
-  }
-  png_write_info(png, info);
-  png_write_image(png, rows.data());
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
+  put_u32(idat, static_cast<std::uint32_t>(adler));
+
+  std::vector<std::uint8_t> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  std::vector<std::uint8_t> header;
+  put_u32(header, static_cast<std::uint32_t>(width));
+  put_u32(header, static_cast<std::uint32_t>(height));
+  header.insert(header.end(), {8, static_cast<std::uint8_t>(options.keep_alpha ? 6 : 2), 0, 0, 0});
+  put_chunk(out, "IHDR", header.data(), header.size());
+  put_chunk(out, "IDAT", idat.data(), idat.size());
+  put_chunk(out, "IEND", nullptr, 0);
   return out;
 }
 
