@@ -16,8 +16,10 @@ struct CellArrays {
   std::vector<std::int64_t> connectivity;  ///< point ids, 0-based
 
   std::size_t size() const { return shapes.size(); }
-  void add(mesh::CellShape shape, std::span<const std::int64_t> ids) {
-    shapes.push_back(static_cast<std::uint8_t>(shape));
+  void add(mesh::CellShape shape, std::span<const std::int64_t> ids) { add_vtk(static_cast<std::uint8_t>(shape), ids); }
+  /// A cell of any VTK type, for a reader that tessellates (io/cell_tessellation.hpp).
+  void add_vtk(std::uint8_t vtk_type, std::span<const std::int64_t> ids) {
+    shapes.push_back(vtk_type);
     connectivity.insert(connectivity.end(), ids.begin(), ids.end());
     offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
   }

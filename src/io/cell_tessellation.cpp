@@ -1,0 +1,252 @@
+#include "io/cell_tessellation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "io/array_ops.hpp"
+#include "io/owned_array.hpp"
+#include "mesh/nonlinear_cells.hpp"
+
+namespace strata::io {
+// (a named namespace: unity builds join this layer's files, whose anonymous ones are one)
+namespace cell_tessellation_detail {
+namespace {
+
+using mesh::CellShape;
+
+// The points a tessellation adds: point k is the sum of weights[w] * point[ids[w]] for w in
+// [begin[k], begin[k + 1]) (global point ids of the input).
+struct AddedPoints {
+  std::vector<std::int64_t> begin{0};
+  std::vector<std::int64_t> ids;
+  std::vector<double> weights;
+  std::size_t size() const { return begin.size() - 1; }
+};
+
+struct IdsHash {
+  std::size_t operator()(const std::vector<std::int64_t>& ids) const {
+    std::size_t h = ids.size();
+    for (std::int64_t id : ids) h ^= std::hash<std::int64_t>()(id) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+    return h;
+  }
+};
+
+std::string_view type_name(std::uint8_t code) {
+  if (const mesh::NonlinearType* type = mesh::nonlinear_type(code)) return type->name;
+  return mesh::shape_info(static_cast<CellShape>(code)).name;
+}
+
+// The input's point coordinates as doubles, for choosing splits.
+std::vector<Vec3d> coordinates(const DataArray& points) {
+  std::vector<Vec3d> out(points.size());
+  points.visit([&](auto view) {
+    for (std::size_t i = 0; i < view.size(); ++i)
+      out[i] = {static_cast<double>(view(i, 0)), static_cast<double>(view(i, 1)), static_cast<double>(view(i, 2))};
+  });
+  return out;
+}
+
+// `data` (one tuple per input point) followed by a tuple per added point, of the same
+// element type: weighted sums, rounded for integer types.
+DataArray extend(const DataArray& data, const AddedPoints& added) {
+  return data.visit([&](auto view) {
+    using T = typename decltype(view)::value_type;
+    const auto nc = static_cast<std::size_t>(view.components());
+    std::vector<T> out((view.size() + added.size()) * nc);
+    for (std::size_t i = 0; i < view.size(); ++i)
+      for (std::size_t c = 0; c < nc; ++c) out[i * nc + c] = view(i, static_cast<int>(c));
+    for (std::size_t k = 0; k < added.size(); ++k) {
+      for (std::size_t c = 0; c < nc; ++c) {
+        double sum = 0;
+        for (auto w = added.begin[k]; w < added.begin[k + 1]; ++w)
+          sum += added.weights[static_cast<std::size_t>(w)] *
+                 static_cast<double>(
+                     view(static_cast<std::size_t>(added.ids[static_cast<std::size_t>(w)]), static_cast<int>(c)));
+        if constexpr (std::is_integral_v<T>) sum = std::round(sum);
+        out[(view.size() + k) * nc + c] = static_cast<T>(sum);
+      }
+    }
+    return owned_array(std::move(out), static_cast<int>(nc));
+  });
+}
+
+class Tessellator {
+ public:
+  Tessellator(const DataArray& points, const PolyhedronFaces& faces, int level, std::string_view context)
+      : xyz_(coordinates(points)), faces_(faces), level_(level), context_(context) {}
+
+  /// Adds the linear cells of input cell `cell` (VTK type `code`, point ids `ids`).
+  void add(std::size_t cell, std::uint8_t code, std::span<const std::int64_t> ids);
+
+  CellArrays out;
+  std::vector<std::size_t> origin;  // per output cell: its input cell
+  AddedPoints added;
+  std::uint64_t split_cells = 0, linear_cells = 0;
+
+ private:
+  template <class... Args>
+  [[noreturn]] void fail_cell(std::size_t cell, std::uint8_t code, fmt::format_string<Args...> format,
+                              Args&&... args) const {
+    fail("{}: cell {} ({}): {}", context_, cell, type_name(code), fmt::format(format, std::forward<Args>(args)...));
+  }
+  void check_ids(std::size_t cell, std::uint8_t code, std::span<const std::int64_t> ids) const;
+  std::span<const std::int32_t> local_faces(std::size_t cell, std::uint8_t code, std::span<const std::int64_t> ids);
+  std::int64_t added_point(std::span<const std::int64_t> ids, std::size_t k);
+
+  std::vector<Vec3d> xyz_;
+  const PolyhedronFaces& faces_;
+  int level_;
+  std::string_view context_;
+  mesh::CellSplit split_;
+  std::vector<Vec3d> nodes_;
+  std::vector<std::int32_t> local_;
+  std::vector<std::int64_t> key_;
+  std::vector<std::pair<std::int64_t, double>> terms_;
+  std::unordered_map<std::vector<std::int64_t>, std::int64_t, IdsHash> merged_;
+};
+
+void Tessellator::check_ids(std::size_t cell, std::uint8_t code, std::span<const std::int64_t> ids) const {
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    if (ids[k] < 0 || static_cast<std::size_t>(ids[k]) >= xyz_.size())
+      fail_cell(cell, code, "its point {} is point id {}, but there are {} points", k, ids[k], xyz_.size());
+}
+
+// A polyhedron's faces with indices into its own point list, checked to close.
+std::span<const std::int32_t> Tessellator::local_faces(std::size_t cell, std::uint8_t code,
+                                                       std::span<const std::int64_t> ids) {
+  if (faces_.begin.size() <= cell + 1 || faces_.begin[cell] == faces_.begin[cell + 1])
+    fail_cell(cell, code, "it has no faces (a polyhedron needs its faces and faceoffsets arrays)");
+  const auto first = static_cast<std::size_t>(faces_.begin[cell]);
+  const auto last = static_cast<std::size_t>(faces_.begin[cell + 1]);
+  local_.clear();
+  for (std::size_t i = first; i < last; ++i) {
+    const std::int64_t value = faces_.stream[i];
+    // The stream alternates counts and ids; a count stays as it is, an id becomes its index.
+    local_.push_back(static_cast<std::int32_t>(std::clamp<std::int64_t>(value, -1, 1 << 30)));
+  }
+  std::size_t at = 1;
+  for (std::int64_t f = 0; f < faces_.stream[first] && at < local_.size(); ++f) {
+    const auto n = static_cast<std::size_t>(std::max(local_[at], 0));
+    for (std::size_t k = at + 1; k <= at + n && k < local_.size(); ++k) {
+      const std::int64_t id = faces_.stream[first + k];
+      const auto found = std::find(ids.begin(), ids.end(), id);
+      if (found == ids.end())
+        fail_cell(cell, code, "face {} names point {}, which is not among the cell's points", f, id);
+      local_[k] = static_cast<std::int32_t>(found - ids.begin());
+    }
+    at += n + 1;
+  }
+  if (const std::string problem = mesh::polyhedron_problem(local_, ids); !problem.empty())
+    fail_cell(cell, code, "{}", problem);
+  return local_;
+}
+
+// The output point for added point k of the current split, merged with any earlier one
+// made from the same input points.
+std::int64_t Tessellator::added_point(std::span<const std::int64_t> ids, std::size_t k) {
+  key_.clear();
+  for (auto w = split_.added_begin[k]; w < split_.added_begin[k + 1]; ++w)
+    if (split_.weights[static_cast<std::size_t>(w)] != 0)
+      key_.push_back(ids[static_cast<std::size_t>(split_.nodes[static_cast<std::size_t>(w)])]);
+  std::sort(key_.begin(), key_.end());
+  const auto next = static_cast<std::int64_t>(xyz_.size() + added.size());
+  const auto [at, inserted] = merged_.try_emplace(key_, next);
+  if (!inserted) return at->second;
+  // By point id: the same sum in the same order wherever the point is made, so that pieces
+  // of a .pvtu that add it on their shared wall get the very same coordinates (and weld).
+  terms_.clear();
+  for (auto w = split_.added_begin[k]; w < split_.added_begin[k + 1]; ++w)
+    terms_.emplace_back(ids[static_cast<std::size_t>(split_.nodes[static_cast<std::size_t>(w)])],
+                        split_.weights[static_cast<std::size_t>(w)]);
+  std::sort(terms_.begin(), terms_.end());
+  for (const auto& [id, weight] : terms_) {
+    added.ids.push_back(id);
+    added.weights.push_back(weight);
+  }
+  added.begin.push_back(static_cast<std::int64_t>(added.ids.size()));
+  return next;
+}
+
+void Tessellator::add(std::size_t cell, std::uint8_t code, std::span<const std::int64_t> ids) {
+  const mesh::NonlinearType* type = mesh::nonlinear_type(code);
+  if (!type) {
+    if (!mesh::is_valid_shape(code) || code == static_cast<std::uint8_t>(CellShape::Octahedron))
+      fail("{}: cell {} has VTK cell type {}, which strata does not read", context_, cell, code);
+    const CellShape shape = static_cast<CellShape>(code);
+    if (static_cast<int>(ids.size()) != mesh::vertex_count(shape))
+      fail_cell(cell, code, "it has {} point ids (a {} has {})", ids.size(), type_name(code),
+                mesh::vertex_count(shape));
+    check_ids(cell, code, ids);
+    out.add(shape, ids);
+    origin.push_back(cell);
+    return;
+  }
+  if (type->nodes != 0 && static_cast<int>(ids.size()) != type->nodes)
+    fail_cell(cell, code, "it has {} point ids (a {} has {})", ids.size(), type->name, type->nodes);
+  if (type->nodes == 0 && ids.size() < 4) fail_cell(cell, code, "it has {} points (4 at least)", ids.size());
+  check_ids(cell, code, ids);
+  std::span<const std::int32_t> faces;
+  if (code == mesh::kVtkPolyhedron) faces = local_faces(cell, code, ids);
+  nodes_.clear();
+  for (std::int64_t id : ids) nodes_.push_back(xyz_[static_cast<std::size_t>(id)]);
+  mesh::split_cell(*type, level_, nodes_, faces, split_);
+  const auto node_count = static_cast<std::int32_t>(ids.size());
+  std::vector<std::int64_t> added_ids(split_.added_count());
+  for (std::size_t k = 0; k < added_ids.size(); ++k) added_ids[k] = added_point(ids, k);
+  std::array<std::int64_t, mesh::kMaxCellVertices> vertices{};
+  for (std::size_t c = 0; c < split_.cell_count(); ++c) {
+    const auto begin = static_cast<std::size_t>(split_.ref_begin[c]);
+    const auto count = static_cast<std::size_t>(split_.ref_begin[c + 1]) - begin;
+    for (std::size_t v = 0; v < count; ++v) {
+      const std::int32_t ref = split_.refs[begin + v];
+      vertices[v] =
+          ref < node_count ? ids[static_cast<std::size_t>(ref)] : added_ids[static_cast<std::size_t>(ref - node_count)];
+    }
+    out.add(split_.shapes[c], std::span<const std::int64_t>(vertices.data(), count));
+    origin.push_back(cell);
+  }
+  ++split_cells;
+  linear_cells += split_.cell_count();
+}
+
+}  // namespace
+}  // namespace cell_tessellation_detail
+
+bool has_nonlinear_cells(std::span<const std::uint8_t> vtk_types) {
+  return std::any_of(vtk_types.begin(), vtk_types.end(),
+                     [](std::uint8_t code) { return mesh::nonlinear_type(code) != nullptr; });
+}
+
+Tessellation tessellate_cells(DataArray points, CellArrays&& cells, const PolyhedronFaces& faces,
+                              std::vector<mesh::Field> fields, int level, std::string_view context) {
+  cell_tessellation_detail::Tessellator t(points, faces, level, context);
+  t.out.offsets.reserve(cells.size() + 1);
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const auto begin = static_cast<std::size_t>(cells.offsets[i]);
+    const auto end = static_cast<std::size_t>(cells.offsets[i + 1]);
+    t.add(i, cells.shapes[i], std::span<const std::int64_t>(cells.connectivity.data() + begin, end - begin));
+  }
+  Tessellation result;
+  result.split_cells = t.split_cells;
+  result.linear_cells = t.linear_cells;
+  const bool same_cells = t.origin.size() == cells.size();
+  for (mesh::Field& field : fields) {
+    if (field.association == mesh::Association::Point)
+      field.data = cell_tessellation_detail::extend(field.data, t.added);
+    if (field.association == mesh::Association::Cell && !same_cells) field.data = gather_tuples(field.data, t.origin);
+    result.fields.push_back(std::move(field));
+  }
+  result.cells = make_unstructured(cell_tessellation_detail::extend(points, t.added), std::move(t.out));
+  result.cells.verify(context);
+  return result;
+}
+
+std::string tessellation_warning(std::string_view file, std::uint64_t split, std::uint64_t produced, int level) {
+  return fmt::format("{}: {} nonlinear or polyhedral cell{} tessellated into {} linear cells (subdivision level {})",
+                     file, split, split == 1 ? "" : "s", produced, level);
+}
+
+}  // namespace strata::io
