@@ -37,6 +37,35 @@ constexpr std::array kTypeNames{
     TypeName{"CIRCLE", mesh::CellShape::Vertex, {0, 0, 0, 0}},
 };
 
+struct QuadraticForm {
+  mesh::CellShape shape;
+  int nodes;
+  std::uint8_t vtk_type;
+  std::array<std::uint8_t, 27> order;
+};
+
+constexpr std::array<std::uint8_t, 27> identity_order() {
+  std::array<std::uint8_t, 27> order{};
+  for (std::uint8_t k = 0; k < 27; ++k) order[k] = k;
+  return order;
+}
+
+// Exodus' node numbering against VTK's (see ElementType::nodes_order).
+constexpr std::array kQuadraticForms{
+    QuadraticForm{mesh::CellShape::Line, 3, 21, identity_order()},
+    QuadraticForm{mesh::CellShape::Triangle, 6, 22, identity_order()},
+    QuadraticForm{mesh::CellShape::Triangle, 7, 34, identity_order()},
+    QuadraticForm{mesh::CellShape::Quad, 8, 23, identity_order()},
+    QuadraticForm{mesh::CellShape::Quad, 9, 28, identity_order()},
+    QuadraticForm{mesh::CellShape::Tetra, 10, 24, identity_order()},
+    QuadraticForm{mesh::CellShape::Pyramid, 13, 27, identity_order()},
+    QuadraticForm{mesh::CellShape::Wedge, 15, 26, {0, 2, 1, 3, 5, 4, 8, 7, 6, 14, 13, 12, 9, 11, 10}},
+    QuadraticForm{mesh::CellShape::Hexahedron, 20, 25,
+                  {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 16, 17, 18, 19, 12, 13, 14, 15}},
+    QuadraticForm{mesh::CellShape::Hexahedron, 27, 29,
+                  {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 16, 17, 18, 19, 12, 13, 14, 15, 23, 24, 25, 26, 21, 22, 20}},
+};
+
 }  // namespace
 
 std::optional<ElementType> element_type(std::string_view type_name, std::int64_t nodes_per_element) {
@@ -52,6 +81,11 @@ std::optional<ElementType> element_type(std::string_view type_name, std::int64_t
     if (entry.shape == mesh::CellShape::Wedge) type.order = {0, 2, 1, 3, 5, 4, 6, 7};
     if (nodes_per_element == type.corners) return type;
     type.quadratic = true;
+    for (const QuadraticForm& form : kQuadraticForms)
+      if (form.shape == entry.shape && form.nodes == nodes_per_element) {
+        type.vtk_type = form.vtk_type;
+        type.nodes_order = form.order;
+      }
     for (int n : entry.quadratic_nodes) {
       if (n != 0 && nodes_per_element == n) return type;
     }
@@ -61,7 +95,7 @@ std::optional<ElementType> element_type(std::string_view type_name, std::int64_t
 }
 
 #if STRATA_EXODUS
-Blocks read_blocks(const ExodusFile& file, std::int64_t node_count) {
+Blocks read_blocks(const ExodusFile& file, std::int64_t node_count, int subdivision) {
   Blocks out;
   const std::int64_t block_count = file.inquire(EX_INQ_ELEM_BLK, "the number of element blocks");
   if (block_count < 0 || block_count > std::numeric_limits<int>::max())
@@ -93,7 +127,8 @@ Blocks read_blocks(const ExodusFile& file, std::int64_t node_count) {
     connectivity.assign(static_cast<std::size_t>(elements * nodes_per), 0);
     file.check(ex_get_conn(file.id(), EX_ELEM_BLOCK, id, connectivity.data(), nullptr, nullptr),
                "reading the connectivity of " + where);
-    if (type->quadratic)
+    const bool tessellated = type->vtk_type != 0 && subdivision > 0;
+    if (type->quadratic && !tessellated)
       out.warnings.push_back(fmt::format("{}: {} has {}-node elements: read as linear {}s (their corners), so "
                                          "curved edges are drawn straight",
                                          file.path(), where, nodes_per, mesh::shape_info(type->shape).name));
@@ -101,17 +136,23 @@ Blocks read_blocks(const ExodusFile& file, std::int64_t node_count) {
     out.blocks.push_back(Block{id, type_name, elements, static_cast<std::int64_t>(out.cells.size())});
     const std::int32_t object_id = static_cast<std::int32_t>(
         std::clamp<std::int64_t>(id, std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::max()));
-    std::array<std::int64_t, mesh::kMaxCellVertices> corners{};
+    std::array<std::int64_t, 27> corners{};
+    const int count = tessellated ? static_cast<int>(nodes_per) : type->corners;
     for (std::int64_t e = 0; e < elements; ++e) {
       const std::int64_t* nodes = connectivity.data() + e * nodes_per;
-      for (int k = 0; k < type->corners; ++k) {
-        const std::int64_t node = nodes[type->order[static_cast<std::size_t>(k)]];
+      for (int k = 0; k < count; ++k) {
+        const int local = tessellated ? type->nodes_order[static_cast<std::size_t>(k)] : type->order[static_cast<std::size_t>(k)];
+        const std::int64_t node = nodes[local];
         if (node < 1 || node > node_count)
           fail("{}: {}, element {} (1-based in the block), node {}: node id {} is outside 1..{}", file.path(), where,
-               e + 1, type->order[static_cast<std::size_t>(k)] + 1, node, node_count);
+               e + 1, local + 1, node, node_count);
         corners[static_cast<std::size_t>(k)] = node - 1;
       }
-      out.cells.add(type->shape, std::span<const std::int64_t>(corners.data(), static_cast<std::size_t>(type->corners)));
+      const std::span<const std::int64_t> cell_nodes(corners.data(), static_cast<std::size_t>(count));
+      if (tessellated)
+        out.cells.add_vtk(type->vtk_type, cell_nodes);
+      else
+        out.cells.add(type->shape, cell_nodes);
       out.object_id.push_back(object_id);
     }
   }

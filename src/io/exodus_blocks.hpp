@@ -21,8 +21,17 @@ namespace strata::io::exodus {
 struct ElementType {
   mesh::CellShape shape;
   int corners = 0;         ///< vertex_count(shape)
-  bool quadratic = false;  ///< more nodes than corners: read as the linear corner cell
+  bool quadratic = false;  ///< more nodes than corners
   std::array<std::uint8_t, mesh::kMaxCellVertices> order{0, 1, 2, 3, 4, 5, 6, 7};  ///< VTK vertex k = node order[k]
+  /// The VTK type of a quadratic element that readers tessellate (TETRA10 -> 24, HEX20 -> 25,
+  /// HEX27 -> 29, WEDGE15 -> 26, PYRAMID13 -> 27, TRI6 -> 22, TRI7 -> 34, QUAD8/SHELL8 -> 23,
+  /// QUAD9/SHELL9 -> 28, BAR3 -> 21); 0 for the others, which are read as their corners.
+  std::uint8_t vtk_type = 0;
+  /// VTK node k = Exodus node nodes_order[k] (of the vtk_type's node count). Exodus lists a
+  /// HEX20's vertical mid-edge nodes before its top ones (VTK after), a HEX27's centre
+  /// before its face centres (VTK after), its face centres bottom, top, -x, +x, -y, +y (VTK
+  /// -x, +x, -y, +y, bottom, top), and a wedge's triangles the other way round.
+  std::array<std::uint8_t, 27> nodes_order{};
 };
 
 /// The type of a block of `type_name` (case-insensitive: TRI3, TRIANGLE, QUAD4, SHELL4, HEX8,
@@ -52,7 +61,9 @@ struct Blocks {
 };
 
 /// Reads every element block's connectivity, checking each node id against `node_count`.
-Blocks read_blocks(const ExodusFile& file, std::int64_t node_count);
+/// At `subdivision` above 0, quadratic elements with a vtk_type come as cells of that VTK
+/// code with all their nodes (for io/cell_tessellation.hpp); else as their corner cells.
+Blocks read_blocks(const ExodusFile& file, std::int64_t node_count, int subdivision = 1);
 
 }  // namespace strata::io::exodus
 #endif

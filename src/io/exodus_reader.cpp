@@ -5,10 +5,12 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <optional>
 
 #include "core/error.hpp"
 
 #if STRATA_EXODUS
+#include "io/cell_tessellation.hpp"
 #include "io/exodus_blocks.hpp"
 #include "io/exodus_file.hpp"
 #include "io/exodus_variables.hpp"
@@ -125,7 +127,7 @@ mesh::Mesh read_exodus(const std::string& path, const ReadOptions& options) {
     }
   }
 
-  exodus::Blocks blocks = exodus::read_blocks(file, nodes);
+  exodus::Blocks blocks = exodus::read_blocks(file, nodes, options.subdivision);
   for (const std::string& warning : blocks.warnings) report_warning(options, warning);
   // Which element of the file each cell is (for the element id map): blocks in file order,
   // empty ones contribute nothing, so the order is the identity unless a count disagrees.
@@ -138,14 +140,28 @@ mesh::Mesh read_exodus(const std::string& path, const ReadOptions& options) {
       file_index += block.elements;
     }
   }
-  mesh::UnstructuredMesh geometry = make_unstructured(owned_array(std::move(points), 3), std::move(blocks.cells));
+  const DataArray coordinates = owned_array(std::move(points), 3);
+  // Quadratic blocks: the variables are read onto the elements' corner cells (one per
+  // element, as the file counts them), then every element is tessellated with its fields.
+  std::optional<CellArrays> quadratic;
+  if (has_nonlinear_cells(blocks.cells.shapes)) quadratic = blocks.cells;
+  mesh::UnstructuredMesh geometry =
+      quadratic ? tessellate_cells(coordinates, std::move(blocks.cells), {}, {}, 0, path).cells
+                : make_unstructured(coordinates, std::move(blocks.cells));
   mesh::Mesh mesh(std::move(geometry));
   mesh.add_field(mesh::Field{"ObjectId", mesh::Association::Cell, owned_array(std::move(blocks.object_id))});
   exodus::add_id_map(file, EX_NODE_MAP, nodes, nullptr, "GlobalNodeId", mesh::Association::Point, mesh);
   if (elements > 0)
     exodus::add_id_map(file, EX_ELEM_MAP, elements, &element_order, "GlobalElementId", mesh::Association::Cell, mesh);
   if (step > 0) exodus::read_variables(file, step, blocks, nodes, static_cast<int>(dimension), mesh);
-  return mesh;
+  if (!quadratic) return mesh;
+  Tessellation linear = tessellate_cells(coordinates, std::move(*quadratic), {}, mesh.fields().all(),
+                                         options.subdivision, path);
+  mesh::Mesh tessellated(std::move(linear.cells));
+  for (auto& field : linear.fields) tessellated.add_field(std::move(field));
+  for (const auto& array : mesh.fields().set_aside()) tessellated.fields().set_aside(array);
+  report_warning(options, tessellation_warning(path, linear.split_cells, linear.linear_cells, options.subdivision));
+  return tessellated;
 }
 
 #else

@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "io/legacy_vtk_values.hpp"
+#include "mesh/nonlinear_cells.hpp"
 
 namespace strata::io::legacy {
 namespace {
@@ -161,6 +162,18 @@ void read_cell_types(HybridInput& in, CellArrays& cells) {
   for_each_value(
       in, *find_value_type("int"), n, "CELL_TYPES", [&](std::uint64_t i, std::int32_t type, std::size_t pos) {
         const bool raster = type == kVtkPixel || type == kVtkVoxel;
+        // Nonlinear cells and prisms keep their VTK code: the reader tessellates them once
+        // the fields are read (legacy polyhedra store their faces in CELLS: not read).
+        const mesh::NonlinearType* nonlinear =
+            type > 0 && type < 256 && type != mesh::kVtkPolyhedron ? mesh::nonlinear_type(static_cast<std::uint8_t>(type)) : nullptr;
+        if (nonlinear) {
+          const std::int64_t nodes = cells.offsets[i + 1] - cells.offsets[i];
+          if (nodes != nonlinear->nodes)
+            in.error_at(pos, "cell {} is a {} but has {} point ids (a {} has {})", i, nonlinear->name, nodes,
+                        nonlinear->name, nonlinear->nodes);
+          cells.shapes.push_back(static_cast<std::uint8_t>(type));
+          return;
+        }
         const auto shape = type == kVtkPixel   ? CellShape::Quad
                            : type == kVtkVoxel ? CellShape::Hexahedron
                                                : static_cast<CellShape>(type);

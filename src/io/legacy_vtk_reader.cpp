@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "io/cell_arrays.hpp"
+#include "io/cell_tessellation.hpp"
 #include "io/hybrid_input.hpp"
 #include "io/legacy_vtk_attributes.hpp"
 #include "io/legacy_vtk_cells.hpp"
@@ -64,7 +65,7 @@ DataArray read_points(HybridInput& in) {
 
 class LegacyVtkParser {
  public:
-  explicit LegacyVtkParser(const FileBuffer& buffer) : in_(buffer) {}
+  LegacyVtkParser(const FileBuffer& buffer, const ReadOptions& options) : in_(buffer), options_(options) {}
 
   mesh::Mesh parse() {
     read_header(in_);
@@ -113,6 +114,7 @@ class LegacyVtkParser {
     if (cells_.shapes.size() + 1 != cells_.offsets.size())
       in_.error("the file ends without the CELL_TYPES of its {} cells", cells_.offsets.size() - 1);
     DataArray points = points_ ? *points_ : owned_array(std::vector<float>{}, 3);
+    if (has_nonlinear_cells(cells_.shapes)) return tessellated(std::move(points));
     mesh::UnstructuredMesh geometry = make_unstructured(std::move(points), std::move(cells_));
     geometry.verify(in_.name());
     mesh::Mesh mesh(std::move(geometry));
@@ -120,7 +122,18 @@ class LegacyVtkParser {
     return mesh;
   }
 
+  // Quadratic cells and prisms (read with their VTK codes by read_cell_types) made linear.
+  mesh::Mesh tessellated(DataArray points) {
+    Tessellation linear =
+        tessellate_cells(std::move(points), std::move(cells_), {}, std::move(fields_), options_.subdivision, in_.name());
+    mesh::Mesh mesh(std::move(linear.cells));
+    for (auto& field : linear.fields) mesh.add_field(std::move(field));
+    report_warning(options_, tessellation_warning(in_.name(), linear.split_cells, linear.linear_cells, options_.subdivision));
+    return mesh;
+  }
+
   HybridInput in_;
+  const ReadOptions& options_;
   std::optional<DataArray> points_;
   CellArrays cells_;
   std::optional<Section> section_;
@@ -129,8 +142,12 @@ class LegacyVtkParser {
 
 }  // namespace
 
-mesh::Mesh read_legacy_vtk(const std::string& path) { return read_legacy_vtk_buffer(FileBuffer::read(path)); }
+mesh::Mesh read_legacy_vtk(const std::string& path, const ReadOptions& options) {
+  return read_legacy_vtk_buffer(FileBuffer::read(path), options);
+}
 
-mesh::Mesh read_legacy_vtk_buffer(std::shared_ptr<const FileBuffer> buffer) { return LegacyVtkParser(*buffer).parse(); }
+mesh::Mesh read_legacy_vtk_buffer(std::shared_ptr<const FileBuffer> buffer, const ReadOptions& options) {
+  return LegacyVtkParser(*buffer, options).parse();
+}
 
 }  // namespace strata::io

@@ -13,11 +13,14 @@
 #include <string>
 
 #include "io/file_buffer.hpp"
+#include "io/read_options.hpp"
 #include "mesh/mesh.hpp"
 
 namespace strata::io {
 
-mesh::Mesh read_legacy_vtk(const std::string& path);
-mesh::Mesh read_legacy_vtk_buffer(std::shared_ptr<const FileBuffer> buffer);
+/// Quadratic cells (VTK types 21-32, 34) and 5- and 6-sided prisms are tessellated at
+/// options.subdivision (io/cell_tessellation.hpp); legacy polyhedra are not read.
+mesh::Mesh read_legacy_vtk(const std::string& path, const ReadOptions& options = {});
+mesh::Mesh read_legacy_vtk_buffer(std::shared_ptr<const FileBuffer> buffer, const ReadOptions& options = {});
 
 }  // namespace strata::io

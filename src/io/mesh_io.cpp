@@ -40,10 +40,10 @@ mesh::Mesh read_mesh(const std::string& path, const ReadOptions& options) {
     return read_exodus(path, options);
   if (options.step.value_or(0) != 0 || options.time)
     fail("{}: a {} file holds one state: no time step or time can be chosen", path, ext);
-  if (ext == ".vtu") return read_vtu(path);
-  if (ext == ".pvtu") return read_pvtu(path);
+  if (ext == ".vtu") return read_vtu(path, options);
+  if (ext == ".pvtu") return read_pvtu(path, options);
   if (ext == ".vtp") return read_vtp(path);
-  if (ext == ".vtk") return read_legacy_vtk(path);
+  if (ext == ".vtk") return read_legacy_vtk(path, options);
   if (ext == ".msh") return read_gmsh(path);
   fail("{}: unknown mesh format '{}' (strata reads .vtu, .pvtu, .vtp, .vtk, .msh and Exodus II .e .ex2 .exo .g "
        ".gen)",

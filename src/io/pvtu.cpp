@@ -172,12 +172,12 @@ PvtuIndex read_pvtu_index(const std::string& path) {
   return index;
 }
 
-mesh::Mesh read_pvtu_piece(const PvtuIndex& index, std::size_t piece) {
+mesh::Mesh read_pvtu_piece(const PvtuIndex& index, std::size_t piece, const ReadOptions& options) {
   if (piece >= index.pieces.size())
     fail("{}: piece {} does not exist (the file lists {})", index.path, piece, index.pieces.size());
   mesh::Mesh whole;
   try {
-    whole = read_vtu(index.pieces[piece].path);
+    whole = read_vtu(index.pieces[piece].path, options);
   } catch (const Error& e) {
     piece_fail(index, piece, e.what());
   }
@@ -197,9 +197,9 @@ mesh::Mesh read_pvtu_piece(const PvtuIndex& index, std::size_t piece) {
   return out;
 }
 
-mesh::Mesh read_pvtu(const std::string& path) {
+mesh::Mesh read_pvtu(const std::string& path, const ReadOptions& options) {
   const PvtuIndex index = read_pvtu_index(path);
-  return read_pvtu_pieces(index, 0, index.pieces.size());
+  return read_pvtu_pieces(index, 0, index.pieces.size(), options);
 }
 
 namespace {
@@ -225,7 +225,8 @@ mesh::Mesh declared_but_empty(const PvtuIndex& index) {
 
 }  // namespace
 
-mesh::Mesh read_pvtu_pieces(const PvtuIndex& index, std::size_t first, std::size_t last) {
+mesh::Mesh read_pvtu_pieces(const PvtuIndex& index, std::size_t first, std::size_t last,
+                            const ReadOptions& options) {
   if (first > last || last > index.pieces.size())
     fail("{}: pieces {}..{} asked for, of {}", index.path, first, last, index.pieces.size());
   if (first == last) return declared_but_empty(index);
@@ -233,7 +234,7 @@ mesh::Mesh read_pvtu_pieces(const PvtuIndex& index, std::size_t first, std::size
   std::vector<mesh::Field> globals;
   std::vector<mesh::SetAsideArray> set_aside;
   for (std::size_t i = first; i < last; ++i) {
-    const mesh::Mesh piece = read_pvtu_piece(index, i);
+    const mesh::Mesh piece = read_pvtu_piece(index, i, options);
     for (const auto& array : piece.fields().set_aside()) set_aside.push_back(array);
     MeshPiece part{std::get<mesh::UnstructuredMesh>(piece.geometry()), {}, index.pieces[i].where};
     // Each piece has the dataset's FieldData (or none); the first piece that has any gives it.

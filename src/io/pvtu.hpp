@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "io/read_options.hpp"
 #include "io/vtu_writer.hpp"
 #include "mesh/mesh.hpp"
 
@@ -54,16 +55,17 @@ PvtuIndex read_pvtu_index(const std::string& path);
 /// are not checked for it). Arrays the .pvtu does not declare are dropped, as VTK's reader
 /// does. Global fields: the .pvtu's FieldData, or the piece's when the .pvtu has none.
 /// String arrays are not read (as in read_vtu).
-mesh::Mesh read_pvtu_piece(const PvtuIndex& index, std::size_t piece);
+mesh::Mesh read_pvtu_piece(const PvtuIndex& index, std::size_t piece, const ReadOptions& options = {});
 
 /// Every piece, merged into one mesh in piece order (point ids offset, fields concatenated;
 /// global fields as read_pvtu_piece gives them, from the first piece that has any).
-mesh::Mesh read_pvtu(const std::string& path);
+mesh::Mesh read_pvtu(const std::string& path, const ReadOptions& options = {});
 
 /// Pieces [first, last) merged the same way (a rank's share of a .pvtu). No pieces gives a
 /// mesh with no points or cells that still carries every declared array (empty), so that a
 /// rank with nothing to read has the fields the others have.
-mesh::Mesh read_pvtu_pieces(const PvtuIndex& index, std::size_t first, std::size_t last);
+mesh::Mesh read_pvtu_pieces(const PvtuIndex& index, std::size_t first, std::size_t last,
+                            const ReadOptions& options = {});
 
 /// Where piece `piece` of `pvtu_path` goes: "dir/OUT.pvtu", 2 -> "dir/OUT/OUT_2.vtu".
 std::string pvtu_piece_path(const std::string& pvtu_path, int piece);

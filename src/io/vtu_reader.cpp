@@ -7,9 +7,11 @@
 #include "core/parallel.hpp"
 #include "io/array_ops.hpp"
 #include "io/cell_arrays.hpp"
+#include "io/cell_tessellation.hpp"
 #include "io/owned_array.hpp"
 #include "io/piece_merge.hpp"
 #include "io/vtk_xml_document.hpp"
+#include "mesh/nonlinear_cells.hpp"
 
 namespace strata::io {
 namespace {
@@ -34,10 +36,26 @@ pugi::xml_node named_array(pugi::xml_node parent, const char* name) {
   return {};
 }
 
+// A piece's cells as read: linear ones as a mesh, or, when some cell is nonlinear or a
+// polyhedron, VTK's cells as they are for cell_tessellation (with the points, which grow).
+struct VtuCells {
+  mesh::UnstructuredMesh linear;
+  std::optional<CellArrays> vtk;
+  PolyhedronFaces faces;
+  DataArray points;
+};
+
+bool any_nonlinear(const DataArray& types) {
+  const auto codes = types.view<std::uint8_t>();
+  for (std::size_t i = 0; i < codes.size(); ++i)
+    if (mesh::nonlinear_type(codes(i))) return true;
+  return false;
+}
+
 class VtuParser {
  public:
-  explicit VtuParser(const VtkXmlDocument& document)
-      : doc_(document), budget_(read_budget(document.buffer()->size())) {}
+  explicit VtuParser(const VtkXmlDocument& document, int subdivision = 1)
+      : doc_(document), budget_(read_budget(document.buffer()->size())), subdivision_(subdivision) {}
 
   MeshPiece piece(pugi::xml_node element) const;
   MeshPiece poly_piece(pugi::xml_node element) const;
@@ -45,13 +63,18 @@ class VtuParser {
                                   std::optional<std::uint64_t> tuples) const;
   /// The arrays of every section read so far that strata cannot hold (see fields()).
   const std::vector<mesh::SetAsideArray>& set_aside() const { return set_aside_; }
+  /// Nonlinear and polyhedral cells read so far, and the linear cells they became.
+  std::uint64_t split_cells() const { return split_cells_; }
+  std::uint64_t linear_cells() const { return linear_cells_; }
 
  private:
   /// The array's values, or nullopt for a String array (which strata has no use for).
   std::optional<DataArray> array(pugi::xml_node node, std::optional<std::uint64_t> tuples) const;
   DataArray integer_array(pugi::xml_node node, std::uint64_t tuples) const;
   DataArray points(pugi::xml_node piece, std::uint64_t count) const;
-  mesh::UnstructuredMesh cells(pugi::xml_node piece, DataArray points, std::uint64_t count) const;
+  VtuCells cells(pugi::xml_node piece, DataArray points, std::uint64_t count) const;
+  VtuCells vtk_cells(pugi::xml_node cells, DataArray points, const DataArray& offsets, const DataArray& types,
+                     const DataArray& connectivity, std::uint64_t count) const;
   template <class Id>
   DataArray strata_offsets(pugi::xml_node node, const DataArray& vtk, std::uint64_t connectivity_size) const;
   std::optional<CellShape> check_types(pugi::xml_node node, const DataArray& types) const;
@@ -61,6 +84,8 @@ class VtuParser {
   const VtkXmlDocument& doc_;
   mutable std::uint64_t budget_;  // shared by every array of the file
   mutable std::vector<mesh::SetAsideArray> set_aside_;
+  int subdivision_;
+  mutable std::uint64_t split_cells_ = 0, linear_cells_ = 0;
 };
 
 std::optional<DataArray> VtuParser::array(pugi::xml_node node, std::optional<std::uint64_t> tuples) const {
@@ -166,16 +191,54 @@ std::optional<CellShape> VtuParser::check_types(pugi::xml_node node, const DataA
   return static_cast<CellShape>(first);
 }
 
-mesh::UnstructuredMesh VtuParser::cells(pugi::xml_node piece, DataArray points, std::uint64_t count) const {
+// VTK's cells as they are, with a polyhedron's faces: `faces` holds each polyhedron's stream
+// and `faceoffsets` where each cell's ends (-1 for cells that are no polyhedron).
+VtuCells VtuParser::vtk_cells(pugi::xml_node cells, DataArray points, const DataArray& offsets,
+                              const DataArray& types, const DataArray& connectivity, std::uint64_t count) const {
+  VtuCells out;
+  out.points = std::move(points);
+  CellArrays& vtk = out.vtk.emplace();
+  const auto codes = types.view<std::uint8_t>();
+  vtk.shapes.reserve(count);
+  vtk.connectivity = connectivity.to_vector<std::int64_t>();
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::int64_t end = offsets.as_int64(i);
+    if (end < vtk.offsets.back() || end > static_cast<std::int64_t>(vtk.connectivity.size()))
+      doc_.error(named_array(cells, "offsets"), "cell {} ends at offset {}: offsets must not decrease and must stay within the {} ids", i, end, vtk.connectivity.size());
+    vtk.shapes.push_back(codes(i));
+    vtk.offsets.push_back(end);
+  }
+  const pugi::xml_node faces_node = named_array(cells, "faces");
+  const pugi::xml_node face_offsets_node = named_array(cells, "faceoffsets");
+  if (!faces_node || !face_offsets_node) return out;
+  const std::vector<std::int64_t> ends = integer_array(face_offsets_node, count).to_vector<std::int64_t>();
+  std::int64_t size = 0;
+  for (std::int64_t end : ends) size = std::max(size, end);
+  out.faces.stream = integer_array(faces_node, static_cast<std::uint64_t>(size)).to_vector<std::int64_t>();
+  out.faces.begin.assign(1, 0);
+  for (std::size_t i = 0; i < ends.size(); ++i) {
+    const std::int64_t begin = out.faces.begin.back();
+    const std::int64_t end = ends[i] < 0 ? begin : ends[i];
+    if (end < begin) doc_.error(face_offsets_node, "cell {} ends at face offset {}, before its start {}", i, end, begin);
+    out.faces.begin.push_back(end);
+  }
+  // A cell's faces start where the previous polyhedron's end; cells that are no polyhedron
+  // have none (VTK's faceoffsets give -1 for them).
+  for (std::size_t i = 0; i < ends.size(); ++i)
+    if (ends[i] < 0) out.faces.begin[i + 1] = out.faces.begin[i];
+  return out;
+}
+
+VtuCells VtuParser::cells(pugi::xml_node piece, DataArray points, std::uint64_t count) const {
   const pugi::xml_node cells = piece.child("Cells");
   const pugi::xml_node connectivity_node = named_array(cells, "connectivity");
   const pugi::xml_node offsets_node = named_array(cells, "offsets");
   const pugi::xml_node types_node = named_array(cells, "types");
   if (!connectivity_node || !offsets_node || !types_node) {
     if (count == 0)
-      return mesh::UnstructuredMesh(std::move(points), DataArray::owned(std::vector<std::uint8_t>{}),
-                                    DataArray::owned(std::vector<std::int64_t>{0}),
-                                    DataArray::owned(std::vector<std::int64_t>{}));
+      return {mesh::UnstructuredMesh(std::move(points), DataArray::owned(std::vector<std::uint8_t>{}),
+                                     DataArray::owned(std::vector<std::int64_t>{0}),
+                                     DataArray::owned(std::vector<std::int64_t>{})), {}, {}, {}};
     doc_.error(piece, "<Cells> needs connectivity, offsets and types arrays");
   }
   const DataArray vtk_offsets = integer_array(offsets_node, count);
@@ -197,15 +260,19 @@ mesh::UnstructuredMesh VtuParser::cells(pugi::xml_node piece, DataArray points, 
       return DataArray::owned(std::move(codes));
     });
   }
+  if (any_nonlinear(types)) return vtk_cells(cells, std::move(points), vtk_offsets, types, connectivity, count);
   const std::optional<CellShape> single = check_types(types_node, types);
   // One shape whose cells lie back to back needs only the connectivity.
   if (single && regular_offsets(vtk_offsets, mesh::vertex_count(*single)))
-    return mesh::UnstructuredMesh(std::move(points), *single, std::move(connectivity));
+    return {mesh::UnstructuredMesh(std::move(points), *single, std::move(connectivity)), {}, {}, {}};
   const auto size = static_cast<std::uint64_t>(last);
   DataArray offsets = connectivity.dtype() == DType::Int32
                           ? strata_offsets<std::int32_t>(offsets_node, vtk_offsets, size)
                           : strata_offsets<std::int64_t>(offsets_node, vtk_offsets, size);
-  return mesh::UnstructuredMesh(std::move(points), std::move(types), std::move(offsets), std::move(connectivity));
+  return {mesh::UnstructuredMesh(std::move(points), std::move(types), std::move(offsets), std::move(connectivity)),
+          {},
+          {},
+          {}};
 }
 
 std::vector<mesh::Field> VtuParser::fields(pugi::xml_node section, Association association,
@@ -241,20 +308,37 @@ MeshPiece VtuParser::piece(pugi::xml_node element) const {
   const std::uint64_t cell_count = doc_.count_attribute(element, "NumberOfCells");
   MeshPiece piece;
   piece.where = doc_.location(element);
+  VtuCells read;
   try {
-    piece.cells = cells(element, points(element, point_count), cell_count);
+    read = cells(element, points(element, point_count), cell_count);
   } catch (const Error& e) {
     if (e.where()) throw;
     doc_.error(element, "{}", e.message());
   }
-  try {
-    piece.cells.verify(VtkXmlDocument::describe(element));
-  } catch (const Error& e) {
-    fail_at(piece.where, "{}", e.message());
+  if (!read.vtk) {
+    piece.cells = std::move(read.linear);
+    try {
+      piece.cells.verify(VtkXmlDocument::describe(element));
+    } catch (const Error& e) {
+      fail_at(piece.where, "{}", e.message());
+    }
   }
   piece.fields = fields(element.child("PointData"), Association::Point, point_count);
   auto cell_fields = fields(element.child("CellData"), Association::Cell, cell_count);
   for (auto& field : cell_fields) piece.fields.push_back(std::move(field));
+  if (read.vtk) {
+    Tessellation linear;
+    try {
+      linear = tessellate_cells(std::move(read.points), std::move(*read.vtk), read.faces, std::move(piece.fields),
+                                subdivision_, VtkXmlDocument::describe(element));
+    } catch (const Error& e) {
+      fail_at(piece.where, "{}", e.message());
+    }
+    piece.cells = std::move(linear.cells);
+    piece.fields = std::move(linear.fields);
+    split_cells_ += linear.split_cells;
+    linear_cells_ += linear.linear_cells;
+  }
   return piece;
 }
 
@@ -357,9 +441,10 @@ MeshPiece VtuParser::poly_piece(pugi::xml_node element) const {
 
 // Reads every <Piece> of a VTK XML dataset with `read_piece`, merges them, and adds FieldData.
 mesh::Mesh read_xml_mesh(std::shared_ptr<const FileBuffer> buffer, std::string_view dataset_type,
-                         MeshPiece (VtuParser::*read_piece)(pugi::xml_node) const) {
+                         MeshPiece (VtuParser::*read_piece)(pugi::xml_node) const, const ReadOptions& options) {
+  const std::string name = buffer->name();
   const VtkXmlDocument document(std::move(buffer), dataset_type);
-  const VtuParser parser(document);
+  const VtuParser parser(document, options.subdivision);
   std::vector<MeshPiece> pieces;
   for (pugi::xml_node element : document.dataset().children("Piece")) pieces.push_back((parser.*read_piece)(element));
   if (pieces.empty()) document.error(document.dataset(), "no <Piece> element");
@@ -367,6 +452,8 @@ mesh::Mesh read_xml_mesh(std::shared_ptr<const FileBuffer> buffer, std::string_v
   for (auto& field : parser.fields(document.dataset().child("FieldData"), Association::Global, std::nullopt))
     mesh.add_field(std::move(field));
   for (const auto& array : parser.set_aside()) mesh.fields().set_aside(array);
+  if (parser.split_cells() > 0)
+    report_warning(options, tessellation_warning(name, parser.split_cells(), parser.linear_cells(), options.subdivision));
   return mesh;
 }
 
@@ -376,16 +463,18 @@ std::vector<mesh::Field> read_field_data(const VtkXmlDocument& document) {
   return VtuParser(document).fields(document.dataset().child("FieldData"), Association::Global, std::nullopt);
 }
 
-mesh::Mesh read_vtu(const std::string& path) { return read_vtu_buffer(FileBuffer::read(path)); }
+mesh::Mesh read_vtu(const std::string& path, const ReadOptions& options) {
+  return read_vtu_buffer(FileBuffer::read(path), options);
+}
 
-mesh::Mesh read_vtu_buffer(std::shared_ptr<const FileBuffer> buffer) {
-  return read_xml_mesh(std::move(buffer), "UnstructuredGrid", &VtuParser::piece);
+mesh::Mesh read_vtu_buffer(std::shared_ptr<const FileBuffer> buffer, const ReadOptions& options) {
+  return read_xml_mesh(std::move(buffer), "UnstructuredGrid", &VtuParser::piece, options);
 }
 
 mesh::Mesh read_vtp(const std::string& path) { return read_vtp_buffer(FileBuffer::read(path)); }
 
 mesh::Mesh read_vtp_buffer(std::shared_ptr<const FileBuffer> buffer) {
-  return read_xml_mesh(std::move(buffer), "PolyData", &VtuParser::poly_piece);
+  return read_xml_mesh(std::move(buffer), "PolyData", &VtuParser::poly_piece, {});
 }
 
 }  // namespace strata::io

@@ -12,18 +12,20 @@
 #include <vector>
 
 #include "io/file_buffer.hpp"
+#include "io/read_options.hpp"
 #include "mesh/mesh.hpp"
 
 namespace strata::io {
 
 class VtkXmlDocument;
 
-/// Reads the .vtu file at `path`.
-mesh::Mesh read_vtu(const std::string& path);
+/// Reads the .vtu file at `path`. Nonlinear cells, prisms of 5 and 6 sides and polyhedra
+/// are tessellated at options.subdivision (io/cell_tessellation.hpp), with one warning.
+mesh::Mesh read_vtu(const std::string& path, const ReadOptions& options = {});
 
 /// Reads a .vtu held in memory; buffer->name() names it in messages. The mesh's arrays may
 /// view the buffer and keep it alive.
-mesh::Mesh read_vtu_buffer(std::shared_ptr<const FileBuffer> buffer);
+mesh::Mesh read_vtu_buffer(std::shared_ptr<const FileBuffer> buffer, const ReadOptions& options = {});
 
 /// Reads a VTK XML PolyData file (.vtp) with the same encodings. Vertices, lines, polygons
 /// and strips become vertex, line, triangle and quad cells: poly-vertices, polylines,
