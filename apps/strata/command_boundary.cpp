@@ -11,7 +11,7 @@ void add_boundary_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("boundary", "The boundary surface: faces used by exactly one cell, outward");
   add_filter_io(cmd, *o);
   cmd->callback([o] {
-    const mesh::Mesh input = io::read_mesh(o->input);
+    const mesh::Mesh input = io::read_mesh(o->input, o->read);
     filters::FilterReport report;
     finish_filter(*o, filters::boundary(input, {}, &report), report);
   });

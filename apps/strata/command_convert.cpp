@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/strata/commands.hpp"
+#include "apps/strata/read_options.hpp"
 #include "apps/strata/write_options.hpp"
 #include "core/timer.hpp"
 #include "filters/cell_subset.hpp"
@@ -20,6 +21,7 @@ struct ConvertOptions {
   int pieces = 1;
   bool json = false;
   WriteOptions write;
+  io::ReadOptions read;
 };
 
 // The cells cut into `count` runs of consecutive cells, as equal as they can be (more pieces
@@ -47,7 +49,7 @@ void convert(const ConvertOptions& o) {
   const bool pvtu = ext == ".pvtu";
   if (o.pieces != 1 && !pvtu) fail("--pieces {}: only a .pvtu output has pieces, not {}", o.pieces, o.output);
   const Stopwatch total;
-  const mesh::Mesh input = io::read_mesh(o.input);
+  const mesh::Mesh input = io::read_mesh(o.input, o.read);
   const double read_s = total.seconds();
   const Stopwatch write_clock;
   if (o.pieces == 1) io::write_mesh(input, o.output, o.write.resolve());
@@ -73,6 +75,7 @@ void add_convert_command(CLI::App& app) {
       ->check(CLI::Range(1, 1 << 20))
       ->capture_default_str();
   add_write_options(cmd, o->write);
+  add_read_options(cmd, o->read);
   cmd->add_flag("--json", o->json, "Print one JSON object: cells, points, bytes written, times");
   cmd->callback([o] { convert(*o); });
 }

@@ -41,7 +41,7 @@ struct CalculatorCommand {
 // Reads the input, runs `filter(input, report)` on it and reports, as every filter command does.
 template <class Filter>
 void run_filter(const FilterIo& io, Filter&& filter) {
-  const mesh::Mesh input = io::read_mesh(io.input);
+  const mesh::Mesh input = io::read_mesh(io.input, io.read);
   filters::FilterReport report;
   finish_filter(io, filter(input, &report), report);
 }

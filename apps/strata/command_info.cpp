@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/strata/commands.hpp"
+#include "apps/strata/read_options.hpp"
 #include "io/mesh_io.hpp"
 
 namespace strata::cli {
@@ -10,6 +11,7 @@ namespace {
 struct InfoOptions {
   std::string file;
   bool json = false;
+  io::ReadOptions read;
 };
 
 nlohmann::json describe(const mesh::Mesh& m) {
@@ -93,8 +95,9 @@ void add_info_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("info", "Print cells by shape, points, fields, bounds and memory of a mesh file");
   cmd->add_option("file", options->file, "Mesh file (.vtu, .vtk, .msh, Exodus .e)")->required();
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
+  add_read_options(cmd, options->read);
   cmd->callback([options] {
-    const mesh::Mesh m = io::read_mesh(options->file);
+    const mesh::Mesh m = io::read_mesh(options->file, options->read);
     nlohmann::json j = describe(m);
     if (const std::vector<double> times = io::read_times(options->file); !times.empty()) j["times"] = times;
     if (options->json) fmt::print("{}\n", j.dump());

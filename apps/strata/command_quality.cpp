@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/strata/commands.hpp"
+#include "apps/strata/read_options.hpp"
 #include "apps/strata/write_options.hpp"
 #include "core/timer.hpp"
 #include "filters/quality.hpp"
@@ -18,6 +19,7 @@ struct QualityCommand {
   bool histogram = false, json = false;
   int bins = 20;
   WriteOptions write;
+  io::ReadOptions read;
 };
 
 /// The times of the command's stages: read_s, filter_s, write_s, total_s.
@@ -58,6 +60,7 @@ void add_quality_command(CLI::App& app) {
   auto o = std::make_shared<QualityCommand>();
   CLI::App* cmd = app.add_subcommand("quality", "Per-cell element quality with histograms, to find bad elements");
   cmd->add_option("input", o->input, "Input mesh (.vtu, .vtk, .msh)")->required();
+  add_read_options(cmd, o->read);
   cmd->add_option("--metric", o->metrics, "Metrics (default all): volume, aspect_ratio, scaled_jacobian, min_dihedral_angle")
       ->delimiter(',');
   cmd->add_flag("--histogram", o->histogram, "Print a histogram of each metric");
@@ -68,7 +71,7 @@ void add_quality_command(CLI::App& app) {
   cmd->callback([o] {
     const Stopwatch total;
     QualityTimes times;
-    const mesh::Mesh input = io::read_mesh(o->input);
+    const mesh::Mesh input = io::read_mesh(o->input, o->read);
     times.read_s = total.seconds();
     filters::QualityOptions options;
     options.metrics = o->metrics;

@@ -16,6 +16,7 @@ void add_filter_io(CLI::App* cmd, FilterIo& io) {
   cmd->add_option("-o,--output", io.output, "Output file (.vtp, or .vtu)");
   cmd->add_flag("--json", io.json, "Print one JSON object with the output's size and the filter's time");
   add_write_options(cmd, io.write);
+  add_read_options(cmd, io.read);
 }
 
 void add_carry_option(CLI::App* cmd, std::vector<std::string>& carry) {

@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/strata/read_options.hpp"
 #include "apps/strata/write_options.hpp"
 #include "core/timer.hpp"
 #include "filters/filter_report.hpp"
@@ -21,10 +22,11 @@ struct FilterIo {
   std::string input, output;
   bool json = false;
   WriteOptions write;
+  io::ReadOptions read;
   Stopwatch clock;  ///< from the start: total_s
 };
 
-/// Adds IN, -o OUT, --json and the write options to `cmd`.
+/// Adds IN, -o OUT, --json and the read and write options to `cmd`.
 void add_filter_io(CLI::App* cmd, FilterIo& io);
 
 /// Adds --carry NAMES to a surface filter: the fields the output carries ('*', the default
