@@ -278,7 +278,7 @@ TEST(ExodusReader, PlanarQuadsGetZeroZAndTwoComponentVectors) {
   std::filesystem::remove(path);
 }
 
-TEST(ExodusReader, QuadraticBlocksAreReadAsCornersWithOneWarning) {
+TEST(ExodusReader, QuadraticBlocksAtSubdivisionZeroAreReadAsCornersWithOneWarning) {
   const std::string path = temp_path("hex20.e");
   {
     std::vector<double> xyz = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1};
@@ -289,6 +289,7 @@ TEST(ExodusReader, QuadraticBlocksAreReadAsCornersWithOneWarning) {
   }
   std::vector<std::string> warnings;
   ReadOptions options;
+  options.subdivision = 0;
   options.warn = [&](const std::string& w) { warnings.push_back(w); };
   const mesh::Mesh m = read_mesh(path, options);
   EXPECT_EQ(m.cell_count(), 2u);
@@ -298,6 +299,47 @@ TEST(ExodusReader, QuadraticBlocksAreReadAsCornersWithOneWarning) {
   ASSERT_EQ(warnings.size(), 2u);  // one per block
   EXPECT_NE(warnings[0].find("element block 7"), std::string::npos);
   EXPECT_NE(warnings[0].find("straight"), std::string::npos);
+  std::filesystem::remove(path);
+}
+
+// HEX20 and WEDGE15 in Exodus' node order, straight-sided: each tessellates into 8 cells of
+// an eighth of its volume only if the nodes were put in VTK's order first.
+TEST(ExodusReader, QuadraticBlocksAreTessellatedInVtkNodeOrder) {
+  const std::string path = temp_path("quadratic.e");
+  {
+    // The unit cube's corners, then Exodus' HEX20 mid-edge nodes: bottom, vertical, top edges.
+    std::vector<double> xyz = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1};
+    const int hex_edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {0, 4}, {1, 5},
+                                  {2, 6}, {3, 7}, {4, 5}, {5, 6}, {6, 7}, {7, 4}};
+    for (const auto& e : hex_edges)
+      for (int d = 0; d < 3; ++d) xyz.push_back(0.5 * (xyz[3 * e[0] + d] + xyz[3 * e[1] + d]));
+    // A wedge beside it (x in [1, 2]), Exodus' order: triangle 1 2 3 at z = 0, then 4 5 6.
+    const std::vector<double> wedge = {1, 0, 0, 2, 0, 0, 1, 1, 0, 1, 0, 1, 2, 0, 1, 1, 1, 1};
+    xyz.insert(xyz.end(), wedge.begin(), wedge.end());
+    const int wedge_edges[9][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 4}, {2, 5}, {3, 4}, {4, 5}, {5, 3}};
+    for (const auto& e : wedge_edges)
+      for (int d = 0; d < 3; ++d) xyz.push_back(0.5 * (wedge[3 * e[0] + d] + wedge[3 * e[1] + d]));
+    std::vector<int> hex(20), prism(15);
+    for (int k = 0; k < 20; ++k) hex[k] = k + 1;
+    for (int k = 0; k < 15; ++k) prism[k] = 21 + k;
+    Writer(path, 3, xyz, {{7, "HEX20", 20, hex}, {8, "WEDGE15", 15, prism}});
+  }
+  std::vector<std::string> warnings;
+  ReadOptions options;
+  options.warn = [&](const std::string& w) { warnings.push_back(w); };
+  const mesh::Mesh m = read_mesh(path, options);
+  EXPECT_EQ(m.cell_count(), 16u);
+  EXPECT_EQ(m.shape_counts()[static_cast<int>(CellShape::Hexahedron)], 8u);
+  EXPECT_EQ(m.shape_counts()[static_cast<int>(CellShape::Wedge)], 8u);
+  const std::vector<double> measures = cell_measures(m);
+  for (std::size_t c = 0; c < 8; ++c) EXPECT_NEAR(measures[c], 1.0 / 8, 1e-12) << c;
+  for (std::size_t c = 8; c < 16; ++c) EXPECT_NEAR(measures[c], 0.5 / 8, 1e-12) << c;  // (positive: VTK order)
+  const DataArray& block = m.fields().get("ObjectId").data;
+  EXPECT_EQ(block.as_int64(0), 7);
+  EXPECT_EQ(block.as_int64(15), 8);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("2 nonlinear or polyhedral cells tessellated into 16 linear cells"), std::string::npos)
+      << warnings[0];
   std::filesystem::remove(path);
 }
 
