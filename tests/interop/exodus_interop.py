@@ -4,7 +4,7 @@
 Writes Exodus files with Sandia's Exodus library itself (through ctypes, the library strata
 reads with): a hybrid volume (a layer of hexahedra under a layer of wedges in three blocks, and
 a separate block of tetrahedra), a planar quad mesh with a 2-component nodal vector, a HEX20
-block, and nodal, element and global variables over two time steps. For each file it checks
+block (read at --subdivision 0, as its corners), and nodal, element and global variables over two time steps. For each file it checks
 that `strata info --json` reports VTK's cell and point counts and the field names and ranges of
 the first time step (vectors by magnitude), and that `strata boundary --json` finds the area of
 VTK's surface (vtkDataSetSurfaceFilter of the blocks merged) within 0.5 %, and that after
@@ -244,9 +244,9 @@ def run(*command):
     return result
 
 
-def check(strata, path, expect_fields, planar=False):
+def check(strata, path, expect_fields, planar=False, options=()):
     grid, multiblock = vtk_read(path)
-    info = json.loads(run(strata, "info", "--json", path).stdout)
+    info = json.loads(run(strata, "info", "--json", *options, path).stdout)
     failures = []
     if info["cells"] != grid.GetNumberOfCells():
         failures.append(f"cells: strata {info['cells']}, VTK {grid.GetNumberOfCells()}")
@@ -265,13 +265,13 @@ def check(strata, path, expect_fields, planar=False):
     if missing:
         failures.append(f"expected fields missing: {missing}")
     if not planar:
-        area = json.loads(run(strata, "boundary", "--json", path).stdout)["area"]
+        area = json.loads(run(strata, "boundary", "--json", *options, path).stdout)["area"]
         peer = vtk_boundary_area(grid)
         if abs(area / peer - 1) > TOLERANCE:
             failures.append(f"boundary area: strata {area}, VTK {peer}")
         # strata's cells in VTK's vertex order: VTK finds every signed volume positive.
         converted = path + ".vtu"
-        run(strata, "convert", path, converted)
+        run(strata, "convert", *options, path, converted)
         reader = vtk.vtkXMLUnstructuredGridReader()
         reader.SetFileName(converted)
         sizes = vtk.vtkCellSizeFilter()
@@ -301,9 +301,11 @@ def main():
         failures += check(args.strata, hybrid, [("vel_", "point"), ("temperature", "point"), ("pressure", "cell"),
                                                 ("energy", "global")])
         failures += check(args.strata, quads, [("u", "point"), ("phi", "point")], planar=True)
-        failures += check(args.strata, hex20, [])
+        # As its corners (VTK's reader keeps the 20-node cells whole; nonlinear_interop.py
+        # compares the tessellation of level 1, the default, against VTK's).
+        failures += check(args.strata, hex20, [], options=("--subdivision", "0"))
         # The quadratic block's warning reaches the user.
-        warning = run(args.strata, "info", hex20).stderr
+        warning = run(args.strata, "info", "--subdivision", "0", hex20).stderr
         if "straight" not in warning:
             failures.append(f"no warning for the HEX20 block: {warning!r}")
     if failures:
