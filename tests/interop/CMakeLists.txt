@@ -39,3 +39,16 @@ if(STRATA_EXODUS)
                                        --strata $<TARGET_FILE:strata_cli>)
   set_tests_properties(interop_exodus PROPERTIES LABELS interop TIMEOUT 300)
 endif()
+
+# Quadratic cells (VTK types 21-29), 5- and 6-sided prisms and polyhedra made with VTK (and
+# Exodus HEX20/TETRA10 blocks) against VTK's nonlinear subdivision level 1: counts, field
+# ranges, boundary and contour areas within 1 % (curved) and 0.5 % (straight); malformed
+# cells exit 2 naming the file and the cell.
+set(STRATA_NONLINEAR_INTEROP_ARGS)
+if(NOT STRATA_EXODUS)
+  list(APPEND STRATA_NONLINEAR_INTEROP_ARGS --no-exodus)
+endif()
+add_test(NAME interop_nonlinear COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/nonlinear_interop.py
+                                        --strata $<TARGET_FILE:strata_cli> --workdir ${CMAKE_CURRENT_BINARY_DIR}/nonlinear
+                                        ${STRATA_NONLINEAR_INTEROP_ARGS})
+set_tests_properties(interop_nonlinear PROPERTIES LABELS interop TIMEOUT 300)
