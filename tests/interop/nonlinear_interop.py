@@ -4,7 +4,7 @@
 Makes its own grids with VTK: for each quadratic type a small block of cells (straight, and
 curved: every node, mid-edge ones included, bent onto a cylindrical shell), 5- and 6-sided
 prism columns, a hexahedral box written as polyhedra (type 42), the HEX20 grid as a legacy
-.vtk and as a two-piece .pvtu, and Exodus HEX20 and TETRA10 files (the Exodus library, as
+.vtk and as a two-piece .pvtu, and Exodus HEX20, HEX27 and TETRA10 files (the Exodus library, as
 exodus_interop.py writes them). For each it checks `strata info --json` (cells: each cell's
 split count; fields and their ranges), `strata boundary` against vtkDataSetSurfaceFilter at
 nonlinear subdivision level 1 + vtkTriangleFilter + vtkMassProperties (lengths for 2D
@@ -371,10 +371,13 @@ def main():
             f.write(PVTU)
         check(args, os.path.join(work, "hex20.pvtu"), hex20, 8 * hex20.GetNumberOfCells(), 0.01)
 
-        # Exodus HEX20 and TETRA10 blocks, curved, read by VTK's own Exodus reader too.
+        # Exodus HEX20, HEX27 and TETRA10 blocks, curved, read by VTK's own Exodus reader too.
         hex20_order = list(range(12)) + [16, 17, 18, 19, 12, 13, 14, 15]  # VTK node k = Exodus node order[k]
-        for type_name, vtk_type, order in () if args.no_exodus else (("HEX20", 25, hex20_order),
-                                                                       ("TETRA10", 24, list(range(10)))):
+        # HEX27: Exodus' centre (node 21) and face centres (bottom, top, -x, +x, -y, +y) come
+        # before VTK's order of them (-x, +x, -y, +y, bottom, top, centre).
+        hex27_order = hex20_order + [23, 24, 25, 26, 21, 22, 20]
+        exodus_types = (("HEX20", 25, hex20_order), ("HEX27", 29, hex27_order), ("TETRA10", 24, list(range(10))))
+        for type_name, vtk_type, order in () if args.no_exodus else exodus_types:
             grid = make_grid(lattice_cells(vtk_type), True)
             path = os.path.join(work, f"{type_name.lower()}.e")
             exodus_file(path, grid, type_name, order)
