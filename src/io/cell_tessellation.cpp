@@ -246,7 +246,7 @@ Tessellation tessellate_cells(DataArray points, CellArrays&& cells, const Polyhe
 
 std::string tessellation_warning(std::string_view file, std::uint64_t split, std::uint64_t produced, int level) {
   return fmt::format("{}: {} nonlinear or polyhedral cell{} tessellated into {} linear cells (subdivision level {})",
-                     file, split, split == 1 ? "" : "s", produced, level);
+                     file, split, split == 1 ? "" : "s", produced, std::clamp(level, 0, 1));
 }
 
 }  // namespace strata::io

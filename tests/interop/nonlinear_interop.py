@@ -6,7 +6,7 @@ curved: every node, mid-edge ones included, bent onto a cylindrical shell), 5- a
 prism columns, a hexahedral box written as polyhedra (type 42), the HEX20 grid as a legacy
 .vtk and as a two-piece .pvtu, and Exodus HEX20, HEX27 and TETRA10 files (the Exodus library, as
 exodus_interop.py writes them). For each it checks `strata info --json` (cells: each cell's
-split count; fields and their ranges), `strata boundary` against vtkDataSetSurfaceFilter at
+split count; fields and their ranges), `strata quality` (every sub-cell's volume positive), `strata boundary` against vtkDataSetSurfaceFilter at
 nonlinear subdivision level 1 + vtkTriangleFilter + vtkMassProperties (lengths for 2D
 cells) and `strata contour` (3D cells) against vtkContourFilter, within 1 % for curved cells and
 0.5 % for straight ones. Malformed files (an open polyhedron, a point id past the points, a
@@ -102,11 +102,12 @@ def polyhedron_cells():
 
 
 def bend(p, curved):
-    """Lattice point -> world: the unit block, or bent a quarter round a cylinder (radius 1 to 2)."""
+    """Lattice point -> world: the unit block, or bent a quarter round a cylinder (radius 1 to 2,
+    orientation kept)."""
     x, y, z = (v / (4.0 * N) for v in p)
     if not curved:
         return (x, y, z)
-    theta, radius = x * math.pi / 2, 1 + y
+    theta, radius = y * math.pi / 2, 1 + x
     return (radius * math.cos(theta), radius * math.sin(theta), z)
 
 
@@ -242,6 +243,10 @@ def check(args, path, grid, expected_cells, tolerance, two_d=False, reference=No
             FAILURES.append(f"{name}: range of {field}: strata {ours}, VTK {theirs}")
     if "cell_number" in fields and fields["cell_number"]["range"] != [0, grid.GetNumberOfCells() - 1]:
         FAILURES.append(f"{name}: cell_number range {fields['cell_number']['range']}")
+    if not two_d:  # every sub-cell in VTK's orientation
+        q = strata(args, "quality", "--json", "--metric", "volume", path)
+        if q is not None and json.loads(q.stdout)["metrics"][0]["min"] <= 0:
+            FAILURES.append(f"{name}: a cell of volume {json.loads(q.stdout)['metrics'][0]['min']} <= 0")
     b = strata(args, "boundary", "--json", path)
     c_value = sum(data.GetArray(contoured).GetRange()) / 2
     c = strata(args, "contour", "--json", "--field", contoured, "--values", str(c_value), path)
