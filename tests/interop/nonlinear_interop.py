@@ -4,13 +4,14 @@
 Makes its own grids with VTK: for each quadratic type a small block of cells (straight, and
 curved: every node, mid-edge ones included, bent onto a cylindrical shell), 5- and 6-sided
 prism columns, a hexahedral box written as polyhedra (type 42), the HEX20 grid as a legacy
-.vtk and as a two-piece .pvtu, and Exodus HEX20, HEX27 and TETRA10 files (the Exodus library, as
-exodus_interop.py writes them). For each it checks `strata info --json` (cells: each cell's
-split count; fields and their ranges), `strata quality` (every sub-cell's volume positive), `strata boundary` against vtkDataSetSurfaceFilter at
-nonlinear subdivision level 1 + vtkTriangleFilter + vtkMassProperties (lengths for 2D
-cells) and `strata contour` (3D cells) against vtkContourFilter, within 1 % for curved cells and
-0.5 % for straight ones. Malformed files (an open polyhedron, a point id past the points, a
-wrong node count) must exit 2 naming the file.
+.vtk and as a two-piece .pvtu, and Exodus HEX20, HEX27 and TETRA10 files (the Exodus
+library, as exodus_interop.py writes them). For each it checks `strata info --json` (cells:
+each cell's split count; fields and their ranges), `strata quality` (every sub-cell's volume
+positive), `strata boundary` against vtkDataSetSurfaceFilter at nonlinear subdivision level
+1 + vtkTriangleFilter + vtkMassProperties (lengths for 2D cells) and `strata contour` (3D
+cells) against vtkContourFilter, within 1 % for curved cells and 0.5 % for straight ones.
+Malformed files (an open polyhedron, a point id past the points, a wrong node count) must
+exit 2 naming the file.
 Usage: nonlinear_interop.py --strata PATH [--workdir DIR] [--no-exodus]
 """
 import argparse
