@@ -60,10 +60,10 @@ constexpr std::array kQuadraticForms{
     QuadraticForm{mesh::CellShape::Tetra, 10, 24, identity_order()},
     QuadraticForm{mesh::CellShape::Pyramid, 13, 27, identity_order()},
     QuadraticForm{mesh::CellShape::Wedge, 15, 26, {0, 2, 1, 3, 5, 4, 8, 7, 6, 14, 13, 12, 9, 11, 10}},
-    QuadraticForm{mesh::CellShape::Hexahedron, 20, 25,
-                  {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 16, 17, 18, 19, 12, 13, 14, 15}},
-    QuadraticForm{mesh::CellShape::Hexahedron, 27, 29,
-                  {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 16, 17, 18, 19, 12, 13, 14, 15, 23, 24, 25, 26, 21, 22, 20}},
+    QuadraticForm{
+        mesh::CellShape::Hexahedron, 20, 25, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 16, 17, 18, 19, 12, 13, 14, 15}},
+    QuadraticForm{mesh::CellShape::Hexahedron, 27, 29, {0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 16, 17,
+                                                        18, 19, 12, 13, 14, 15, 23, 24, 25, 26, 21, 22, 20}},
 };
 
 }  // namespace
@@ -141,7 +141,8 @@ Blocks read_blocks(const ExodusFile& file, std::int64_t node_count, int subdivis
     for (std::int64_t e = 0; e < elements; ++e) {
       const std::int64_t* nodes = connectivity.data() + e * nodes_per;
       for (int k = 0; k < count; ++k) {
-        const int local = tessellated ? type->nodes_order[static_cast<std::size_t>(k)] : type->order[static_cast<std::size_t>(k)];
+        const int local =
+            tessellated ? type->nodes_order[static_cast<std::size_t>(k)] : type->order[static_cast<std::size_t>(k)];
         const std::int64_t node = nodes[local];
         if (node < 1 || node > node_count)
           fail("{}: {}, element {} (1-based in the block), node {}: node id {} is outside 1..{}", file.path(), where,

@@ -145,9 +145,9 @@ mesh::Mesh read_exodus(const std::string& path, const ReadOptions& options) {
   // element, as the file counts them), then every element is tessellated with its fields.
   std::optional<CellArrays> quadratic;
   if (has_nonlinear_cells(blocks.cells.shapes)) quadratic = blocks.cells;
-  mesh::UnstructuredMesh geometry =
-      quadratic ? tessellate_cells(coordinates, std::move(blocks.cells), {}, {}, 0, path).cells
-                : make_unstructured(coordinates, std::move(blocks.cells));
+  mesh::UnstructuredMesh geometry = quadratic
+                                        ? tessellate_cells(coordinates, std::move(blocks.cells), {}, {}, 0, path).cells
+                                        : make_unstructured(coordinates, std::move(blocks.cells));
   mesh::Mesh mesh(std::move(geometry));
   mesh.add_field(mesh::Field{"ObjectId", mesh::Association::Cell, owned_array(std::move(blocks.object_id))});
   exodus::add_id_map(file, EX_NODE_MAP, nodes, nullptr, "GlobalNodeId", mesh::Association::Point, mesh);
@@ -155,8 +155,8 @@ mesh::Mesh read_exodus(const std::string& path, const ReadOptions& options) {
     exodus::add_id_map(file, EX_ELEM_MAP, elements, &element_order, "GlobalElementId", mesh::Association::Cell, mesh);
   if (step > 0) exodus::read_variables(file, step, blocks, nodes, static_cast<int>(dimension), mesh);
   if (!quadratic) return mesh;
-  Tessellation linear = tessellate_cells(coordinates, std::move(*quadratic), {}, mesh.fields().all(),
-                                         options.subdivision, path);
+  Tessellation linear =
+      tessellate_cells(coordinates, std::move(*quadratic), {}, mesh.fields().all(), options.subdivision, path);
   mesh::Mesh tessellated(std::move(linear.cells));
   for (auto& field : linear.fields) tessellated.add_field(std::move(field));
   for (const auto& array : mesh.fields().set_aside()) tessellated.fields().set_aside(array);

@@ -164,8 +164,9 @@ void read_cell_types(HybridInput& in, CellArrays& cells) {
         const bool raster = type == kVtkPixel || type == kVtkVoxel;
         // Nonlinear cells and prisms keep their VTK code: the reader tessellates them once
         // the fields are read (legacy polyhedra store their faces in CELLS: not read).
-        const mesh::NonlinearType* nonlinear =
-            type > 0 && type < 256 && type != mesh::kVtkPolyhedron ? mesh::nonlinear_type(static_cast<std::uint8_t>(type)) : nullptr;
+        const mesh::NonlinearType* nonlinear = type > 0 && type < 256 && type != mesh::kVtkPolyhedron
+                                                   ? mesh::nonlinear_type(static_cast<std::uint8_t>(type))
+                                                   : nullptr;
         if (nonlinear) {
           const std::int64_t nodes = cells.offsets[i + 1] - cells.offsets[i];
           if (nodes != nonlinear->nodes)

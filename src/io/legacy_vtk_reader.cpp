@@ -124,11 +124,12 @@ class LegacyVtkParser {
 
   // Quadratic cells and prisms (read with their VTK codes by read_cell_types) made linear.
   mesh::Mesh tessellated(DataArray points) {
-    Tessellation linear =
-        tessellate_cells(std::move(points), std::move(cells_), {}, std::move(fields_), options_.subdivision, in_.name());
+    Tessellation linear = tessellate_cells(std::move(points), std::move(cells_), {}, std::move(fields_),
+                                           options_.subdivision, in_.name());
     mesh::Mesh mesh(std::move(linear.cells));
     for (auto& field : linear.fields) mesh.add_field(std::move(field));
-    report_warning(options_, tessellation_warning(in_.name(), linear.split_cells, linear.linear_cells, options_.subdivision));
+    report_warning(options_,
+                   tessellation_warning(in_.name(), linear.split_cells, linear.linear_cells, options_.subdivision));
     return mesh;
   }
 

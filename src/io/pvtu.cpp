@@ -225,8 +225,7 @@ mesh::Mesh declared_but_empty(const PvtuIndex& index) {
 
 }  // namespace
 
-mesh::Mesh read_pvtu_pieces(const PvtuIndex& index, std::size_t first, std::size_t last,
-                            const ReadOptions& options) {
+mesh::Mesh read_pvtu_pieces(const PvtuIndex& index, std::size_t first, std::size_t last, const ReadOptions& options) {
   if (first > last || last > index.pieces.size())
     fail("{}: pieces {}..{} asked for, of {}", index.path, first, last, index.pieces.size());
   if (first == last) return declared_but_empty(index);

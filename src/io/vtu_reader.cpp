@@ -193,8 +193,8 @@ std::optional<CellShape> VtuParser::check_types(pugi::xml_node node, const DataA
 
 // VTK's cells as they are, with a polyhedron's faces: `faces` holds each polyhedron's stream
 // and `faceoffsets` where each cell's ends (-1 for cells that are no polyhedron).
-VtuCells VtuParser::vtk_cells(pugi::xml_node cells, DataArray points, const DataArray& offsets,
-                              const DataArray& types, const DataArray& connectivity, std::uint64_t count) const {
+VtuCells VtuParser::vtk_cells(pugi::xml_node cells, DataArray points, const DataArray& offsets, const DataArray& types,
+                              const DataArray& connectivity, std::uint64_t count) const {
   VtuCells out;
   out.points = std::move(points);
   CellArrays& vtk = out.vtk.emplace();
@@ -204,7 +204,9 @@ VtuCells VtuParser::vtk_cells(pugi::xml_node cells, DataArray points, const Data
   for (std::size_t i = 0; i < count; ++i) {
     const std::int64_t end = offsets.as_int64(i);
     if (end < vtk.offsets.back() || end > static_cast<std::int64_t>(vtk.connectivity.size()))
-      doc_.error(named_array(cells, "offsets"), "cell {} ends at offset {}: offsets must not decrease and must stay within the {} ids", i, end, vtk.connectivity.size());
+      doc_.error(named_array(cells, "offsets"),
+                 "cell {} ends at offset {}: offsets must not decrease and must stay within the {} ids", i, end,
+                 vtk.connectivity.size());
     vtk.shapes.push_back(codes(i));
     vtk.offsets.push_back(end);
   }
@@ -215,17 +217,16 @@ VtuCells VtuParser::vtk_cells(pugi::xml_node cells, DataArray points, const Data
   std::int64_t size = 0;
   for (std::int64_t end : ends) size = std::max(size, end);
   out.faces.stream = integer_array(faces_node, static_cast<std::uint64_t>(size)).to_vector<std::int64_t>();
+  // A cell's faces start where the previous polyhedron's end; cells that are no polyhedron
+  // have none (VTK's faceoffsets give -1 for them).
   out.faces.begin.assign(1, 0);
   for (std::size_t i = 0; i < ends.size(); ++i) {
     const std::int64_t begin = out.faces.begin.back();
     const std::int64_t end = ends[i] < 0 ? begin : ends[i];
-    if (end < begin) doc_.error(face_offsets_node, "cell {} ends at face offset {}, before its start {}", i, end, begin);
+    if (end < begin)
+      doc_.error(face_offsets_node, "cell {} ends at face offset {}, before its start {}", i, end, begin);
     out.faces.begin.push_back(end);
   }
-  // A cell's faces start where the previous polyhedron's end; cells that are no polyhedron
-  // have none (VTK's faceoffsets give -1 for them).
-  for (std::size_t i = 0; i < ends.size(); ++i)
-    if (ends[i] < 0) out.faces.begin[i + 1] = out.faces.begin[i];
   return out;
 }
 
@@ -238,7 +239,10 @@ VtuCells VtuParser::cells(pugi::xml_node piece, DataArray points, std::uint64_t 
     if (count == 0)
       return {mesh::UnstructuredMesh(std::move(points), DataArray::owned(std::vector<std::uint8_t>{}),
                                      DataArray::owned(std::vector<std::int64_t>{0}),
-                                     DataArray::owned(std::vector<std::int64_t>{})), {}, {}, {}};
+                                     DataArray::owned(std::vector<std::int64_t>{})),
+              {},
+              {},
+              {}};
     doc_.error(piece, "<Cells> needs connectivity, offsets and types arrays");
   }
   const DataArray vtk_offsets = integer_array(offsets_node, count);
@@ -453,7 +457,8 @@ mesh::Mesh read_xml_mesh(std::shared_ptr<const FileBuffer> buffer, std::string_v
     mesh.add_field(std::move(field));
   for (const auto& array : parser.set_aside()) mesh.fields().set_aside(array);
   if (parser.split_cells() > 0)
-    report_warning(options, tessellation_warning(name, parser.split_cells(), parser.linear_cells(), options.subdivision));
+    report_warning(options,
+                   tessellation_warning(name, parser.split_cells(), parser.linear_cells(), options.subdivision));
   return mesh;
 }
 
