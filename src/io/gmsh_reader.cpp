@@ -3,6 +3,7 @@
 #include <string>
 
 #include "io/gmsh_sections.hpp"
+#include "io/gmsh_v2_sections.hpp"
 #include "io/hybrid_input.hpp"
 #include "io/owned_array.hpp"
 
@@ -23,15 +24,18 @@ class GmshParser {
   }
 
  private:
-  // $MeshFormat: "4.1 file-type data-size", then in binary files the int 1 in the writer's
-  // byte order.
+  // $MeshFormat: "4.1 file-type data-size" (or "2.2 ..."), then in binary files the int 1
+  // in the writer's byte order.
   void read_format() {
     const std::size_t start = in_.token_start();
     if (in_.token() != "$MeshFormat") in_.error_at(start, "not a Gmsh MSH file (it must start with $MeshFormat)");
     const std::size_t version_pos = in_.token_start();
     const std::string_view version = in_.token();
-    if (version != "4.1")
-      in_.error_at(version_pos, "MSH version {} is not supported: strata reads MSH 4.1 (gmsh -format msh41)",
+    if (version == "2" || version == "2.0" || version == "2.1" || version == "2.2")
+      format_.major = 2;
+    else if (version != "4.1")
+      in_.error_at(version_pos,
+                   "MSH version {} is not supported: strata reads MSH 4.1 and 2.2 (gmsh -format msh41 or msh22)",
                    version.substr(0, 20));
     const std::size_t type_pos = in_.token_start();
     const auto file_type = in_.number<int>("the file type of $MeshFormat");
@@ -74,14 +78,22 @@ class GmshParser {
       values.end();
     } else if (name == "Nodes") {
       if (nodes_.read) in_.error_at(pos, "a second $Nodes section");
-      values.begin();
-      gmsh::read_nodes(values, nodes_);
+      if (format_.major == 2) {
+        gmsh::read_nodes_v2(values, nodes_);  // (its count line comes first, also in binary)
+      } else {
+        values.begin();
+        gmsh::read_nodes(values, nodes_);
+      }
       values.end();
     } else if (name == "Elements") {
       if (!nodes_.read) in_.error_at(pos, "$Elements before $Nodes");
       if (elements_.read) in_.error_at(pos, "a second $Elements section");
-      values.begin();
-      gmsh::read_elements(values, nodes_, physical_, elements_);
+      if (format_.major == 2) {
+        gmsh::read_elements_v2(values, nodes_, elements_);
+      } else {
+        values.begin();
+        gmsh::read_elements(values, nodes_, physical_, elements_);
+      }
       values.end();
     } else if (name == "PhysicalNames") {
       skip_physical_names();

@@ -1,13 +1,14 @@
-// Reader for Gmsh MSH 4.1 meshes (.msh), ASCII and binary.
+// Reader for Gmsh MSH 4.1 and 2.2 meshes (.msh), ASCII and binary.
 //
-// Reads $Nodes (entity blocks, sparse tags renumbered 0..n-1 in file order, parametric
-// coordinates skipped), $Elements (points, lines, triangles, quadrangles, tetrahedra,
-// hexahedra, prisms and pyramids, in VTK's vertex order), $Entities and
-// $PartitionedEntities, and skips every other section. All elements are kept, so a volume
-// mesh carries its boundary triangles too when the file has them. Two Int32 cell fields say
-// where each element came from:
-//   gmsh:physical     the first physical tag of the element's entity (0 when it has none)
-//   gmsh:geometrical  the entity's tag
+// Reads $Nodes (entity blocks in 4.1, "tag x y z" records in 2.2; sparse tags renumbered
+// 0..n-1 in file order, parametric coordinates skipped), $Elements (points, lines, triangles,
+// quadrangles, tetrahedra, hexahedra, prisms and pyramids, in VTK's vertex order), $Entities
+// and $PartitionedEntities (4.1), and skips every other section. All elements are kept, so a
+// volume mesh carries its boundary triangles too when the file has them. Two Int32 cell
+// fields say where each element came from:
+//   gmsh:physical     the first physical tag of the element's entity (0 when it has none);
+//                     in 2.2, the element's first tag
+//   gmsh:geometrical  the entity's tag; in 2.2, the element's second tag
 // Bad input throws one strata::Error naming the file and the line (ASCII) or byte offset
 // (binary).
 #pragma once

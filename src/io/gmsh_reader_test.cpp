@@ -382,6 +382,97 @@ TEST(GmshReader, ReadsFromAPath) {
   EXPECT_THROW(read_gmsh(path.string()), Error);
 }
 
+// --- MSH 2.2 ---------------------------------------------------------------------------
+
+// A tetrahedron and a prism sharing a face, with a boundary triangle: sparse node tags,
+// physical and elementary tags on each element.
+const char* const kMsh22 = R"msh($MeshFormat
+2.2 0 8
+$EndMeshFormat
+$PhysicalNames
+1
+3 7 "solid"
+$EndPhysicalNames
+$Nodes
+7
+10 0 0 0
+11 1 0 0
+12 0 1 0
+13 0 0 1
+14 1 0 1
+15 0 1 1
+20 0 0 2
+$EndNodes
+$Elements
+3
+1 6 2 7 3 10 11 12 13 14 15
+2 4 2 7 4 13 14 15 20
+5 2 2 9 5 10 11 12
+$EndElements
+)msh";
+
+void put_i32(std::string& out, std::int32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); }
+void put_f64(std::string& out, double v) { out.append(reinterpret_cast<const char*>(&v), 8); }
+
+// The same mesh as a binary MSH 2.2 file, elements in blocks of one type.
+std::string binary_msh22() {
+  std::string f = "$MeshFormat\n2.2 1 8\n";
+  put_i32(f, 1);
+  f += "\n$EndMeshFormat\n$Nodes\n7\n";
+  const double xyz[7][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {0, 0, 2}};
+  const int tags[7] = {10, 11, 12, 13, 14, 15, 20};
+  for (int i = 0; i < 7; ++i) {
+    put_i32(f, tags[i]);
+    for (double c : xyz[i]) put_f64(f, c);
+  }
+  f += "\n$EndNodes\n$Elements\n3\n";
+  for (const std::vector<int>& block : std::vector<std::vector<int>>{{6, 1, 2, 1, 7, 3, 10, 11, 12, 13, 14, 15},
+                                                                    {4, 1, 2, 2, 7, 4, 13, 14, 15, 20},
+                                                                    {2, 1, 2, 5, 9, 5, 10, 11, 12}})
+    for (int v : block) put_i32(f, v);
+  f += "\n$EndElements\n";
+  return f;
+}
+
+void expect_msh22_mesh(const mesh::Mesh& m) {
+  EXPECT_EQ(m.point_count(), 7u);
+  ASSERT_EQ(m.cell_count(), 3u);
+  EXPECT_EQ(ids(grid(m).shapes()), (std::vector<std::int64_t>{13, 10, 5}));
+  // The prism's triangles turned for VTK (0, 2, 1 / 3, 5, 4); node tags renumbered by file order.
+  EXPECT_EQ(ids(grid(m).connectivity()), (std::vector<std::int64_t>{0, 2, 1, 3, 5, 4, 3, 4, 5, 6, 0, 1, 2}));
+  EXPECT_EQ(ids(m.fields().get("gmsh:physical").data), (std::vector<std::int64_t>{7, 7, 9}));
+  EXPECT_EQ(ids(m.fields().get("gmsh:geometrical").data), (std::vector<std::int64_t>{3, 4, 5}));
+}
+
+TEST(GmshReader, Msh22Ascii) { expect_msh22_mesh(parse(kMsh22)); }
+
+TEST(GmshReader, Msh22Binary) { expect_msh22_mesh(parse(binary_msh22())); }
+
+TEST(GmshReaderErrors, Msh22ElementOnAMissingNode) {
+  std::string f = kMsh22;
+  f.replace(f.find("5 2 2 9 5 10 11 12"), 18, "5 2 2 9 5 10 11 99");
+  expect_line_error(f, 22, "element 5 refers to node 99, which $Nodes does not define");
+}
+
+TEST(GmshReaderErrors, Msh22RepeatedNodeTag) {
+  std::string f = kMsh22;
+  f.replace(f.find("20 0 0 2"), 8, "10 0 0 2");
+  expect_line_error(f, 16, "node tag 10 appears twice");
+}
+
+TEST(GmshReaderErrors, Msh22TruncatedBinary) {
+  const std::string f = binary_msh22();
+  expect_byte_error(f.substr(0, f.find("$Elements") + 40), "$Elements claims 3 entries");
+}
+
+TEST(GmshReaderErrors, Msh22BadElementBlock) {
+  std::string f = binary_msh22();
+  const std::size_t at = f.find("$Elements\n3\n") + 12 + 4;  // the first block's size
+  const std::int32_t huge = 1000;
+  f.replace(at, 4, std::string(reinterpret_cast<const char*>(&huge), 4));
+  expect_byte_error(f, "an element block of 1000 elements");
+}
+
 // --- bad input: every case is one strata::Error naming the file and the place ----------
 
 TEST(GmshReaderErrors, WrongMagic) { expect_line_error("$MeshFmt\n4.1 0 8\n", 1, "not a Gmsh MSH file"); }
@@ -389,7 +480,7 @@ TEST(GmshReaderErrors, WrongMagic) { expect_line_error("$MeshFmt\n4.1 0 8\n", 1,
 TEST(GmshReaderErrors, EmptyFile) { expect_line_error("", 1, "not a Gmsh MSH file"); }
 
 TEST(GmshReaderErrors, UnsupportedVersion) {
-  expect_line_error("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n", 2, "MSH version 2.2 is not supported");
+  expect_line_error("$MeshFormat\n3.0 0 8\n$EndMeshFormat\n", 2, "MSH version 3.0 is not supported");
 }
 
 TEST(GmshReaderErrors, BadFileType) {

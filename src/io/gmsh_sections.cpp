@@ -5,21 +5,13 @@
 #include <string_view>
 
 namespace strata::io::gmsh {
-namespace {
 
 using mesh::CellShape;
 
-// A Gmsh element type strata reads: its shape and where each VTK vertex comes from
-// (vtk[k] = gmsh[order[k]]). Gmsh and VTK agree on every linear shape but the prism:
-// Gmsh's bottom triangle (0, 1, 2) turns counter-clockwise seen from the top triangle,
-// while VTK's wedge wants it clockwise (its normal pointing away from the top), so the
-// second and third vertices of both triangles swap.
-struct ElementType {
-  CellShape shape;
-  int nodes;
-  std::array<std::uint8_t, 8> order;
-};
-
+// Gmsh and VTK agree on every linear shape but the prism: Gmsh's bottom triangle (0, 1, 2)
+// turns counter-clockwise seen from the top triangle, while VTK's wedge wants it clockwise
+// (its normal pointing away from the top), so the second and third vertices of both
+// triangles swap.
 std::optional<ElementType> element_type(std::int32_t type) {
   switch (type) {
     case 15:
@@ -71,6 +63,8 @@ std::string_view element_type_name(std::int32_t type) {
       return type > 19 && type < 200 ? "higher-order element" : "unknown element type";
   }
 }
+
+namespace {
 
 void skip_ints(MshValues& values, std::uint64_t count, std::string_view what) {
   values.check_count(count, 2, 4, what);

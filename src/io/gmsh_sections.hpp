@@ -3,7 +3,10 @@
 // (see gmsh_values.hpp).
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -11,6 +14,19 @@
 #include "io/gmsh_values.hpp"
 
 namespace strata::io::gmsh {
+
+/// A Gmsh element type strata reads (the same codes in MSH 2 and 4): its shape and where
+/// each VTK vertex comes from (vtk[k] = gmsh[order[k]]).
+struct ElementType {
+  mesh::CellShape shape;
+  int nodes;
+  std::array<std::uint8_t, 8> order;
+};
+/// The linear types (points, lines, triangles, quadrangles, tetrahedra, hexahedra, prisms,
+/// pyramids); nullopt for the others.
+std::optional<ElementType> element_type(std::int32_t type);
+/// What a type strata does not read is ("10-node second-order tetrahedron"), for messages.
+std::string_view element_type_name(std::int32_t type);
 
 /// An entity's key: its dimension (0 to 3) and its tag.
 inline std::uint64_t entity_key(int dimension, std::int32_t tag) {

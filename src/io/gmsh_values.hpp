@@ -1,4 +1,4 @@
-// MshValues: the numbers of a Gmsh MSH 4.1 section, whichever way the file stores them.
+// MshValues: the numbers of a Gmsh MSH 4.1 or 2.2 section, whichever way the file stores them.
 //
 // ASCII files hold whitespace-separated tokens. Binary files hold the same values raw
 // between a section's header line and its $End line: ints of 4 bytes, size_t values of the
@@ -16,6 +16,7 @@
 namespace strata::io::gmsh {
 
 struct MshFormat {
+  int major = 4;  ///< 4 (MSH 4.1) or 2 (MSH 2.x: no entities, tags on each element)
   bool binary = false;
   bool big_endian = false;  ///< of the binary values
   int size_bytes = 8;       ///< width of size_t values in binary files (4 or 8)
@@ -30,6 +31,16 @@ class MshValues {
     if (!format_.binary) return;
     in_.line();
     cursor_.emplace(in_.cursor());
+  }
+  /// Starts the values of an MSH 2 section, whose count is a text line of its own even in a
+  /// binary file (the values follow that line); returns the count.
+  std::uint64_t begin_counted(std::string_view what) {
+    if (!format_.binary) return in_.number<std::uint64_t>(what);
+    in_.line();
+    const auto count = in_.number<std::uint64_t>(what);
+    in_.line();
+    cursor_.emplace(in_.cursor());
+    return count;
   }
   /// Ends a section's values, continuing with the text after them.
   void end() {
@@ -67,6 +78,7 @@ class MshValues {
                    "{} claims {} entries, more than the {} bytes left in the file can hold", what, count, remaining());
   }
 
+  bool binary() const { return format_.binary; }
   /// Bytes a size_t value takes in a binary file.
   std::uint64_t size_bytes() const { return static_cast<std::uint64_t>(format_.size_bytes); }
 

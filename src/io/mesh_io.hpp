@@ -1,5 +1,5 @@
 // Reading and writing meshes by file name: the format follows the extension.
-//   read:  .vtu (VTK XML), .pvtu (its pieces merged), .vtk (legacy VTK), .msh (Gmsh 4.1),
+//   read:  .vtu (VTK XML), .pvtu (its pieces merged), .vtk (legacy VTK), .msh (Gmsh 4.1 and 2.2),
 //          .e .ex2 .exo .g .gen (Exodus II; also any other name whose content is netCDF/HDF5)
 //   write: .vtu (any mesh), .pvtu (one piece), .vtp (surfaces, lines and points)
 #pragma once

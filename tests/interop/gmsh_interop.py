@@ -3,7 +3,8 @@
 
 Meshes two geometries with the gmsh program (a box with a spherical hole: tetrahedra and
 boundary triangles; a hybrid block: hexahedra, prisms, tetrahedra and the pyramids between
-them), writes each as MSH 4.1 ASCII and binary, and checks that
+them), writes each as MSH 4.1 and MSH 2.2 (Gmsh's re-exports of the one mesh), ASCII and
+binary, and checks that
   - `strata info --json` reports the node and element counts, per element type, that an
     independent parse of the ASCII .msh finds, and the range of physical tags it implies;
   - after `strata convert x.msh x.vtu`, VTK's vtkCellSizeFilter finds every 3D cell's signed
@@ -186,17 +187,20 @@ def main():
         with open(geo_path, "w") as f:
             f.write(geo)
         ascii_msh = os.path.join(work, name + ".msh")
-        binary_msh = os.path.join(work, name + "_bin.msh")
         run("gmsh", "-3", "-format", "msh41", geo_path, "-o", ascii_msh)
-        # The binary file is Gmsh's re-export of the same mesh (-0: no meshing).
-        run("gmsh", "-0", "-format", "msh41", "-bin", ascii_msh, "-o", binary_msh)
+        # The other files are Gmsh's re-exports of the same mesh (-0: no meshing).
+        others = []
+        for fmt, binary in (("msh41", True), ("msh22", False), ("msh22", True)):
+            path = os.path.join(work, f"{name}_{fmt}{'_bin' if binary else ''}.msh")
+            run("gmsh", "-0", "-format", fmt, *(["-bin"] if binary else []), ascii_msh, "-o", path)
+            others.append(path)
         expected = parse_msh_ascii(ascii_msh)
         volume = volume or expected[4]
         missing = must_have - set(expected[2])
         if missing:
             print(f"FAIL {name}: gmsh made no {sorted(missing)}; the test geometry needs fixing")
             failures += 1
-        for msh in (ascii_msh, binary_msh):
+        for msh in [ascii_msh] + others:
             problems = check_info(args.strata, msh, expected)
             vtu_problems, total = check_volumes(args.strata, msh, msh[:-4] + ".vtu", volume, expected[2])
             problems += vtu_problems
