@@ -1,4 +1,4 @@
-// bench_io FILE [RUNS]: time strata's reading of a .vtu file; prints one JSON line.
+// bench_io FILE [RUNS]: time strata's reading of a mesh file (any format read_mesh reads); prints one JSON line.
 // bench/io runs it beside VTK's reader on the same file.
 #include <cstdio>
 #include <string>
@@ -10,7 +10,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help") {
-    std::fprintf(stderr, "usage: bench_io FILE.vtu [RUNS]\n");
+    std::fprintf(stderr, "usage: bench_io FILE [RUNS]\n");
     return argc < 2 ? 2 : 0;
   }
   const std::string file = argv[1];

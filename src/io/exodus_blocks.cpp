@@ -138,6 +138,12 @@ Blocks read_blocks(const ExodusFile& file, std::int64_t node_count, int subdivis
         std::clamp<std::int64_t>(id, std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::max()));
     std::array<std::int64_t, 27> corners{};
     const int count = tessellated ? static_cast<int>(nodes_per) : type->corners;
+    // Room for the block at once: growing by doubling copied the cells over and over.
+    const auto n = static_cast<std::size_t>(elements);
+    out.cells.shapes.reserve(out.cells.shapes.size() + n);
+    out.cells.offsets.reserve(out.cells.offsets.size() + n);
+    out.cells.connectivity.reserve(out.cells.connectivity.size() + n * static_cast<std::size_t>(count));
+    out.object_id.reserve(out.object_id.size() + n);
     for (std::int64_t e = 0; e < elements; ++e) {
       const std::int64_t* nodes = connectivity.data() + e * nodes_per;
       for (int k = 0; k < count; ++k) {
