@@ -64,6 +64,16 @@ std::string_view element_type_name(std::int32_t type) {
   }
 }
 
+ElementType supported_element_type(MshValues& values, std::int32_t type, std::size_t type_pos) {
+  const std::optional<ElementType> info = element_type(type);
+  if (!info)
+    values.error_at(type_pos,
+                    "Gmsh element type {} ({}) is not supported: strata reads points, lines, triangles, "
+                    "quadrangles, tetrahedra, hexahedra, prisms and pyramids",
+                    type, element_type_name(type));
+  return *info;
+}
+
 namespace {
 
 void skip_ints(MshValues& values, std::uint64_t count, std::string_view what) {
@@ -144,30 +154,25 @@ void read_element_block(MshValues& values, const Nodes& nodes, const PhysicalTag
   const std::size_t type_pos = values.position();
   const std::int32_t type = values.integer("an element type");
   const std::uint64_t count = values.size("an element block's size");
-  const auto info = element_type(type);
-  if (!info)
-    values.error_at(type_pos,
-                    "Gmsh element type {} ({}) is not supported: strata reads points, lines, triangles, "
-                    "quadrangles, tetrahedra, hexahedra, prisms and pyramids",
-                    type, element_type_name(type));
+  const ElementType info = supported_element_type(values, type, type_pos);
   if (count > left)
     values.error_at(pos, "an element block of {} elements exceeds the {} $Elements announced", count, left);
-  const auto per_element = static_cast<std::uint64_t>(info->nodes + 1);
+  const auto per_element = static_cast<std::uint64_t>(info.nodes + 1);
   values.check_count(count, 2 * per_element, values.size_bytes() * per_element, "an element block");
   const auto group = physical.find(entity_key(dimension, tag));
   const std::int32_t physical_tag = group == physical.end() ? 0 : group->second;
   std::array<std::int64_t, mesh::kMaxCellVertices> gmsh_ids{}, vtk_ids{};
   for (std::uint64_t e = 0; e < count; ++e) {
     const std::uint64_t element_tag = values.size("an element tag");
-    for (int k = 0; k < info->nodes; ++k) {
+    for (int k = 0; k < info.nodes; ++k) {
       const std::size_t node_pos = values.position();
       const std::uint64_t node = values.size("an element's node tag");
       gmsh_ids[k] = nodes.index(node);
       if (gmsh_ids[k] < 0)
         values.error_at(node_pos, "element {} refers to node {}, which $Nodes does not define", element_tag, node);
     }
-    for (int k = 0; k < info->nodes; ++k) vtk_ids[k] = gmsh_ids[info->order[k]];
-    elements.cells.add(info->shape, std::span(vtk_ids.data(), static_cast<std::size_t>(info->nodes)));
+    for (int k = 0; k < info.nodes; ++k) vtk_ids[k] = gmsh_ids[info.order[k]];
+    elements.cells.add(info.shape, std::span(vtk_ids.data(), static_cast<std::size_t>(info.nodes)));
     elements.physical.push_back(physical_tag);
     elements.geometrical.push_back(tag);
   }

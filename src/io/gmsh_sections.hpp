@@ -27,6 +27,8 @@ struct ElementType {
 std::optional<ElementType> element_type(std::int32_t type);
 /// What a type strata does not read is ("10-node second-order tetrahedron"), for messages.
 std::string_view element_type_name(std::int32_t type);
+/// The type `type` read at `type_pos`; an error there naming it when strata does not read it.
+ElementType supported_element_type(MshValues& values, std::int32_t type, std::size_t type_pos);
 
 /// An entity's key: its dimension (0 to 3) and its tag.
 inline std::uint64_t entity_key(int dimension, std::int32_t tag) {

@@ -10,12 +10,7 @@ namespace {
 // then partitions, which strata does not need) and its nodes.
 void read_element_v2(MshValues& values, const Nodes& nodes, std::int32_t type, std::int32_t tag_count,
                      std::int32_t element_tag, std::size_t type_pos, Elements& elements) {
-  const auto info = element_type(type);
-  if (!info)
-    values.error_at(type_pos,
-                    "Gmsh element type {} ({}) is not supported: strata reads points, lines, triangles, "
-                    "quadrangles, tetrahedra, hexahedra, prisms and pyramids",
-                    type, element_type_name(type));
+  const ElementType info = supported_element_type(values, type, type_pos);
   std::int32_t physical = 0, geometrical = 0;
   for (std::int32_t k = 0; k < tag_count; ++k) {
     const std::int32_t tag = values.integer("an element's tag");
@@ -23,16 +18,16 @@ void read_element_v2(MshValues& values, const Nodes& nodes, std::int32_t type, s
     if (k == 1) geometrical = tag;
   }
   std::array<std::int64_t, mesh::kMaxCellVertices> gmsh_ids{}, vtk_ids{};
-  for (int k = 0; k < info->nodes; ++k) {
+  for (int k = 0; k < info.nodes; ++k) {
     const std::size_t node_pos = values.position();
     const std::int32_t node = values.integer("an element's node tag");
     gmsh_ids[static_cast<std::size_t>(k)] = node > 0 ? nodes.index(static_cast<std::uint64_t>(node)) : -1;
     if (gmsh_ids[static_cast<std::size_t>(k)] < 0)
       values.error_at(node_pos, "element {} refers to node {}, which $Nodes does not define", element_tag, node);
   }
-  for (int k = 0; k < info->nodes; ++k)
-    vtk_ids[static_cast<std::size_t>(k)] = gmsh_ids[info->order[static_cast<std::size_t>(k)]];
-  elements.cells.add(info->shape, std::span(vtk_ids.data(), static_cast<std::size_t>(info->nodes)));
+  for (int k = 0; k < info.nodes; ++k)
+    vtk_ids[static_cast<std::size_t>(k)] = gmsh_ids[info.order[static_cast<std::size_t>(k)]];
+  elements.cells.add(info.shape, std::span(vtk_ids.data(), static_cast<std::size_t>(info.nodes)));
   elements.physical.push_back(physical);
   elements.geometrical.push_back(geometrical);
 }
