@@ -7,16 +7,6 @@
 #include "filters/surface_output.hpp"
 
 namespace strata::filters {
-namespace {
-
-// The one shape of every cell, when the mesh has only one (the grids always do).
-std::optional<mesh::CellShape> single_shape(const mesh::Mesh& input) {
-  if (const auto* u = std::get_if<mesh::UnstructuredMesh>(&input.geometry())) return u->single_shape();
-  return std::holds_alternative<mesh::UniformGrid>(input.geometry()) ? mesh::CellShape::Hexahedron
-                                                                     : mesh::CellShape::Wedge;
-}
-
-}  // namespace
 
 PointSubset compact_points(std::span<const std::uint8_t> used) {
   PointSubset out;
@@ -34,7 +24,7 @@ mesh::Mesh extract_cells(const mesh::Mesh& input, std::span<const std::uint8_t> 
     fail("cell subset: {} points exceed 32-bit ids", input.point_count());
   const std::vector<std::uint32_t> cells =
       select_indices(input.cell_count(), [&](std::size_t c) { return keep.empty() || keep[c] != 0; });
-  const std::optional<mesh::CellShape> shape = single_shape(input);
+  const std::optional<mesh::CellShape> shape = input.single_shape();
 
   // Count: vertices per kept cell, and which points they use.
   std::vector<std::int64_t> offsets(cells.size() + 1, 0);

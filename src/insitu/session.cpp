@@ -62,6 +62,8 @@ TopologyKey key_of(const mesh::Mesh& m) {
   TopologyKey k{m.geometry().index(), m.cell_count(), m.point_count(), nullptr, {}};
   if (const auto* u = std::get_if<mesh::UnstructuredMesh>(&m.geometry())) {
     k.connectivity = u->connectivity().layout().base[0];
+  } else if (const auto* g = std::get_if<mesh::StructuredGrid>(&m.geometry())) {
+    k.connectivity = g->points().layout().base[0];  // its connectivity is its dims
   } else {
     const Aabb b = m.bounds();
     k.bounds = {b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z};

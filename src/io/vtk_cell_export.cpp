@@ -128,6 +128,9 @@ VtkCells export_unstructured(const mesh::UnstructuredMesh& m, bool has_octahedra
 VtkCells export_cells(const mesh::Mesh& mesh) {
   if (const auto* unstructured = std::get_if<mesh::UnstructuredMesh>(&mesh.geometry()))
     return export_unstructured(*unstructured, mesh.shape_counts()[kOctahedron] > 0);
+  // A curvilinear grid is written as its explicit cells over its own points (type kept).
+  if (const auto* structured = std::get_if<mesh::StructuredGrid>(&mesh.geometry()))
+    return export_unstructured(mesh::explicit_cells(*structured), false);
   VtkCells out;
   visit_cells(mesh, [&](const auto& source) {
     out.points = materialize_points(source);
@@ -144,6 +147,8 @@ DType exported_points_dtype(const mesh::Mesh& mesh) {
   // Unstructured meshes keep their points; implicit grids are materialized as Float64.
   if (const auto* unstructured = std::get_if<mesh::UnstructuredMesh>(&mesh.geometry()))
     return unstructured->points().dtype();
+  if (const auto* structured = std::get_if<mesh::StructuredGrid>(&mesh.geometry()))
+    return structured->points().dtype();
   return DType::Float64;
 }
 

@@ -12,7 +12,7 @@ std::size_t array_bytes(const DataArray& a) {
 }  // namespace
 
 std::string_view Mesh::kind_name() const {
-  static constexpr std::string_view names[] = {"unstructured", "uniform", "shell"};
+  static constexpr std::string_view names[] = {"unstructured", "uniform", "shell", "structured"};
   return names[geometry_.index()];
 }
 
@@ -64,14 +64,11 @@ Aabb Mesh::bounds() const {
 std::array<std::size_t, 256> Mesh::shape_counts() const {
   using Counts = std::array<std::size_t, 256>;
   Counts counts{};
-  const auto* unstructured = std::get_if<UnstructuredMesh>(&geometry_);
-  if (!unstructured || unstructured->single_shape()) {
-    const CellShape shape = unstructured ? *unstructured->single_shape()
-                            : std::holds_alternative<UniformGrid>(geometry_) ? CellShape::Hexahedron
-                                                                             : CellShape::Wedge;
-    counts[static_cast<int>(shape)] = cell_count();
+  if (const auto shape = single_shape()) {
+    counts[static_cast<int>(*shape)] = cell_count();
     return counts;
   }
+  const auto* unstructured = std::get_if<UnstructuredMesh>(&geometry_);
   const auto shapes = unstructured->shapes().view<std::uint8_t>();
   return reduce(
       IndexRange{0, shapes.size()}, counts,
@@ -86,6 +83,12 @@ std::array<std::size_t, 256> Mesh::shape_counts() const {
       });
 }
 
+std::optional<CellShape> Mesh::single_shape() const {
+  if (const auto* u = std::get_if<UnstructuredMesh>(&geometry_)) return u->single_shape();
+  if (const auto* s = std::get_if<StructuredGrid>(&geometry_)) return s->cell_shape();
+  return std::holds_alternative<UniformGrid>(geometry_) ? CellShape::Hexahedron : CellShape::Wedge;
+}
+
 Mesh::Memory Mesh::memory() const {
   Memory memory;
   auto count = [&](const DataArray& a) { (a.owns_memory() ? memory.owned : memory.viewed) += array_bytes(a); };
@@ -95,6 +98,7 @@ Mesh::Memory Mesh::memory() const {
     count(u->offsets());
     count(u->connectivity());
   }
+  if (const auto* s = std::get_if<StructuredGrid>(&geometry_)) count(s->points());
   for (const auto& field : fields_.all()) count(field.data);
   memory.owned += std::visit([](const auto& g) { return sizeof(g); }, geometry_);
   return memory;

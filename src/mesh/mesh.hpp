@@ -1,13 +1,14 @@
 // Mesh: one of the three mesh kinds plus its point and cell fields.
 //
 // Algorithms are written once against a "cell source" — any of UnstructuredCells<Id, Real>,
-// UniformGrid or ShellGrid — which all offer
+// UniformGrid, StructuredGrid or ShellGrid — which all offer
 //   cell_count(), point_count(), shape(cell), get(cell, CellIds&), point(id) -> Vec3d.
 // visit_cells(mesh, f) resolves the mesh kind and its element types once and calls f with
 // the typed source, so the inner loops inline. for_each_cell(mesh, functor) runs a functor
 // over every cell in parallel with the vertex coordinates loaded.
 #pragma once
 
+#include <optional>
 #include <string_view>
 #include <variant>
 
@@ -15,12 +16,14 @@
 #include "core/parallel.hpp"
 #include "mesh/field.hpp"
 #include "mesh/shell_grid.hpp"
+#include "mesh/structured_grid.hpp"
 #include "mesh/uniform_grid.hpp"
 #include "mesh/unstructured_mesh.hpp"
 
 namespace strata::mesh {
 
-using Geometry = std::variant<UnstructuredMesh, UniformGrid, ShellGrid>;
+/// New kinds go at the end: kind_name() and the in-situ topology keys use the index.
+using Geometry = std::variant<UnstructuredMesh, UniformGrid, ShellGrid, StructuredGrid>;
 
 class Mesh {
  public:
@@ -28,7 +31,7 @@ class Mesh {
   Mesh(Geometry geometry) : geometry_(std::move(geometry)) {}
 
   const Geometry& geometry() const { return geometry_; }
-  /// "unstructured", "uniform" or "shell".
+  /// "unstructured", "uniform", "shell" or "structured".
   std::string_view kind_name() const;
   std::size_t cell_count() const;
   std::size_t point_count() const;
@@ -48,6 +51,8 @@ class Mesh {
     std::size_t viewed = 0;
   };
   Memory memory() const;
+  /// The one shape of every cell, when the mesh has only one (the implicit grids always do).
+  std::optional<CellShape> single_shape() const;
   /// The highest cell dimension present (3 for volume meshes); -1 for no cells.
   int dimension() const;
 

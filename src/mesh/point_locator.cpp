@@ -49,6 +49,10 @@ PointLocator::PointLocator(const Mesh& mesh) : geometry_(mesh.geometry()), bound
   } else if (const auto* u = std::get_if<UnstructuredMesh>(&geometry_)) {
     if (mesh.dimension() != 3) fail("point locator: the mesh has no 3D cells (dimension {})", mesh.dimension());
     bins_ = std::make_unique<CellBins>(*u);
+  } else if (const auto* s = std::get_if<StructuredGrid>(&geometry_)) {
+    // A curvilinear grid's cells are binned like any explicit cells: made explicit once.
+    if (mesh.dimension() != 3) fail("point locator: the mesh has no 3D cells (dimension {})", mesh.dimension());
+    bins_ = std::make_unique<CellBins>(explicit_cells(*s));
   }
 }
 

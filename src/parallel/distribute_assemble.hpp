@@ -14,11 +14,13 @@
 namespace strata::parallel::detail {
 
 // Coordinates of points `ids`, in the source's own element type for an unstructured mesh
-// (so that pieces compute bit for bit what the whole mesh does), Float64 for the implicit
-// grids (whose coordinates are computed in double).
+// and of a curvilinear grid (so that pieces compute bit for bit what the whole mesh does),
+// Float64 for the implicit grids (whose coordinates are computed in double).
 inline DataArray select_points(const mesh::Mesh& source, std::span<const std::int64_t> ids) {
   if (const auto* u = std::get_if<mesh::UnstructuredMesh>(&source.geometry()))
     return filters::gather_tuples(u->points(), ids);
+  if (const auto* g = std::get_if<mesh::StructuredGrid>(&source.geometry()))
+    return filters::gather_tuples(g->points(), ids);
   std::vector<double> xyz(ids.size() * 3);
   mesh::visit_cells(source, [&](const auto& s) {
     for (std::size_t i = 0; i < ids.size(); ++i) {
