@@ -10,6 +10,7 @@
 #include "io/owned_array.hpp"
 #include "io/piece_merge.hpp"
 #include "io/vtk_xml_document.hpp"
+#include "io/vtk_xml_parser.hpp"
 
 namespace strata::io {
 namespace {
@@ -34,36 +35,10 @@ pugi::xml_node named_array(pugi::xml_node parent, const char* name) {
   return {};
 }
 
-class VtuParser {
- public:
-  explicit VtuParser(const VtkXmlDocument& document)
-      : doc_(document), budget_(read_budget(document.buffer()->size())) {}
 
-  MeshPiece piece(pugi::xml_node element) const;
-  MeshPiece poly_piece(pugi::xml_node element) const;
-  std::vector<mesh::Field> fields(pugi::xml_node section, Association association,
-                                  std::optional<std::uint64_t> tuples) const;
-  /// The arrays of every section read so far that strata cannot hold (see fields()).
-  const std::vector<mesh::SetAsideArray>& set_aside() const { return set_aside_; }
+}  // namespace
 
- private:
-  /// The array's values, or nullopt for a String array (which strata has no use for).
-  std::optional<DataArray> array(pugi::xml_node node, std::optional<std::uint64_t> tuples) const;
-  DataArray integer_array(pugi::xml_node node, std::uint64_t tuples) const;
-  DataArray points(pugi::xml_node piece, std::uint64_t count) const;
-  mesh::UnstructuredMesh cells(pugi::xml_node piece, DataArray points, std::uint64_t count) const;
-  template <class Id>
-  DataArray strata_offsets(pugi::xml_node node, const DataArray& vtk, std::uint64_t connectivity_size) const;
-  std::optional<CellShape> check_types(pugi::xml_node node, const DataArray& types) const;
-  mesh::UnstructuredMesh poly_cells(pugi::xml_node piece, DataArray points, std::vector<std::size_t>& origin,
-                                    std::uint64_t& vtk_cells) const;
-
-  const VtkXmlDocument& doc_;
-  mutable std::uint64_t budget_;  // shared by every array of the file
-  mutable std::vector<mesh::SetAsideArray> set_aside_;
-};
-
-std::optional<DataArray> VtuParser::array(pugi::xml_node node, std::optional<std::uint64_t> tuples) const {
+std::optional<DataArray> VtkXmlParser::array(pugi::xml_node node, std::optional<std::uint64_t> tuples) const {
   const std::string_view type = node.attribute("type").value();
   if (type == "String") return std::nullopt;
   const auto dtype = dtype_from_name(type);
@@ -75,14 +50,14 @@ std::optional<DataArray> VtuParser::array(pugi::xml_node node, std::optional<std
   return decode_array(doc_.array_source(node), request, doc_.format(), doc_.buffer());
 }
 
-DataArray VtuParser::integer_array(pugi::xml_node node, std::uint64_t tuples) const {
+DataArray VtkXmlParser::integer_array(pugi::xml_node node, std::uint64_t tuples) const {
   auto values = array(node, tuples);
   if (!values || !dtype_is_integer(values->dtype()) || values->components() != 1)
     doc_.error(node, "must be one integer per entry, not {}", node.attribute("type").value());
   return *values;
 }
 
-DataArray VtuParser::points(pugi::xml_node piece, std::uint64_t count) const {
+DataArray VtkXmlParser::points(pugi::xml_node piece, std::uint64_t count) const {
   const pugi::xml_node node = piece.child("Points").child("DataArray");
   if (!node) {
     if (count == 0) return owned_array(std::vector<float>{}, 3);
@@ -94,8 +69,12 @@ DataArray VtuParser::points(pugi::xml_node piece, std::uint64_t count) const {
   return convert_array(*values, DType::Float64);
 }
 
+
+namespace {
+
 template <class Id>
-DataArray VtuParser::strata_offsets(pugi::xml_node node, const DataArray& vtk, std::uint64_t connectivity_size) const {
+DataArray strata_offsets(const VtkXmlDocument& doc, pugi::xml_node node, const DataArray& vtk,
+                         std::uint64_t connectivity_size) {
   // VTK stores where each cell ends; strata wants where each starts plus the end of the last.
   const std::size_t n = vtk.size();
   std::span<std::byte> bytes;
@@ -119,10 +98,42 @@ DataArray VtuParser::strata_offsets(pugi::xml_node node, const DataArray& vtk, s
   });
   if (bad.any()) {
     const std::size_t i = bad.index.load();
-    doc_.error(node, "cell {} ends at offset {}: offsets must not decrease and must stay within the {} ids", i,
+    doc.error(node, "cell {} ends at offset {}: offsets must not decrease and must stay within the {} ids", i,
                vtk.as_int64(i), connectivity_size);
   }
   return result;
+}
+
+constexpr std::uint8_t kVtuPixel = 8, kVtuVoxel = 11;
+
+bool has_raster_cells(const DataArray& types) {
+  const auto codes = types.view<std::uint8_t>();
+  std::atomic<bool> found{false};
+  for_each_chunk(IndexRange{0, codes.size()}, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      if (codes(i) == kVtuPixel || codes(i) == kVtuVoxel) {
+        found = true;
+        return;
+      }
+  });
+  return found;
+}
+
+// A pixel's or voxel's vertices go in raster order; a quad's and hexahedron's around each
+// face: swap 2 and 3 (and 6 and 7). Cells whose offsets are bad are left for the checks.
+void reorder_raster_cells(std::vector<std::uint8_t>& codes, const DataArray& vtk_offsets,
+                          std::vector<std::int64_t>& ids) {
+  for (std::size_t i = 0; i < codes.size(); ++i) {
+    if (codes[i] != kVtuPixel && codes[i] != kVtuVoxel) continue;
+    const bool voxel = codes[i] == kVtuVoxel;
+    const std::int64_t end = vtk_offsets.as_int64(i), begin = end - (voxel ? 8 : 4);
+    if (begin < 0 || end > static_cast<std::int64_t>(ids.size()) || (i > 0 && vtk_offsets.as_int64(i - 1) != begin))
+      continue;
+    codes[i] = static_cast<std::uint8_t>(voxel ? CellShape::Hexahedron : CellShape::Quad);
+    std::int64_t* v = ids.data() + begin;
+    std::swap(v[2], v[3]);
+    if (voxel) std::swap(v[6], v[7]);
+  }
 }
 
 // True when cell i ends at (i + 1) * per_cell for every i: one shape's cells back to back.
@@ -140,8 +151,10 @@ bool regular_offsets(const DataArray& vtk, std::int64_t per_cell) {
   return !irregular.any();
 }
 
+}  // namespace
+
 // Checks every type code; returns the shape when all cells have the same one.
-std::optional<CellShape> VtuParser::check_types(pugi::xml_node node, const DataArray& types) const {
+std::optional<CellShape> VtkXmlParser::check_types(pugi::xml_node node, const DataArray& types) const {
   const auto codes = types.view<std::uint8_t>();
   if (codes.empty()) return std::nullopt;
   FirstIndex bad;
@@ -166,7 +179,7 @@ std::optional<CellShape> VtuParser::check_types(pugi::xml_node node, const DataA
   return static_cast<CellShape>(first);
 }
 
-mesh::UnstructuredMesh VtuParser::cells(pugi::xml_node piece, DataArray points, std::uint64_t count) const {
+mesh::UnstructuredMesh VtkXmlParser::cells(pugi::xml_node piece, DataArray points, std::uint64_t count) const {
   const pugi::xml_node cells = piece.child("Cells");
   const pugi::xml_node connectivity_node = named_array(cells, "connectivity");
   const pugi::xml_node offsets_node = named_array(cells, "offsets");
@@ -197,18 +210,27 @@ mesh::UnstructuredMesh VtuParser::cells(pugi::xml_node piece, DataArray points, 
       return DataArray::owned(std::move(codes));
     });
   }
+  if (has_raster_cells(types)) {
+    // Pixels and voxels are read as quads and hexahedra: their ids are reordered, so the
+    // connectivity becomes an owned copy.
+    std::vector<std::uint8_t> codes = types.to_vector<std::uint8_t>();
+    std::vector<std::int64_t> ids = as_dtype(connectivity, DType::Int64).to_vector<std::int64_t>();
+    reorder_raster_cells(codes, vtk_offsets, ids);
+    types = DataArray::owned(std::move(codes));
+    connectivity = narrow_ids(owned_array(std::move(ids)));
+  }
   const std::optional<CellShape> single = check_types(types_node, types);
   // One shape whose cells lie back to back needs only the connectivity.
   if (single && regular_offsets(vtk_offsets, mesh::vertex_count(*single)))
     return mesh::UnstructuredMesh(std::move(points), *single, std::move(connectivity));
   const auto size = static_cast<std::uint64_t>(last);
   DataArray offsets = connectivity.dtype() == DType::Int32
-                          ? strata_offsets<std::int32_t>(offsets_node, vtk_offsets, size)
-                          : strata_offsets<std::int64_t>(offsets_node, vtk_offsets, size);
+                          ? strata_offsets<std::int32_t>(doc_, offsets_node, vtk_offsets, size)
+                          : strata_offsets<std::int64_t>(doc_, offsets_node, vtk_offsets, size);
   return mesh::UnstructuredMesh(std::move(points), std::move(types), std::move(offsets), std::move(connectivity));
 }
 
-std::vector<mesh::Field> VtuParser::fields(pugi::xml_node section, Association association,
+std::vector<mesh::Field> VtkXmlParser::fields(pugi::xml_node section, Association association,
                                            std::optional<std::uint64_t> tuples) const {
   std::vector<mesh::Field> out;
   int unnamed = 0;
@@ -236,7 +258,7 @@ std::vector<mesh::Field> VtuParser::fields(pugi::xml_node section, Association a
   return out;
 }
 
-MeshPiece VtuParser::piece(pugi::xml_node element) const {
+MeshPiece VtkXmlParser::piece(pugi::xml_node element) const {
   const std::uint64_t point_count = doc_.count_attribute(element, "NumberOfPoints");
   const std::uint64_t cell_count = doc_.count_attribute(element, "NumberOfCells");
   MeshPiece piece;
@@ -257,6 +279,8 @@ MeshPiece VtuParser::piece(pugi::xml_node element) const {
   for (auto& field : cell_fields) piece.fields.push_back(std::move(field));
   return piece;
 }
+
+namespace {
 
 // PolyData's cell sections in VTK's order, which is also the order of its cell data.
 constexpr std::array<const char*, 4> kPolySections = {"Verts", "Lines", "Polys", "Strips"};
@@ -298,7 +322,9 @@ bool add_poly_cell(int section, std::span<const std::int64_t> v, std::size_t cel
   }
 }
 
-mesh::UnstructuredMesh VtuParser::poly_cells(pugi::xml_node piece, DataArray points, std::vector<std::size_t>& origin,
+}  // namespace
+
+mesh::UnstructuredMesh VtkXmlParser::poly_cells(pugi::xml_node piece, DataArray points, std::vector<std::size_t>& origin,
                                              std::uint64_t& vtk_cells) const {
   CellArrays cells;
   std::size_t cell = 0;
@@ -333,7 +359,7 @@ mesh::UnstructuredMesh VtuParser::poly_cells(pugi::xml_node piece, DataArray poi
   return make_unstructured(std::move(points), std::move(cells));
 }
 
-MeshPiece VtuParser::poly_piece(pugi::xml_node element) const {
+MeshPiece VtkXmlParser::poly_piece(pugi::xml_node element) const {
   const std::uint64_t point_count = doc_.count_attribute(element, "NumberOfPoints");
   MeshPiece piece;
   piece.where = doc_.location(element);
@@ -355,11 +381,13 @@ MeshPiece VtuParser::poly_piece(pugi::xml_node element) const {
   return piece;
 }
 
+namespace {
+
 // Reads every <Piece> of a VTK XML dataset with `read_piece`, merges them, and adds FieldData.
 mesh::Mesh read_xml_mesh(std::shared_ptr<const FileBuffer> buffer, std::string_view dataset_type,
-                         MeshPiece (VtuParser::*read_piece)(pugi::xml_node) const) {
+                         MeshPiece (VtkXmlParser::*read_piece)(pugi::xml_node) const) {
   const VtkXmlDocument document(std::move(buffer), dataset_type);
-  const VtuParser parser(document);
+  const VtkXmlParser parser(document);
   std::vector<MeshPiece> pieces;
   for (pugi::xml_node element : document.dataset().children("Piece")) pieces.push_back((parser.*read_piece)(element));
   if (pieces.empty()) document.error(document.dataset(), "no <Piece> element");
@@ -373,19 +401,19 @@ mesh::Mesh read_xml_mesh(std::shared_ptr<const FileBuffer> buffer, std::string_v
 }  // namespace
 
 std::vector<mesh::Field> read_field_data(const VtkXmlDocument& document) {
-  return VtuParser(document).fields(document.dataset().child("FieldData"), Association::Global, std::nullopt);
+  return VtkXmlParser(document).fields(document.dataset().child("FieldData"), Association::Global, std::nullopt);
 }
 
 mesh::Mesh read_vtu(const std::string& path) { return read_vtu_buffer(FileBuffer::read(path)); }
 
 mesh::Mesh read_vtu_buffer(std::shared_ptr<const FileBuffer> buffer) {
-  return read_xml_mesh(std::move(buffer), "UnstructuredGrid", &VtuParser::piece);
+  return read_xml_mesh(std::move(buffer), "UnstructuredGrid", &VtkXmlParser::piece);
 }
 
 mesh::Mesh read_vtp(const std::string& path) { return read_vtp_buffer(FileBuffer::read(path)); }
 
 mesh::Mesh read_vtp_buffer(std::shared_ptr<const FileBuffer> buffer) {
-  return read_xml_mesh(std::move(buffer), "PolyData", &VtuParser::poly_piece);
+  return read_xml_mesh(std::move(buffer), "PolyData", &VtkXmlParser::poly_piece);
 }
 
 }  // namespace strata::io
