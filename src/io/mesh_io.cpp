@@ -11,6 +11,7 @@
 #include "io/gmsh_reader.hpp"
 #include "io/legacy_vtk_reader.hpp"
 #include "io/pvtu.hpp"
+#include "io/vtk_structured_reader.hpp"
 #include "io/vtp_writer.hpp"
 #include "io/vtu_reader.hpp"
 
@@ -24,7 +25,9 @@ std::string extension(const std::string& path) {
 }
 
 bool is_known_extension(const std::string& ext) {
-  return ext == ".vtu" || ext == ".pvtu" || ext == ".vtp" || ext == ".vtk" || ext == ".msh";
+  for (const char* known : {".vtu", ".pvtu", ".vtp", ".vtk", ".msh", ".vti", ".vts", ".vtr", ".pvti", ".pvts", ".pvtr"})
+    if (ext == known) return true;
+  return false;
 }
 
 }  // namespace
@@ -45,8 +48,14 @@ mesh::Mesh read_mesh(const std::string& path, const ReadOptions& options) {
   if (ext == ".vtp") return read_vtp(path);
   if (ext == ".vtk") return read_legacy_vtk(path);
   if (ext == ".msh") return read_gmsh(path);
-  fail("{}: unknown mesh format '{}' (strata reads .vtu, .pvtu, .vtp, .vtk, .msh and Exodus II .e .ex2 .exo .g "
-       ".gen)",
+  if (ext == ".vti") return read_structured(path, StructuredKind::Image);
+  if (ext == ".vts") return read_structured(path, StructuredKind::Curvilinear);
+  if (ext == ".vtr") return read_structured(path, StructuredKind::Rectilinear);
+  if (ext == ".pvti") return read_pstructured(path, StructuredKind::Image);
+  if (ext == ".pvts") return read_pstructured(path, StructuredKind::Curvilinear);
+  if (ext == ".pvtr") return read_pstructured(path, StructuredKind::Rectilinear);
+  fail("{}: unknown mesh format '{}' (strata reads .vtu, .pvtu, .vtp, .vti, .pvti, .vts, .pvts, .vtr, .pvtr, .vtk, "
+       ".msh and Exodus II .e .ex2 .exo .g .gen)",
        path, ext);
 }
 

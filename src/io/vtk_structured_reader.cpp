@@ -1,0 +1,343 @@
+#include "io/vtk_structured_reader.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "core/parallel.hpp"
+#include "io/array_ops.hpp"
+#include "io/owned_array.hpp"
+#include "io/structured_extent.hpp"
+#include "io/vtk_xml_document.hpp"
+#include "io/vtk_xml_parser.hpp"
+#include "io/vtu_reader.hpp"
+
+namespace strata::io {
+namespace {
+
+using mesh::Association;
+
+struct StructuredNames {
+  std::string_view dataset, parallel;
+};
+
+StructuredNames structured_names(StructuredKind kind) {
+  switch (kind) {
+    case StructuredKind::Image:
+      return {"ImageData", "PImageData"};
+    case StructuredKind::Curvilinear:
+      return {"StructuredGrid", "PStructuredGrid"};
+    default:
+      return {"RectilinearGrid", "PRectilinearGrid"};
+  }
+}
+
+// What one <Piece> holds, before the pieces are placed into the whole grid.
+struct StructuredPiece {
+  Extent extent;
+  std::vector<mesh::Field> fields;  // point fields, then cell fields
+  std::optional<DataArray> points;  // StructuredGrid
+  std::array<DataArray, 3> axes;    // RectilinearGrid: x, y and z coordinates
+  SourceLocation where;
+  std::string name;  // "piece 2" or "piece 2 (grid/grid_2.vts)", for messages
+};
+
+// Where an image's points are: origin + direction * (index * spacing).
+struct ImageFrame {
+  Vec3d origin{0, 0, 0}, spacing{1, 1, 1};
+  std::array<double, 9> direction{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  bool axis_aligned() const { return direction == std::array<double, 9>{1, 0, 0, 0, 1, 0, 0, 0, 1}; }
+};
+
+struct StructuredDataset {
+  StructuredKind kind = StructuredKind::Image;
+  std::string file;
+  Extent whole;
+  ImageFrame frame;
+  std::vector<StructuredPiece> pieces;
+  std::vector<mesh::Field> globals;
+  std::vector<mesh::SetAsideArray> set_aside;
+};
+
+Extent extent_attribute(const VtkXmlDocument& doc, pugi::xml_node node, const char* name) {
+  const pugi::xml_attribute attribute = node.attribute(name);
+  if (!attribute) doc.error(node, "has no {} attribute", name);
+  const auto extent = parse_extent(attribute.value());
+  if (!extent) doc.error(node, "{}=\"{}\" is not six integers, low and high per axis", name, attribute.value());
+  return *extent;
+}
+
+// `n` finite numbers from attribute `name`, or `fallback` when it is absent.
+template <std::size_t N>
+std::array<double, N> numbers_attribute(const VtkXmlDocument& doc, pugi::xml_node node, const char* name,
+                                        const std::array<double, N>& fallback) {
+  const pugi::xml_attribute attribute = node.attribute(name);
+  if (!attribute) return fallback;
+  const std::string_view text = attribute.value();
+  std::array<double, N> out{};
+  const char* at = text.data();
+  const char* end = text.data() + text.size();
+  for (double& value : out) {
+    while (at < end && std::isspace(static_cast<unsigned char>(*at))) ++at;
+    const auto [next, ec] = std::from_chars(at, end, value);
+    if (ec != std::errc{} || !std::isfinite(value)) doc.error(node, "{}=\"{}\" is not {} numbers", name, text, N);
+    at = next;
+  }
+  return out;
+}
+
+ImageFrame read_frame(const VtkXmlDocument& doc, pugi::xml_node node) {
+  ImageFrame frame;
+  const auto origin = numbers_attribute<3>(doc, node, "Origin", {0, 0, 0});
+  const auto spacing = numbers_attribute<3>(doc, node, "Spacing", {1, 1, 1});
+  frame.origin = {origin[0], origin[1], origin[2]};
+  frame.spacing = {spacing[0], spacing[1], spacing[2]};
+  frame.direction = numbers_attribute<9>(doc, node, "Direction", frame.direction);
+  return frame;
+}
+
+// A RectilinearGrid piece's <Coordinates>: three one-component arrays of the axes' lengths.
+void read_axes(const VtkXmlParser& parser, pugi::xml_node element, StructuredPiece& piece) {
+  const VtkXmlDocument& doc = parser.document();
+  const pugi::xml_node coordinates = element.child("Coordinates");
+  std::vector<pugi::xml_node> nodes;
+  for (pugi::xml_node node : coordinates.children("DataArray")) nodes.push_back(node);
+  if (nodes.size() != 3) doc.error(element, "needs <Coordinates> with three DataArrays (x, y, z), has {}", nodes.size());
+  const auto dims = piece.extent.point_dims();
+  for (std::size_t a = 0; a < 3; ++a) {
+    auto values = parser.array(nodes[a], static_cast<std::uint64_t>(dims[a]));
+    if (!values || values->components() != 1) doc.error(nodes[a], "an axis needs one number per point");
+    piece.axes[a] = values->dtype() == DType::Float32 ? *values : as_dtype(*values, DType::Float64);
+  }
+}
+
+StructuredPiece read_piece(const VtkXmlParser& parser, pugi::xml_node element, StructuredKind kind,
+                           const Extent& whole) {
+  const VtkXmlDocument& doc = parser.document();
+  StructuredPiece piece;
+  piece.extent = extent_attribute(doc, element, "Extent");
+  piece.where = doc.location(element);
+  if (!whole.contains(piece.extent))
+    doc.error(element, "Extent=\"{}\" lies outside the WholeExtent", element.attribute("Extent").value());
+  const std::uint64_t points = product(piece.extent.point_dims());
+  const std::uint64_t cells = product(piece.extent.cell_dims(whole));
+  if (kind == StructuredKind::Curvilinear) piece.points = parser.points(element, points);
+  if (kind == StructuredKind::Rectilinear) read_axes(parser, element, piece);
+  piece.fields = parser.fields(element.child("PointData"), Association::Point, points);
+  for (auto& field : parser.fields(element.child("CellData"), Association::Cell, cells))
+    piece.fields.push_back(std::move(field));
+  return piece;
+}
+
+// One array of the whole grid from the pieces' arrays that `pick` selects (null: the piece
+// lacks it), placed by extent. A single piece covering the grid is used as it is (zero copy).
+template <class Pick>
+DataArray join_tuples(const StructuredDataset& d, bool cells, std::string_view what, const Pick& pick) {
+  const Extent& whole = d.whole;
+  const DataArray* first = pick(d.pieces[0]);
+  if (d.pieces.size() == 1 && d.pieces[0].extent == whole) return *first;
+  const auto whole_dims = cells ? whole.cell_dims(whole) : whole.point_dims();
+  const DType type = first->dtype();
+  const int components = first->components();
+  const std::size_t tuple_bytes = dtype_size(type) * static_cast<std::size_t>(components);
+  std::span<std::byte> bytes;
+  DataArray out = uninitialized_array(type, product(whole_dims), components, bytes);
+  for (const StructuredPiece& piece : d.pieces) {
+    const DataArray* part = pick(piece);
+    if (!part) fail_at(piece.where, "{} has no {} (the first piece has)", piece.name, what);
+    if (part->components() != components)
+      fail_at(piece.where, "{}: {} has {} components but the first piece's has {}", piece.name, what,
+              part->components(), components);
+    const std::vector<std::byte> packed = pack_array(as_dtype(*part, type));
+    const std::array<std::int64_t, 3> offset{piece.extent.lo(0) - whole.lo(0), piece.extent.lo(1) - whole.lo(1),
+                                             piece.extent.lo(2) - whole.lo(2)};
+    place_block(bytes, whole_dims, packed, cells ? piece.extent.cell_dims(whole) : piece.extent.point_dims(), offset,
+                tuple_bytes);
+  }
+  return out;
+}
+
+// Pieces share boundary points; they may overlap (VTK's writers repeat the whole extent in
+// every piece of an unsplit source, and the last piece wins, as in VTK's reader), but
+// together they must cover every cell, or some values would be missing.
+void check_coverage(const StructuredDataset& d) {
+  const auto whole_dims = d.whole.cell_dims(d.whole);
+  std::vector<std::byte> covered(product(whole_dims), std::byte{0});
+  for (const auto& piece : d.pieces) {
+    const auto dims = piece.extent.cell_dims(d.whole);
+    const std::vector<std::byte> ones(product(dims), std::byte{1});
+    place_block(covered, whole_dims, ones, dims,
+                {piece.extent.lo(0) - d.whole.lo(0), piece.extent.lo(1) - d.whole.lo(1), piece.extent.lo(2) - d.whole.lo(2)},
+                1);
+  }
+  const auto gap = std::find(covered.begin(), covered.end(), std::byte{0});
+  if (gap != covered.end())
+    fail("{}: cell {} of the WholeExtent lies in no piece (the pieces leave gaps)", d.file, gap - covered.begin());
+}
+
+// Points (i, j, k) of the whole grid at f(i, j, k), i fastest, as Real triples.
+template <class Real, class F>
+DataArray expand_points(const std::array<std::int64_t, 3>& dims, const F& f) {
+  const std::uint64_t n = product(dims);
+  std::vector<Real> xyz(3 * n);
+  for_each(IndexRange{0, static_cast<std::size_t>(n)}, [&](std::size_t p) {
+    const auto id = static_cast<std::int64_t>(p);
+    const Vec3d v = f(id % dims[0], (id / dims[0]) % dims[1], id / (dims[0] * dims[1]));
+    xyz[3 * p] = static_cast<Real>(v.x), xyz[3 * p + 1] = static_cast<Real>(v.y), xyz[3 * p + 2] = static_cast<Real>(v.z);
+  });
+  return owned_array(std::move(xyz), 3);
+}
+
+mesh::Geometry image_geometry(const StructuredDataset& d) {
+  const ImageFrame& f = d.frame;
+  const auto dims = d.whole.point_dims();
+  const bool flat = dims[0] < 2 || dims[1] < 2 || dims[2] < 2;
+  const bool positive = f.spacing.x > 0 && f.spacing.y > 0 && f.spacing.z > 0;
+  const Vec3d lo{static_cast<double>(d.whole.lo(0)), static_cast<double>(d.whole.lo(1)),
+                 static_cast<double>(d.whole.lo(2))};
+  if (!flat && positive && f.axis_aligned())
+    return mesh::UniformGrid(f.origin + Vec3d{lo.x * f.spacing.x, lo.y * f.spacing.y, lo.z * f.spacing.z}, f.spacing,
+                             dims);
+  // A flat, mirrored or rotated image: its points made explicit, its cells still implicit.
+  const auto& m = f.direction;
+  return mesh::StructuredGrid(expand_points<double>(dims,
+                                                    [&](std::int64_t i, std::int64_t j, std::int64_t k) {
+                                                      const double u = (lo.x + static_cast<double>(i)) * f.spacing.x;
+                                                      const double v = (lo.y + static_cast<double>(j)) * f.spacing.y;
+                                                      const double w = (lo.z + static_cast<double>(k)) * f.spacing.z;
+                                                      return f.origin + Vec3d{m[0] * u + m[1] * v + m[2] * w,
+                                                                              m[3] * u + m[4] * v + m[5] * w,
+                                                                              m[6] * u + m[7] * v + m[8] * w};
+                                                    }),
+                              dims);
+}
+
+mesh::Geometry rectilinear_geometry(const StructuredDataset& d) {
+  std::array<DataArray, 3> axes;
+  bool single = true;
+  for (std::size_t a = 0; a < 3; ++a) {
+    // Each axis is joined like a one-dimensional grid of its own.
+    StructuredDataset axis;
+    axis.file = d.file;
+    axis.whole.bounds = {d.whole.lo(static_cast<int>(a)), d.whole.hi(static_cast<int>(a)), 0, 0, 0, 0};
+    for (const auto& piece : d.pieces) {
+      StructuredPiece p;
+      p.extent.bounds = {piece.extent.lo(static_cast<int>(a)), piece.extent.hi(static_cast<int>(a)), 0, 0, 0, 0};
+      p.axes[0] = piece.axes[a];
+      p.where = piece.where;
+      p.name = piece.name;
+      axis.pieces.push_back(std::move(p));
+    }
+    axes[a] = join_tuples(axis, false, "coordinates", [](const StructuredPiece& p) { return &p.axes[0]; });
+    single = single && axes[a].dtype() == DType::Float32;
+  }
+  const auto dims = d.whole.point_dims();
+  auto build = [&](auto real) {
+    using Real = decltype(real);
+    const auto x = axes[0].view<Real>(), y = axes[1].view<Real>(), z = axes[2].view<Real>();
+    return expand_points<Real>(dims, [&](std::int64_t i, std::int64_t j, std::int64_t k) {
+      return Vec3d{static_cast<double>(x(static_cast<std::size_t>(i))), static_cast<double>(y(static_cast<std::size_t>(j))),
+                   static_cast<double>(z(static_cast<std::size_t>(k)))};
+    });
+  };
+  if (!single)
+    for (auto& axis : axes) axis = as_dtype(axis, DType::Float64);
+  return mesh::StructuredGrid(single ? build(float{}) : build(double{}), dims);
+}
+
+mesh::Mesh build_mesh(StructuredDataset&& d) {
+  if (d.pieces.empty()) fail("{}: no <Piece> element", d.file);
+  check_coverage(d);
+  mesh::Geometry geometry;
+  switch (d.kind) {
+    case StructuredKind::Image:
+      geometry = image_geometry(d);
+      break;
+    case StructuredKind::Curvilinear:
+      geometry = mesh::StructuredGrid(
+          join_tuples(d, false, "<Points>", [](const StructuredPiece& p) { return p.points ? &*p.points : nullptr; }),
+          d.whole.point_dims());
+      break;
+    default:
+      geometry = rectilinear_geometry(d);
+      break;
+  }
+  mesh::Mesh mesh(std::move(geometry));
+  for (const mesh::Field& field : d.pieces[0].fields) {
+    const bool cells = field.association == Association::Cell;
+    const std::string what = fmt::format("{} array '{}'", mesh::association_name(field.association), field.name);
+    auto pick = [&](const StructuredPiece& p) -> const DataArray* {
+      for (const auto& f : p.fields)
+        if (f.name == field.name && f.association == field.association) return &f.data;
+      return nullptr;
+    };
+    mesh.add_field({field.name, field.association, join_tuples(d, cells, what, pick)});
+  }
+  for (auto& field : d.globals) mesh.add_field(std::move(field));
+  for (auto& array : d.set_aside) mesh.fields().set_aside(std::move(array));
+  return mesh;
+}
+
+// Reads every <Piece> of one serial document into `d`, checked against d.whole.
+void read_document_pieces(const VtkXmlDocument& doc, StructuredDataset& d, std::string_view label) {
+  const VtkXmlParser parser(doc);
+  for (pugi::xml_node element : doc.dataset().children("Piece")) {
+    StructuredPiece piece = read_piece(parser, element, d.kind, d.whole);
+    piece.name = label.empty() ? fmt::format("piece {}", d.pieces.size()) : std::string(label);
+    d.pieces.push_back(std::move(piece));
+  }
+  if (d.globals.empty()) d.globals = parser.fields(doc.dataset().child("FieldData"), Association::Global, std::nullopt);
+  for (const auto& array : parser.set_aside()) d.set_aside.push_back(array);
+}
+
+}  // namespace
+
+mesh::Mesh read_structured(const std::string& path, StructuredKind kind) {
+  return read_structured_buffer(FileBuffer::read(path), kind);
+}
+
+mesh::Mesh read_structured_buffer(std::shared_ptr<const FileBuffer> buffer, StructuredKind kind) {
+  const VtkXmlDocument doc(std::move(buffer), structured_names(kind).dataset);
+  StructuredDataset d;
+  d.kind = kind;
+  d.file = doc.buffer()->name();
+  d.whole = extent_attribute(doc, doc.dataset(), "WholeExtent");
+  if (kind == StructuredKind::Image) d.frame = read_frame(doc, doc.dataset());
+  read_document_pieces(doc, d, "");
+  if (d.pieces.empty()) doc.error(doc.dataset(), "no <Piece> element");
+  return build_mesh(std::move(d));
+}
+
+mesh::Mesh read_pstructured(const std::string& path, StructuredKind kind) {
+  const StructuredNames names = structured_names(kind);
+  const VtkXmlDocument index(FileBuffer::read(path), names.parallel);
+  StructuredDataset d;
+  d.kind = kind;
+  d.file = path;
+  d.whole = extent_attribute(index, index.dataset(), "WholeExtent");
+  if (kind == StructuredKind::Image) d.frame = read_frame(index, index.dataset());
+  d.globals = read_field_data(index);
+  std::size_t number = 0;
+  for (pugi::xml_node node : index.dataset().children("Piece")) {
+    const std::string source = node.attribute("Source").value();
+    if (source.empty()) index.error(node, "piece {} has no Source attribute", number);
+    const std::filesystem::path relative(source);
+    const std::string file =
+        relative.is_absolute() ? source : (std::filesystem::path(path).parent_path() / relative).string();
+    const std::string label = fmt::format("piece {} ({})", number, source);
+    try {
+      const VtkXmlDocument doc(FileBuffer::read(file), names.dataset);
+      read_document_pieces(doc, d, label);
+    } catch (const Error& e) {
+      fail_at(index.location(node), "{}: {}", label, e.what());
+    }
+    ++number;
+  }
+  if (number == 0) index.error(index.dataset(), "no <Piece> element");
+  return build_mesh(std::move(d));
+}
+
+}  // namespace strata::io
