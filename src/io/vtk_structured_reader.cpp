@@ -9,7 +9,6 @@
 
 #include "core/parallel.hpp"
 #include "io/array_ops.hpp"
-#include "io/owned_array.hpp"
 #include "io/structured_extent.hpp"
 #include "io/vtk_xml_document.hpp"
 #include "io/vtk_xml_parser.hpp"
@@ -178,46 +177,25 @@ void check_coverage(const StructuredDataset& d) {
     fail("{}: cell {} of the WholeExtent lies in no piece (the pieces leave gaps)", d.file, gap - covered.begin());
 }
 
-// Points (i, j, k) of the whole grid at f(i, j, k), i fastest, as Real triples.
-template <class Real, class F>
-DataArray expand_points(const std::array<std::int64_t, 3>& dims, const F& f) {
-  const std::uint64_t n = product(dims);
-  std::vector<Real> xyz(3 * n);
-  for_each(IndexRange{0, static_cast<std::size_t>(n)}, [&](std::size_t p) {
-    const auto id = static_cast<std::int64_t>(p);
-    const Vec3d v = f(id % dims[0], (id / dims[0]) % dims[1], id / (dims[0] * dims[1]));
-    xyz[3 * p] = static_cast<Real>(v.x), xyz[3 * p + 1] = static_cast<Real>(v.y), xyz[3 * p + 2] = static_cast<Real>(v.z);
-  });
-  return owned_array(std::move(xyz), 3);
-}
-
 mesh::Geometry image_geometry(const StructuredDataset& d) {
   const ImageFrame& f = d.frame;
   const auto dims = d.whole.point_dims();
   const bool flat = dims[0] < 2 || dims[1] < 2 || dims[2] < 2;
   const bool positive = f.spacing.x > 0 && f.spacing.y > 0 && f.spacing.z > 0;
-  const Vec3d lo{static_cast<double>(d.whole.lo(0)), static_cast<double>(d.whole.lo(1)),
-                 static_cast<double>(d.whole.lo(2))};
-  if (!flat && positive && f.axis_aligned())
-    return mesh::UniformGrid(f.origin + Vec3d{lo.x * f.spacing.x, lo.y * f.spacing.y, lo.z * f.spacing.z}, f.spacing,
-                             dims);
+  // The extent's first point: index (lo) in the image's index space.
+  const Vec3d start{static_cast<double>(d.whole.lo(0)) * f.spacing.x, static_cast<double>(d.whole.lo(1)) * f.spacing.y,
+                    static_cast<double>(d.whole.lo(2)) * f.spacing.z};
+  if (!flat && positive && f.axis_aligned()) return mesh::UniformGrid(f.origin + start, f.spacing, dims);
   // A flat, mirrored or rotated image: its points made explicit, its cells still implicit.
   const auto& m = f.direction;
-  return mesh::StructuredGrid(expand_points<double>(dims,
-                                                    [&](std::int64_t i, std::int64_t j, std::int64_t k) {
-                                                      const double u = (lo.x + static_cast<double>(i)) * f.spacing.x;
-                                                      const double v = (lo.y + static_cast<double>(j)) * f.spacing.y;
-                                                      const double w = (lo.z + static_cast<double>(k)) * f.spacing.z;
-                                                      return f.origin + Vec3d{m[0] * u + m[1] * v + m[2] * w,
-                                                                              m[3] * u + m[4] * v + m[5] * w,
-                                                                              m[6] * u + m[7] * v + m[8] * w};
-                                                    }),
-                              dims);
+  const Vec3d origin = f.origin + Vec3d{m[0] * start.x + m[1] * start.y + m[2] * start.z,
+                                        m[3] * start.x + m[4] * start.y + m[5] * start.z,
+                                        m[6] * start.x + m[7] * start.y + m[8] * start.z};
+  return mesh::image_grid(origin, f.spacing, dims, f.direction);
 }
 
 mesh::Geometry rectilinear_geometry(const StructuredDataset& d) {
   std::array<DataArray, 3> axes;
-  bool single = true;
   for (std::size_t a = 0; a < 3; ++a) {
     // Each axis is joined like a one-dimensional grid of its own.
     StructuredDataset axis;
@@ -232,20 +210,8 @@ mesh::Geometry rectilinear_geometry(const StructuredDataset& d) {
       axis.pieces.push_back(std::move(p));
     }
     axes[a] = join_tuples(axis, false, "coordinates", [](const StructuredPiece& p) { return &p.axes[0]; });
-    single = single && axes[a].dtype() == DType::Float32;
   }
-  const auto dims = d.whole.point_dims();
-  auto build = [&](auto real) {
-    using Real = decltype(real);
-    const auto x = axes[0].view<Real>(), y = axes[1].view<Real>(), z = axes[2].view<Real>();
-    return expand_points<Real>(dims, [&](std::int64_t i, std::int64_t j, std::int64_t k) {
-      return Vec3d{static_cast<double>(x(static_cast<std::size_t>(i))), static_cast<double>(y(static_cast<std::size_t>(j))),
-                   static_cast<double>(z(static_cast<std::size_t>(k)))};
-    });
-  };
-  if (!single)
-    for (auto& axis : axes) axis = as_dtype(axis, DType::Float64);
-  return mesh::StructuredGrid(single ? build(float{}) : build(double{}), dims);
+  return mesh::rectilinear_grid(axes[0], axes[1], axes[2]);
 }
 
 mesh::Mesh build_mesh(StructuredDataset&& d) {

@@ -114,6 +114,16 @@ decltype(auto) StructuredGrid::visit_cells(F&& f) const {
   return f(StructuredCells<float>(*this));
 }
 
+/// An image's grid with its points made explicit: point (i, j, k) at
+/// origin + direction * ((i, j, k) * spacing), direction row-major. For the images a
+/// UniformGrid cannot hold: flat, mirrored (spacing <= 0) or rotated ones. Float64 points.
+StructuredGrid image_grid(const Vec3d& origin, const Vec3d& spacing, const std::array<std::int64_t, 3>& dims,
+                          const std::array<double, 9>& direction = {1, 0, 0, 0, 1, 0, 0, 0, 1});
+
+/// A rectilinear grid's points (x[i], y[j], z[k]): Float32 when all three axes are Float32
+/// arrays, Float64 otherwise. Each axis is a one-component array of its point count.
+StructuredGrid rectilinear_grid(const DataArray& x, const DataArray& y, const DataArray& z);
+
 /// The same cells made explicit (one shape, Int32 ids where they fit), over the grid's own
 /// points array: for the code that needs connectivity (point location, joining blocks).
 UnstructuredMesh explicit_cells(const StructuredGrid& grid);
