@@ -43,4 +43,38 @@ mesh::UnstructuredMesh make_unstructured(DataArray points, CellArrays&& cells) {
   return assemble<std::int64_t>(std::move(points), std::move(cells));
 }
 
+bool add_poly_cell(PolySection section, std::span<const std::int64_t> v, std::size_t cell, CellArrays& out,
+                   std::vector<std::size_t>& origin) {
+  const std::size_t n = v.size();
+  auto add = [&](mesh::CellShape shape, std::initializer_list<std::int64_t> ids) {
+    out.add(shape, std::span<const std::int64_t>(ids.begin(), ids.size()));
+    origin.push_back(cell);
+  };
+  switch (section) {
+    case PolySection::Verts:
+      if (n < 1) return false;
+      for (std::int64_t id : v) add(mesh::CellShape::Vertex, {id});
+      return true;
+    case PolySection::Lines:
+      if (n < 2) return false;
+      for (std::size_t i = 0; i + 1 < n; ++i) add(mesh::CellShape::Line, {v[i], v[i + 1]});
+      return true;
+    case PolySection::Polys:
+      if (n < 3) return false;
+      if (n == 4) {
+        add(mesh::CellShape::Quad, {v[0], v[1], v[2], v[3]});
+        return true;
+      }
+      for (std::size_t i = 1; i + 1 < n; ++i) add(mesh::CellShape::Triangle, {v[0], v[i], v[i + 1]});
+      return true;
+    default:
+      if (n < 3) return false;
+      for (std::size_t i = 0; i + 2 < n; ++i)
+        i % 2 == 0 ? add(mesh::CellShape::Triangle, {v[i], v[i + 1], v[i + 2]})
+                   : add(mesh::CellShape::Triangle, {v[i + 1], v[i], v[i + 2]});
+      return true;
+  }
+}
+
+
 }  // namespace strata::io

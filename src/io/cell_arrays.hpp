@@ -28,4 +28,16 @@ struct CellArrays {
 /// single-shape layout (no shapes, no offsets). Consumes `cells` to bound peak memory.
 mesh::UnstructuredMesh make_unstructured(DataArray points, CellArrays&& cells);
 
+/// The four cell sections of VTK PolyData, in VTK's order (which is also the order of its
+/// cell data): vertices, lines, polygons and triangle strips.
+enum class PolySection { Verts, Lines, Polys, Strips };
+
+/// Adds the strata cells of one PolyData cell of `section` with point ids `v`: a poly-vertex
+/// becomes vertices, a polyline segments, a polygon of more than four points a triangle fan
+/// and a strip its triangles (every other one flipped, so all keep the strip's orientation).
+/// `origin` records the PolyData cell (`cell`) of each strata cell, for its cell data.
+/// False when there are too few ids for the section.
+bool add_poly_cell(PolySection section, std::span<const std::int64_t> v, std::size_t cell, CellArrays& out,
+                   std::vector<std::size_t>& origin);
+
 }  // namespace strata::io

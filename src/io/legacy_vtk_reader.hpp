@@ -1,4 +1,7 @@
-// Reader for legacy VTK files (.vtk) holding an UNSTRUCTURED_GRID, ASCII or BINARY.
+// Reader for legacy VTK files (.vtk), ASCII or BINARY, holding an UNSTRUCTURED_GRID, a
+// STRUCTURED_POINTS image (a UniformGrid; flat or mirrored ones a StructuredGrid), a
+// STRUCTURED_GRID or RECTILINEAR_GRID (a StructuredGrid) or POLYDATA (vertices, lines,
+// polygons and strips split as read_vtp splits them; split cells repeat their cell data).
 //
 // Reads POINTS (any numeric type; float and double are kept, others become Float64),
 // CELLS in the classic layout and in VTK 5.1's OFFSETS/CONNECTIVITY layout, CELL_TYPES,

@@ -285,43 +285,6 @@ namespace {
 // PolyData's cell sections in VTK's order, which is also the order of its cell data.
 constexpr std::array<const char*, 4> kPolySections = {"Verts", "Lines", "Polys", "Strips"};
 
-// Adds the strata cells of one PolyData cell: a poly-vertex becomes vertices, a polyline
-// segments, a polygon of more than four points a triangle fan and a strip its triangles
-// (every other one flipped, so all keep the strip's orientation). `origin` records the
-// PolyData cell of each strata cell, for its cell data. False when there are too few ids.
-bool add_poly_cell(int section, std::span<const std::int64_t> v, std::size_t cell, CellArrays& out,
-                   std::vector<std::size_t>& origin) {
-  const std::size_t n = v.size();
-  auto add = [&](CellShape shape, std::initializer_list<std::int64_t> ids) {
-    out.add(shape, std::span<const std::int64_t>(ids.begin(), ids.size()));
-    origin.push_back(cell);
-  };
-  switch (section) {
-    case 0:
-      if (n < 1) return false;
-      for (std::int64_t id : v) add(CellShape::Vertex, {id});
-      return true;
-    case 1:
-      if (n < 2) return false;
-      for (std::size_t i = 0; i + 1 < n; ++i) add(CellShape::Line, {v[i], v[i + 1]});
-      return true;
-    case 2:
-      if (n < 3) return false;
-      if (n == 4) {
-        add(CellShape::Quad, {v[0], v[1], v[2], v[3]});
-        return true;
-      }
-      for (std::size_t i = 1; i + 1 < n; ++i) add(CellShape::Triangle, {v[0], v[i], v[i + 1]});
-      return true;
-    default:
-      if (n < 3) return false;
-      for (std::size_t i = 0; i + 2 < n; ++i)
-        i % 2 == 0 ? add(CellShape::Triangle, {v[i], v[i + 1], v[i + 2]})
-                   : add(CellShape::Triangle, {v[i + 1], v[i], v[i + 2]});
-      return true;
-  }
-}
-
 }  // namespace
 
 mesh::UnstructuredMesh VtkXmlParser::poly_cells(pugi::xml_node piece, DataArray points, std::vector<std::size_t>& origin,
@@ -350,7 +313,7 @@ mesh::UnstructuredMesh VtkXmlParser::poly_cells(pugi::xml_node piece, DataArray 
                    i, end, last);
       ids.clear();
       for (std::int64_t k = begin; k < end; ++k) ids.push_back(connectivity.as_int64(static_cast<std::size_t>(k)));
-      if (!add_poly_cell(s, ids, cell, cells, origin))
+      if (!add_poly_cell(static_cast<PolySection>(s), ids, cell, cells, origin))
         doc_.error(offsets_node, "cell {} has {} points, too few for {}", i, ids.size(), name);
       begin = end;
     }
