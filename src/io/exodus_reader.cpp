@@ -38,26 +38,8 @@ namespace {
 
 // The 1-based step that `options` asks for, among `times`.
 int select_step(const std::string& path, const std::vector<double>& times, const ReadOptions& options) {
-  if (options.step && options.time) fail("{}: give a time step or a time, not both", path);
-  if (times.empty()) {
-    if ((options.step && *options.step != 0) || options.time)
-      fail("{}: the file has no time steps (only step 0 can be read)", path);
-    return 0;
-  }
-  if (options.step) {
-    if (*options.step >= times.size())
-      fail("{}: time step {} is out of range: the file has {} (0..{})", path, *options.step, times.size(),
-           times.size() - 1);
-    return static_cast<int>(*options.step) + 1;
-  }
-  if (options.time) {
-    std::size_t best = 0;
-    for (std::size_t i = 1; i < times.size(); ++i) {
-      if (std::abs(times[i] - *options.time) < std::abs(times[best] - *options.time)) best = i;
-    }
-    return static_cast<int>(best) + 1;
-  }
-  return 1;
+  const std::size_t index = select_time_step(path, times, options);
+  return times.empty() ? 0 : static_cast<int>(index) + 1;
 }
 
 std::vector<double> read_times(const ExodusFile& file) {

@@ -11,6 +11,7 @@
 #include "io/gmsh_reader.hpp"
 #include "io/legacy_vtk_reader.hpp"
 #include "io/pvtu.hpp"
+#include "io/vtk_collection.hpp"
 #include "io/vtk_structured_reader.hpp"
 #include "io/vtp_writer.hpp"
 #include "io/vtu_reader.hpp"
@@ -25,7 +26,7 @@ std::string extension(const std::string& path) {
 }
 
 bool is_known_extension(const std::string& ext) {
-  for (const char* known : {".vtu", ".pvtu", ".vtp", ".vtk", ".msh", ".vti", ".vts", ".vtr", ".pvti", ".pvts", ".pvtr"})
+  for (const char* known : {".vtu", ".pvtu", ".vtp", ".vtk", ".msh", ".vti", ".vts", ".vtr", ".pvti", ".pvts", ".pvtr", ".vtm", ".pvd"})
     if (ext == known) return true;
   return false;
 }
@@ -41,6 +42,7 @@ mesh::Mesh read_mesh(const std::string& path, const ReadOptions& options) {
   const std::string ext = extension(path);
   if (is_exodus_extension(ext) || (!is_known_extension(ext) && has_netcdf_signature(path)))
     return read_exodus(path, options);
+  if (ext == ".pvd") return read_pvd(path, options);
   if (options.step.value_or(0) != 0 || options.time)
     fail("{}: a {} file holds one state: no time step or time can be chosen", path, ext);
   if (ext == ".vtu") return read_vtu(path);
@@ -54,14 +56,16 @@ mesh::Mesh read_mesh(const std::string& path, const ReadOptions& options) {
   if (ext == ".pvti") return read_pstructured(path, StructuredKind::Image);
   if (ext == ".pvts") return read_pstructured(path, StructuredKind::Curvilinear);
   if (ext == ".pvtr") return read_pstructured(path, StructuredKind::Rectilinear);
+  if (ext == ".vtm") return read_vtm(path);
   fail("{}: unknown mesh format '{}' (strata reads .vtu, .pvtu, .vtp, .vti, .pvti, .vts, .pvts, .vtr, .pvtr, .vtk, "
-       ".msh and Exodus II .e .ex2 .exo .g .gen)",
+       ".vtm, .pvd, .msh and Exodus II .e .ex2 .exo .g .gen)",
        path, ext);
 }
 
 std::vector<double> read_times(const std::string& path) {
   const std::string ext = extension(path);
   if (is_exodus_extension(ext) || (!is_known_extension(ext) && has_netcdf_signature(path))) return exodus_times(path);
+  if (ext == ".pvd") return pvd_times(path);
   return {};
 }
 

@@ -1,6 +1,10 @@
 // Reading and writing meshes by file name: the format follows the extension.
-//   read:  .vtu (VTK XML), .pvtu (its pieces merged), .vtk (legacy VTK), .msh (Gmsh 4.1),
-//          .e .ex2 .exo .g .gen (Exodus II; also any other name whose content is netCDF/HDF5)
+//   read:  .vtu .vtp (VTK XML), .pvtu (its pieces merged), .vti .vts .vtr and .pvti .pvts
+//          .pvtr (structured grids, pieces joined by extent), .vtm (multiblock, leaves joined
+//          with a block_id cell field), .pvd (one time step of a series: ReadOptions),
+//          .vtk (legacy VTK: unstructured, structured points/grid, rectilinear, polydata),
+//          .msh (Gmsh 4.1), .e .ex2 .exo .g .gen (Exodus II; also any other name whose
+//          content is netCDF/HDF5)
 //   write: .vtu (any mesh), .pvtu (one piece), .vtp (surfaces, lines and points)
 #pragma once
 
@@ -15,7 +19,7 @@
 namespace strata::io {
 
 mesh::Mesh read_mesh(const std::string& path, const ReadOptions& options = {});
-/// The time of each step the file holds (Exodus); empty for a file of one state.
+/// The time of each step the file holds (Exodus, .pvd); empty for a file of one state.
 std::vector<double> read_times(const std::string& path);
 void write_mesh(const mesh::Mesh& mesh, const std::string& path, const VtuWriteOptions& options = {});
 

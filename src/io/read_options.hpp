@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace strata::io {
 
@@ -23,5 +24,11 @@ struct ReadOptions {
 
 /// Sends `message` to options.warn, or prints it on stderr when that is unset.
 void report_warning(const ReadOptions& options, const std::string& message);
+
+/// The 0-based step of `times` (a file's steps in order) that `options` asks for: the
+/// given step, the step nearest the given time (ties: the earlier), or the first. A file
+/// without steps (`times` empty) has only step 0. Throws strata::Error naming `path` for a
+/// step out of range, or both a step and a time.
+std::size_t select_time_step(const std::string& path, const std::vector<double>& times, const ReadOptions& options);
 
 }  // namespace strata::io
