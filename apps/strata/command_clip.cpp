@@ -33,7 +33,7 @@ void add_clip_command(CLI::App& app) {
     for (const auto& p : o->planes) options.planes.push_back(parse_plane(p));
     options.mode = o->mode == "element" ? filters::ClipOptions::Element : filters::ClipOptions::Exact;
     options.inside_out = o->inside_out;
-    const mesh::Mesh input = io::read_mesh(o->io.input);
+    const mesh::Mesh input = o->io.input.read();
     filters::FilterReport report;
     const mesh::Mesh out = o->cells ? filters::clip_cells(input, options, &report) : filters::clip(input, options, &report);
     finish_filter(o->io, out, report);

@@ -32,7 +32,7 @@ void add_contour_command(CLI::App& app) {
   add_carry_option(cmd, o->carry);
   cmd->add_flag("--no-normals", o->no_normals, "Do not compute vertex normals");
   cmd->callback([o] {
-    const mesh::Mesh input = io::read_mesh(o->io.input);
+    const mesh::Mesh input = o->io.input.read();
     filters::ContourOptions options;
     options.field = o->field;
     options.values = parse_numbers(o->values, "--values");

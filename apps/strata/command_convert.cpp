@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/strata/commands.hpp"
+#include "apps/strata/input_file.hpp"
 #include "apps/strata/write_options.hpp"
 #include "core/timer.hpp"
 #include "filters/cell_subset.hpp"
@@ -16,7 +17,8 @@ namespace strata::cli {
 namespace {
 
 struct ConvertOptions {
-  std::string input, output;
+  InputFile input;
+  std::string output;
   int pieces = 1;
   bool json = false;
   WriteOptions write;
@@ -47,7 +49,7 @@ void convert(const ConvertOptions& o) {
   const bool pvtu = ext == ".pvtu";
   if (o.pieces != 1 && !pvtu) fail("--pieces {}: only a .pvtu output has pieces, not {}", o.pieces, o.output);
   const Stopwatch total;
-  const mesh::Mesh input = io::read_mesh(o.input);
+  const mesh::Mesh input = o.input.read();
   const double read_s = total.seconds();
   const Stopwatch write_clock;
   if (o.pieces == 1) io::write_mesh(input, o.output, o.write.resolve());
@@ -66,7 +68,7 @@ void add_convert_command(CLI::App& app) {
   auto o = std::make_shared<ConvertOptions>();
   CLI::App* cmd =
       app.add_subcommand("convert", "Convert a mesh between formats (.vtu/.pvtu/.vtk/.msh to .vtu/.pvtu/.vtp)");
-  cmd->add_option("input", o->input, "Input mesh (.vtu, .pvtu, .vtp, .vtk, .msh)")->required();
+  add_input_file(cmd, o->input, "input", "Input mesh (any format docs/io.md lists)");
   cmd->add_option("output", o->output, "Output mesh (.vtu, .pvtu, .vtp)")->required();
   cmd->add_option("--pieces", o->pieces,
                   "Pieces of a .pvtu output: runs of consecutive cells (points as Float32); 1 keeps the mesh as it is")

@@ -5,6 +5,7 @@
 //   strata calculator IN -e E [-e E2 -e E3] [--result NAME] [--cells] -o OUT.vtu
 //   strata glyph IN --vector F [--scale S] [--max N] [--fixed-length] -o OUT.vtp
 #include "apps/strata/commands.hpp"
+#include "apps/strata/input_file.hpp"
 #include "apps/strata/filter_command.hpp"
 #include "filters/calculator.hpp"
 #include "filters/glyph.hpp"
@@ -41,7 +42,7 @@ struct CalculatorCommand {
 // Reads the input, runs `filter(input, report)` on it and reports, as every filter command does.
 template <class Filter>
 void run_filter(const FilterIo& io, Filter&& filter) {
-  const mesh::Mesh input = io::read_mesh(io.input);
+  const mesh::Mesh input = io.input.read();
   filters::FilterReport report;
   finish_filter(io, filter(input, &report), report);
 }

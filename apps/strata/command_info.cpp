@@ -2,13 +2,14 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/strata/commands.hpp"
+#include "apps/strata/input_file.hpp"
 #include "io/mesh_io.hpp"
 
 namespace strata::cli {
 namespace {
 
 struct InfoOptions {
-  std::string file;
+  InputFile file;
   bool json = false;
 };
 
@@ -80,7 +81,8 @@ void print_text(const std::string& file, const nlohmann::json& j) {
     std::string list;
     for (std::size_t i = 0; i < times.size() && i < 8; ++i) list += fmt::format("{}{:.6g}", i ? ", " : "", times[i].get<double>());
     if (times.size() > 8) list += fmt::format(", ... {:.6g}", times.back().get<double>());
-    fmt::print("  times:  {} step{}: {} (the fields are step 0's)\n", times.size(), times.size() == 1 ? "" : "s", list);
+    fmt::print("  times:  {} step{}: {} (the fields are step {}'s)\n", times.size(), times.size() == 1 ? "" : "s", list,
+               j.value("step", std::size_t{0}));
   }
   fmt::print("  memory: {} owned, {} viewed\n", mib(j["memory"]["owned_bytes"].get<std::size_t>()),
              mib(j["memory"]["viewed_bytes"].get<std::size_t>()));
@@ -91,14 +93,17 @@ void print_text(const std::string& file, const nlohmann::json& j) {
 void add_info_command(CLI::App& app) {
   auto options = std::make_shared<InfoOptions>();
   CLI::App* cmd = app.add_subcommand("info", "Print cells by shape, points, fields, bounds and memory of a mesh file");
-  cmd->add_option("file", options->file, "Mesh file (.vtu, .vtk, .msh, Exodus .e)")->required();
+  add_input_file(cmd, options->file, "file", "Mesh file (any format docs/io.md lists)");
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
   cmd->callback([options] {
-    const mesh::Mesh m = io::read_mesh(options->file);
+    const mesh::Mesh m = options->file.read();
     nlohmann::json j = describe(m);
-    if (const std::vector<double> times = io::read_times(options->file); !times.empty()) j["times"] = times;
+    if (const std::vector<double> times = io::read_times(options->file.path); !times.empty()) {
+      j["times"] = times;
+      j["step"] = io::select_time_step(options->file.path, times, options->file.read_options());
+    }
     if (options->json) fmt::print("{}\n", j.dump());
-    else print_text(options->file, j);
+    else print_text(options->file.path, j);
   });
 }
 

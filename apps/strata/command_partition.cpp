@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/strata/commands.hpp"
+#include "apps/strata/input_file.hpp"
 #include "core/timer.hpp"
 #include "io/mesh_io.hpp"
 #include "io/pvtu.hpp"
@@ -17,7 +18,8 @@ namespace strata::cli {
 namespace {
 
 struct PartitionCommand {
-  std::string input, output, method = "auto", weights;
+  InputFile input;
+  std::string output, method = "auto", weights;
   int parts = 0;
   bool json = false;
 };
@@ -26,7 +28,7 @@ void run(const PartitionCommand& o) {
   if (!o.output.ends_with(".pvtu")) fail("-o: '{}' must end in .pvtu", o.output);
   const Stopwatch total;
   Stopwatch clock;
-  const mesh::Mesh whole = io::read_mesh(o.input);
+  const mesh::Mesh whole = o.input.read();
   const double read_s = clock.seconds();
   parallel::PartitionOptions options;
   options.parts = o.parts;
@@ -69,7 +71,7 @@ void run(const PartitionCommand& o) {
 void add_partition_command(CLI::App& app) {
   auto o = std::make_shared<PartitionCommand>();
   CLI::App* cmd = app.add_subcommand("partition", "Partition a mesh into P pieces and write them as a .pvtu");
-  cmd->add_option("input", o->input, "Input mesh (.vtu, .vtk, .msh, .pvtu)")->required();
+  add_input_file(cmd, o->input, "input", "Input mesh (any format docs/io.md lists)");
   cmd->add_option("-n,--parts", o->parts, "Number of parts")->required()->check(CLI::Range(1, 1 << 20));
   cmd->add_option("-o,--output", o->output, "Output .pvtu (pieces go to a folder of the same name)")->required();
   cmd->add_option("--method", o->method, "metis (dual graph, k-way), shell (diamonds and radial slabs), blocks "

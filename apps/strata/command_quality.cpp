@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/strata/commands.hpp"
+#include "apps/strata/input_file.hpp"
 #include "apps/strata/write_options.hpp"
 #include "core/timer.hpp"
 #include "filters/quality.hpp"
@@ -13,7 +14,8 @@ namespace strata::cli {
 namespace {
 
 struct QualityCommand {
-  std::string input, output;
+  InputFile input;
+  std::string output;
   std::vector<std::string> metrics;
   bool histogram = false, json = false;
   int bins = 20;
@@ -57,7 +59,7 @@ void print_text(const filters::QualityResult& result, bool with_histogram) {
 void add_quality_command(CLI::App& app) {
   auto o = std::make_shared<QualityCommand>();
   CLI::App* cmd = app.add_subcommand("quality", "Per-cell element quality with histograms, to find bad elements");
-  cmd->add_option("input", o->input, "Input mesh (.vtu, .vtk, .msh)")->required();
+  add_input_file(cmd, o->input, "input", "Input mesh (any format docs/io.md lists)");
   cmd->add_option("--metric", o->metrics, "Metrics (default all): volume, aspect_ratio, scaled_jacobian, min_dihedral_angle")
       ->delimiter(',');
   cmd->add_flag("--histogram", o->histogram, "Print a histogram of each metric");
@@ -68,7 +70,7 @@ void add_quality_command(CLI::App& app) {
   cmd->callback([o] {
     const Stopwatch total;
     QualityTimes times;
-    const mesh::Mesh input = io::read_mesh(o->input);
+    const mesh::Mesh input = o->input.read();
     times.read_s = total.seconds();
     filters::QualityOptions options;
     options.metrics = o->metrics;

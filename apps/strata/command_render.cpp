@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/strata/commands.hpp"
+#include "apps/strata/input_file.hpp"
 #include "apps/strata/diagnostics.hpp"
 #include "apps/strata/filter_command.hpp"
 #include "core/parallel.hpp"
@@ -41,7 +42,8 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
 }
 
 struct RenderCommand {
-  std::string input, output, depth_output, rgba_output;
+  InputFile input;
+  std::string output, depth_output, rgba_output;
   bool boundary = false, edges = false, wireframe = false, ssaa = false, json = false, parallel = false;
   std::vector<std::string> contours, slices, texture_slices;
   std::string color_by, colormap = "viridis", range, size = "1280x1024";
@@ -111,7 +113,7 @@ filters::Plane parse_plane(const std::string& text, const std::string& what) {
 /// The style every object drawn from the command line shares.
 insitu::ObjectSpec style(const RenderCommand& o) {
   insitu::ObjectSpec s;
-  s.input = o.input;
+  s.input = o.input.path;
   s.color_by = o.color_by;
   s.component = o.component;
   s.colormap = o.colormap;
@@ -190,7 +192,7 @@ insitu::SceneSpec scene_from_flags(const RenderCommand& o) {
   const bool any = o.boundary || !o.contours.empty() || !o.slices.empty() || !o.texture_slices.empty();
   if (o.boundary || !any) {
     insitu::ObjectSpec b = base;
-    b.name = o.boundary ? "--boundary" : o.input;
+    b.name = o.boundary ? "--boundary" : o.input.path;
     b.source = o.boundary ? insitu::ObjectSpec::Source::Boundary : insitu::ObjectSpec::Source::Auto;
     colour_object(b, o.color_by_boundary, o.colormap_boundary);
     spec.objects.push_back(b);
@@ -268,12 +270,13 @@ insitu::ParallelRenderOptions parallel_options(const insitu::SceneSpec& spec, co
   insitu::ParallelRenderOptions p = insitu::parallel_render_options(spec.parallel);
   p.frames = o.frames;
   p.depth = !o.depth_output.empty();
+  p.distribute.read = o.input.read_options();  // --step / --time, for every file the scene reads
   return p;
 }
 
 /// With a scene file only these say something the scene does not: where the output goes.
 bool outside_the_scene(const CLI::Option& option) {
-  for (const char* name : {"input", "--output", "--depth", "--rgba", "--frames", "--json", "--help"})
+  for (const char* name : {"input", "--output", "--depth", "--rgba", "--frames", "--json", "--help", "--step", "--time"})
     if (option.get_name() == name) return true;
   return false;
 }
@@ -295,11 +298,11 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
   check_image_name(o.output);
   if (o.frames < 1) fail("--frames: {} must be at least 1", o.frames);
   insitu::SceneSpec spec;
-  if (o.input.ends_with(".json")) {
+  if (o.input.path.ends_with(".json")) {
     for (const CLI::Option* option : cmd.get_options())
       if (option->count() > 0 && !outside_the_scene(*option))
-        fail("{}: with a scene file, {} belongs in the scene", o.input, option->get_name());
-    spec = insitu::read_scene_json(o.input);
+        fail("{}: with a scene file, {} belongs in the scene", o.input.path, option->get_name());
+    spec = insitu::read_scene_json(o.input.path);
   } else {
     spec = scene_from_flags(o);
   }
@@ -379,8 +382,7 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
 void add_render_command(CLI::App& app) {
   auto o = std::make_shared<RenderCommand>();
   CLI::App* cmd = app.add_subcommand("render", "Render surfaces of a mesh (boundary, contours, slices) to a PNG");
-  cmd->add_option("input", o->input, "Input mesh (.vtu, .vtp, .vtk, .msh), or a scene file (.json, docs/scene.md)")
-      ->required();
+  add_input_file(cmd, o->input, "input", "Input mesh (any format docs/io.md lists), or a scene file (.json, docs/scene.md)");
   cmd->add_option("-o,--output", o->output, "Output image (.png)")->required();
   cmd->add_flag("--boundary", o->boundary, "Draw the boundary surface (the default when nothing else is asked)");
   cmd->add_option("--contour", o->contours, "Isosurfaces FIELD=V1,V2,... (repeat for more fields)")->take_all();

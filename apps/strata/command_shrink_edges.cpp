@@ -27,7 +27,7 @@ void add_shrink_command(CLI::App& app) {
   add_filter_io(cmd, o->io);
   cmd->add_option("--factor", o->factor, "Scale factor in (0, 1]")->capture_default_str();
   cmd->callback([o] {
-    const mesh::Mesh input = io::read_mesh(o->io.input);
+    const mesh::Mesh input = o->io.input.read();
     filters::FilterReport report;
     finish_filter(o->io, filters::shrink(input, {o->factor}, &report), report);
   });
@@ -48,7 +48,7 @@ void add_edges_command(CLI::App& app) {
                    : o->mode == "feature" ? filters::EdgesOptions::Feature
                                           : filters::EdgesOptions::All;
     options.feature_angle = o->angle;
-    const mesh::Mesh input = io::read_mesh(o->io.input);
+    const mesh::Mesh input = o->io.input.read();
     filters::FilterReport report;
     finish_filter(o->io, filters::edges(input, options, &report), report);
   });

@@ -33,7 +33,7 @@ void add_slice_command(CLI::App& app) {
     filters::SliceOptions options;
     for (const auto& p : o->planes) options.planes.push_back(parse_plane(p));
     options.carry = carry_names(o->carry);
-    const mesh::Mesh input = io::read_mesh(o->io.input);
+    const mesh::Mesh input = o->io.input.read();
     filters::FilterReport report;
     finish_filter(o->io, filters::slice(input, options, &report), report);
   });

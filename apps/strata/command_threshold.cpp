@@ -38,7 +38,7 @@ void add_threshold_command(CLI::App& app) {
     options.criterion = o->criterion == "any"       ? filters::ThresholdOptions::AnyPoint
                         : o->criterion == "average" ? filters::ThresholdOptions::CellAverage
                                                     : filters::ThresholdOptions::AllPoints;
-    const mesh::Mesh input = io::read_mesh(o->io.input);
+    const mesh::Mesh input = o->io.input.read();
     filters::FilterReport report;
     const mesh::Mesh out =
         o->cells ? filters::threshold_cells(input, options, &report) : filters::threshold(input, options, &report);

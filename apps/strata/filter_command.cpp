@@ -12,7 +12,7 @@
 namespace strata::cli {
 
 void add_filter_io(CLI::App* cmd, FilterIo& io) {
-  cmd->add_option("input", io.input, "Input mesh (.vtu, .vtk, .msh)")->required();
+  add_input_file(cmd, io.input, "input", "Input mesh (any format docs/io.md lists)");
   cmd->add_option("-o,--output", io.output, "Output file (.vtp, or .vtu)");
   cmd->add_flag("--json", io.json, "Print one JSON object with the output's size and the filter's time");
   add_write_options(cmd, io.write);

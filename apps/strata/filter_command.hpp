@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/strata/input_file.hpp"
 #include "apps/strata/write_options.hpp"
 #include "core/timer.hpp"
 #include "filters/filter_report.hpp"
@@ -18,13 +19,14 @@
 namespace strata::cli {
 
 struct FilterIo {
-  std::string input, output;
+  InputFile input;
+  std::string output;
   bool json = false;
   WriteOptions write;
   Stopwatch clock;  ///< from the start: total_s
 };
 
-/// Adds IN, -o OUT, --json and the write options to `cmd`.
+/// Adds IN (with --step/--time), -o OUT, --json and the write options to `cmd`.
 void add_filter_io(CLI::App* cmd, FilterIo& io);
 
 /// Adds --carry NAMES to a surface filter: the fields the output carries ('*', the default

@@ -99,7 +99,7 @@ LocalPiece Sources::load(const std::string& path) {
   const int p = comm_.size(), rank = comm_.rank();
   if (p == 1 && !is_pvtu(path)) {
     LocalPiece whole;
-    whole.mesh = io::read_mesh(path);
+    whole.mesh = io::read_mesh(path, options_.read);
     times_.read_s += clock.seconds();
     return whole;
   }
@@ -132,7 +132,7 @@ LocalPiece Sources::load(const std::string& path) {
     parallel::Partition partition;
     collectively(comm_, [&] {
       if (!comm_.is_root()) return;
-      whole = io::read_mesh(path);
+      whole = io::read_mesh(path, options_.read);
       times_.read_s += clock.seconds();
       clock.restart();
       parallel::PartitionOptions po = options_.partition;

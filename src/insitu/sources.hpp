@@ -19,11 +19,13 @@
 // `--partition PartitionId` shows the decomposition. With one rank a file is just read and a
 // published mesh used as it is.
 #pragma once
+
 #include <map>
 #include <memory>
 #include <string>
 
 #include "insitu/scene_builder.hpp"
+#include "io/read_options.hpp"
 #include "parallel/communicator.hpp"
 #include "parallel/distribute.hpp"
 #include "parallel/partition.hpp"
@@ -35,6 +37,8 @@ struct DistributeOptions {
   /// A .pvtu's pieces are repartitioned across the ranks with PT-Scotch (the parallel
   /// partitioner: no rank holds the whole graph) and migrated, instead of kept as written.
   bool repartition = false;
+  /// Which time step of a file of several (a .pvd series, Exodus) is read.
+  io::ReadOptions read{};
 };
 
 /// Seconds spent, on this rank (the maxima over ranks are what the command reports).
