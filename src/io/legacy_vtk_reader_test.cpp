@@ -428,8 +428,55 @@ TEST(LegacyVtkReaderErrors, UnknownFileFormat) {
 }
 
 TEST(LegacyVtkReaderErrors, UnsupportedDatasetType) {
-  expect_line_error("# vtk DataFile Version 2.0\ntitle\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 2\n", 4,
-                    "DATASET STRUCTURED_POINTS is not supported");
+  expect_line_error("# vtk DataFile Version 2.0\ntitle\nASCII\nDATASET FIELD\nDIMENSIONS 2 2 2\n", 4,
+                    "DATASET FIELD is not supported");
+}
+
+const std::string kDatasetHead = "# vtk DataFile Version 3.0\ntitle\nASCII\nDATASET ";
+
+TEST(LegacyVtkReaderDatasets, StructuredPointsAreAUniformGrid) {
+  const mesh::Mesh m = parse(kDatasetHead +
+                             "STRUCTURED_POINTS\nDIMENSIONS 3 2 2\nORIGIN 1 2 3\nSPACING 0.5 1 2\n"
+                             "CELL_DATA 2\nSCALARS c int 1\nLOOKUP_TABLE default\n5 6\n");
+  const auto* g = std::get_if<mesh::UniformGrid>(&m.geometry());
+  ASSERT_NE(g, nullptr);
+  EXPECT_EQ(g->origin(), (Vec3d{1, 2, 3}));
+  EXPECT_EQ(m.fields().find("c", Association::Cell)->data.as_int64(1), 6);
+  // A 2D image: quads over explicit points.
+  const mesh::Mesh flat = parse(kDatasetHead + "STRUCTURED_POINTS\nDIMENSIONS 3 2 1\nORIGIN 0 0 0\nSPACING 1 1 1\n");
+  EXPECT_EQ(flat.single_shape(), CellShape::Quad);
+  EXPECT_EQ(flat.cell_count(), 2u);
+}
+
+TEST(LegacyVtkReaderDatasets, StructuredAndRectilinearGrids) {
+  const mesh::Mesh s = parse(kDatasetHead + "STRUCTURED_GRID\nDIMENSIONS 2 2 1\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 1 1 0\n"
+                                            "POINT_DATA 4\nSCALARS p float\nLOOKUP_TABLE default\n1 2 3 4\n");
+  EXPECT_TRUE(std::holds_alternative<mesh::StructuredGrid>(s.geometry()));
+  EXPECT_EQ(s.single_shape(), CellShape::Quad);
+  const mesh::Mesh r = parse(kDatasetHead +
+                             "RECTILINEAR_GRID\nDIMENSIONS 3 2 2\nX_COORDINATES 3 float\n0 1 3\n"
+                             "Y_COORDINATES 2 double\n0 1\nZ_COORDINATES 2 int\n0 4\n");
+  EXPECT_EQ(r.cell_count(), 2u);
+  EXPECT_EQ(r.bounds().hi.z, 4.0);
+  expect_line_error(kDatasetHead + "RECTILINEAR_GRID\nDIMENSIONS 3 2 2\nX_COORDINATES 2 float\n0 1\n", 6,
+                    "DIMENSIONS gives that axis 3 points");
+  expect_line_error(kDatasetHead + "STRUCTURED_GRID\nDIMENSIONS 2 2 2\nPOINTS 4 float\n0 0 0 1 0 0 0 1 0 1 1 0\n", 8,
+                    "needs 8 POINTS");
+}
+
+TEST(LegacyVtkReaderDatasets, PolyDataSplitsStripsAndRepeatsCellData) {
+  const mesh::Mesh m = parse(kDatasetHead +
+                             "POLYDATA\nPOINTS 5 float\n0 0 0 1 0 0 0 1 0 1 1 0 2 0 0\n"
+                             "TRIANGLE_STRIPS 1 5\n4 0 1 2 3\nVERTICES 1 2\n1 4\n"
+                             "CELL_DATA 2\nSCALARS c int 1\nLOOKUP_TABLE default\n7 9\n");
+  // VTK's order: the vertex (cell 0), then the strip's two triangles (cell 1).
+  ASSERT_EQ(m.cell_count(), 3u);
+  const auto& c = m.fields().find("c", Association::Cell)->data;
+  EXPECT_EQ(c.as_int64(0), 7);
+  EXPECT_EQ(c.as_int64(1), 9);
+  EXPECT_EQ(c.as_int64(2), 9);
+  EXPECT_EQ(m.shape_counts()[static_cast<int>(CellShape::Triangle)], 2u);
+  expect_line_error(kDatasetHead + "POLYDATA\nPOLYGONS 1 4\n3 0 1 2\n", 5, "POLYGONS before POINTS");
 }
 
 TEST(LegacyVtkReaderErrors, TruncatedPoints) {
