@@ -39,3 +39,10 @@ if(STRATA_EXODUS)
                                        --strata $<TARGET_FILE:strata_cli>)
   set_tests_properties(interop_exodus PROPERTIES LABELS interop TIMEOUT 300)
 endif()
+
+# VTK's structured datasets (.vti/.vts/.vtr, their parallel forms and legacy forms), .vtm
+# multiblocks, .pvd series and image voxels, written by VTK and read by strata: counts,
+# arrays and ranges equal VTK's, boundary areas within 0.5 %, bad files exit 2.
+add_test(NAME interop_structured COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/structured_interop.py
+                                         --strata $<TARGET_FILE:strata_cli>)
+set_tests_properties(interop_structured PROPERTIES LABELS interop TIMEOUT 300)
