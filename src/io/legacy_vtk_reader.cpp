@@ -12,6 +12,7 @@
 #include "io/legacy_vtk_values.hpp"
 #include "io/array_ops.hpp"
 #include "io/owned_array.hpp"
+#include "io/vtk_xml_arrays.hpp"
 
 namespace strata::io {
 namespace {
@@ -71,7 +72,7 @@ DataArray read_points(HybridInput& in) {
 
 class LegacyVtkParser {
  public:
-  explicit LegacyVtkParser(const FileBuffer& buffer) : in_(buffer) {}
+  explicit LegacyVtkParser(const FileBuffer& buffer) : in_(buffer), file_bytes_(buffer.size()) {}
 
   mesh::Mesh parse() {
     dataset_ = read_header(in_);
@@ -166,7 +167,14 @@ class LegacyVtkParser {
   }
 
   mesh::Mesh build() {
-    mesh::Mesh mesh(geometry());
+    mesh::Geometry grid;
+    try {
+      grid = geometry();
+    } catch (const Error& e) {
+      if (e.where()) throw;
+      in_.error("{}", e.message());  // the grid's own checks ("too large") name no file
+    }
+    mesh::Mesh mesh(std::move(grid));
     for (auto& field : fields_) {
       // PolyData cells that were split share their PolyData cell's values.
       if (field.association == mesh::Association::Cell && !poly_origin_.empty() &&
@@ -175,6 +183,15 @@ class LegacyVtkParser {
       mesh.add_field(std::move(field));
     }
     return mesh;
+  }
+
+  // Points made explicit from DIMENSIONS alone are bounded by what the file could hold, so
+  // that a short file cannot ask for terabytes.
+  void check_expansion() {
+    const std::uint64_t points = point_count();
+    if (points > read_budget(file_bytes_))
+      in_.error("DIMENSIONS {} {} {} ask for {} points, more than the file's {} bytes can describe", (*dims_)[0],
+                (*dims_)[1], (*dims_)[2], points, file_bytes_);
   }
 
   mesh::Geometry geometry() {
@@ -187,6 +204,7 @@ class LegacyVtkParser {
         // A flat or mirrored image keeps implicit cells over explicit points.
         if (d[0] > 1 && d[1] > 1 && d[2] > 1 && spacing_.x > 0 && spacing_.y > 0 && spacing_.z > 0)
           return mesh::UniformGrid(origin_, spacing_, d);
+        check_expansion();
         return mesh::image_grid(origin_, spacing_, d);
       }
       case Dataset::StructuredGrid: {
@@ -199,6 +217,7 @@ class LegacyVtkParser {
       case Dataset::RectilinearGrid:
         for (std::size_t a = 0; a < 3; ++a)
           if (!axes_[a]) in_.error("the file ends without {}_COORDINATES", "XYZ"[a]);
+        check_expansion();
         return mesh::rectilinear_grid(*axes_[0], *axes_[1], *axes_[2]);
       case Dataset::PolyData: {
         CellArrays cells;
@@ -218,6 +237,7 @@ class LegacyVtkParser {
   }
 
   HybridInput in_;
+  std::uint64_t file_bytes_;
   Dataset dataset_ = Dataset::UnstructuredGrid;
   std::optional<std::array<std::int64_t, 3>> dims_;  // the structured datasets
   Vec3d origin_{0, 0, 0}, spacing_{1, 1, 1};        // STRUCTURED_POINTS

@@ -446,6 +446,8 @@ TEST(LegacyVtkReaderDatasets, StructuredPointsAreAUniformGrid) {
   const mesh::Mesh flat = parse(kDatasetHead + "STRUCTURED_POINTS\nDIMENSIONS 3 2 1\nORIGIN 0 0 0\nSPACING 1 1 1\n");
   EXPECT_EQ(flat.single_shape(), CellShape::Quad);
   EXPECT_EQ(flat.cell_count(), 2u);
+  const Error huge = error_of(kDatasetHead + "STRUCTURED_POINTS\nDIMENSIONS 100000 100000 1\n");
+  EXPECT_NE(std::string(huge.what()).find("more than the file"), std::string::npos) << huge.what();
 }
 
 TEST(LegacyVtkReaderDatasets, StructuredAndRectilinearGrids) {

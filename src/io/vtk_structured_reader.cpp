@@ -1,6 +1,7 @@
 #include "io/vtk_structured_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -59,7 +60,18 @@ struct StructuredDataset {
   std::vector<StructuredPiece> pieces;
   std::vector<mesh::Field> globals;
   std::vector<mesh::SetAsideArray> set_aside;
+  std::uint64_t file_bytes = 0;  // of every file read, for check_size
 };
+
+// Memory a grid needs beyond its files' arrays (expanded points, the coverage map) is
+// bounded by what the files could decode into, so that an extent alone cannot ask for
+// terabytes: `count` items of `what` may not exceed read_budget of the files' bytes.
+void check_size(const StructuredDataset& d, std::uint64_t count, std::string_view what) {
+  const std::uint64_t limit = read_budget(d.file_bytes);
+  if (count > limit)
+    fail("{}: the WholeExtent asks for {} {}, more than the file's {} bytes can describe", d.file, count, what,
+         d.file_bytes);
+}
 
 Extent extent_attribute(const VtkXmlDocument& doc, pugi::xml_node node, const char* name) {
   const pugi::xml_attribute attribute = node.attribute(name);
@@ -163,7 +175,9 @@ DataArray join_tuples(const StructuredDataset& d, bool cells, std::string_view w
 // every piece of an unsplit source, and the last piece wins, as in VTK's reader), but
 // together they must cover every cell, or some values would be missing.
 void check_coverage(const StructuredDataset& d) {
+  if (d.pieces.size() == 1 && d.pieces[0].extent == d.whole) return;
   const auto whole_dims = d.whole.cell_dims(d.whole);
+  check_size(d, product(whole_dims), "cells");
   std::vector<std::byte> covered(product(whole_dims), std::byte{0});
   for (const auto& piece : d.pieces) {
     const auto dims = piece.extent.cell_dims(d.whole);
@@ -187,6 +201,7 @@ mesh::Geometry image_geometry(const StructuredDataset& d) {
                     static_cast<double>(d.whole.lo(2)) * f.spacing.z};
   if (!flat && positive && f.axis_aligned()) return mesh::UniformGrid(f.origin + start, f.spacing, dims);
   // A flat, mirrored or rotated image: its points made explicit, its cells still implicit.
+  check_size(d, product(dims), "points");
   const auto& m = f.direction;
   const Vec3d origin = f.origin + Vec3d{m[0] * start.x + m[1] * start.y + m[2] * start.z,
                                         m[3] * start.x + m[4] * start.y + m[5] * start.z,
@@ -211,25 +226,32 @@ mesh::Geometry rectilinear_geometry(const StructuredDataset& d) {
     }
     axes[a] = join_tuples(axis, false, "coordinates", [](const StructuredPiece& p) { return &p.axes[0]; });
   }
+  check_size(d, product(d.whole.point_dims()), "points");
   return mesh::rectilinear_grid(axes[0], axes[1], axes[2]);
+}
+
+mesh::Geometry geometry_of(const StructuredDataset& d) {
+  switch (d.kind) {
+    case StructuredKind::Image:
+      return image_geometry(d);
+    case StructuredKind::Curvilinear:
+      return mesh::StructuredGrid(
+          join_tuples(d, false, "<Points>", [](const StructuredPiece& p) { return p.points ? &*p.points : nullptr; }),
+          d.whole.point_dims());
+    default:
+      return rectilinear_geometry(d);
+  }
 }
 
 mesh::Mesh build_mesh(StructuredDataset&& d) {
   if (d.pieces.empty()) fail("{}: no <Piece> element", d.file);
   check_coverage(d);
   mesh::Geometry geometry;
-  switch (d.kind) {
-    case StructuredKind::Image:
-      geometry = image_geometry(d);
-      break;
-    case StructuredKind::Curvilinear:
-      geometry = mesh::StructuredGrid(
-          join_tuples(d, false, "<Points>", [](const StructuredPiece& p) { return p.points ? &*p.points : nullptr; }),
-          d.whole.point_dims());
-      break;
-    default:
-      geometry = rectilinear_geometry(d);
-      break;
+  try {
+    geometry = geometry_of(d);
+  } catch (const Error& e) {
+    if (e.where()) throw;
+    fail("{}: {}", d.file, e.message());  // the grid's own checks ("too large") name no file
   }
   mesh::Mesh mesh(std::move(geometry));
   for (const mesh::Field& field : d.pieces[0].fields) {
@@ -270,6 +292,7 @@ mesh::Mesh read_structured_buffer(std::shared_ptr<const FileBuffer> buffer, Stru
   StructuredDataset d;
   d.kind = kind;
   d.file = doc.buffer()->name();
+  d.file_bytes = doc.buffer()->size();
   d.whole = extent_attribute(doc, doc.dataset(), "WholeExtent");
   if (kind == StructuredKind::Image) d.frame = read_frame(doc, doc.dataset());
   read_document_pieces(doc, d, "");
@@ -283,6 +306,7 @@ mesh::Mesh read_pstructured(const std::string& path, StructuredKind kind) {
   StructuredDataset d;
   d.kind = kind;
   d.file = path;
+  d.file_bytes = index.buffer()->size();
   d.whole = extent_attribute(index, index.dataset(), "WholeExtent");
   if (kind == StructuredKind::Image) d.frame = read_frame(index, index.dataset());
   d.globals = read_field_data(index);
@@ -296,6 +320,7 @@ mesh::Mesh read_pstructured(const std::string& path, StructuredKind kind) {
     const std::string label = fmt::format("piece {} ({})", number, source);
     try {
       const VtkXmlDocument doc(FileBuffer::read(file), names.dataset);
+      d.file_bytes += doc.buffer()->size();
       read_document_pieces(doc, d, label);
     } catch (const Error& e) {
       fail_at(index.location(node), "{}: {}", label, e.what());

@@ -160,6 +160,12 @@ TEST(StructuredReader, ExtentsThatDisagreeWithArraysAreErrors) {
   EXPECT_NE(what.find("outside the WholeExtent"), std::string::npos) << what;
   const std::string bad = write_text(dir / "bad.vti", vtk_file("ImageData", "<ImageData WholeExtent=\"0 1 0\">\n</ImageData>\n"));
   EXPECT_NE(expect_error(bad).find("WholeExtent"), std::string::npos);
+  // An extent alone cannot ask for more points than the file could describe.
+  const std::string huge = write_text(
+      dir / "huge.vti", vtk_file("ImageData", "<ImageData WholeExtent=\"0 99999 0 99999 0 0\">\n"
+                                              "<Piece Extent=\"0 99999 0 99999 0 0\"></Piece>\n</ImageData>\n"));
+  what = expect_error(huge);
+  EXPECT_NE(what.find("more than the file"), std::string::npos) << what;
   // Truncated in the middle of the XML.
   const std::string cut = write_text(dir / "cut.vti", vtk_file("ImageData", "<ImageData WholeExtent=\"0 1 0 1 0 1\">\n<Piece Ext"));
   EXPECT_NE(expect_error(cut).find("cut.vti"), std::string::npos);
