@@ -62,6 +62,8 @@ LocalPiece join_pieces(const std::vector<LocalPiece>& pieces) {
   std::vector<std::uint8_t> shapes;
   std::vector<std::int64_t> offsets{0}, connectivity, cell_ids, point_ids;
   for (const LocalPiece& p : pieces) {
+    // Pieces are built by assemble_cells, which makes every kind (uniform, structured and
+    // shell grids too) explicit: a piece is always unstructured.
     points.push_back(&std::get<mesh::UnstructuredMesh>(p.mesh.geometry()).points());
     const auto base = static_cast<std::int64_t>(point_ids.size());
     mesh::visit_cells(p.mesh, [&](const auto& s) {

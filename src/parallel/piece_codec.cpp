@@ -108,6 +108,8 @@ class Reader {
 }  // namespace
 
 std::vector<std::byte> encode_piece(const LocalPiece& piece) {
+  // Pieces come from assemble_cells, which makes the implicit grids (uniform, structured,
+  // shell) explicit; anything else reaching here is a caller's mistake.
   const auto* mesh = std::get_if<mesh::UnstructuredMesh>(&piece.mesh.geometry());
   if (!mesh) fail("piece message: a piece must be an unstructured mesh, not {}", piece.mesh.kind_name());
   Writer w;
