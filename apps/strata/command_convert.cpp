@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/strata/commands.hpp"
-#include "apps/strata/input_file.hpp"
+#include "apps/strata/read_options.hpp"
 #include "apps/strata/write_options.hpp"
 #include "core/timer.hpp"
 #include "filters/cell_subset.hpp"
@@ -17,11 +17,11 @@ namespace strata::cli {
 namespace {
 
 struct ConvertOptions {
-  InputFile input;
-  std::string output;
+  std::string input, output;
   int pieces = 1;
   bool json = false;
   WriteOptions write;
+  io::ReadOptions read;
 };
 
 // The cells cut into `count` runs of consecutive cells, as equal as they can be (more pieces
@@ -49,7 +49,7 @@ void convert(const ConvertOptions& o) {
   const bool pvtu = ext == ".pvtu";
   if (o.pieces != 1 && !pvtu) fail("--pieces {}: only a .pvtu output has pieces, not {}", o.pieces, o.output);
   const Stopwatch total;
-  const mesh::Mesh input = o.input.read();
+  const mesh::Mesh input = io::read_mesh(o.input, o.read);
   const double read_s = total.seconds();
   const Stopwatch write_clock;
   if (o.pieces == 1) io::write_mesh(input, o.output, o.write.resolve());
@@ -68,13 +68,14 @@ void add_convert_command(CLI::App& app) {
   auto o = std::make_shared<ConvertOptions>();
   CLI::App* cmd =
       app.add_subcommand("convert", "Convert a mesh between formats (.vtu/.pvtu/.vtk/.msh to .vtu/.pvtu/.vtp)");
-  add_input_file(cmd, o->input, "input", "Input mesh (any format docs/io.md lists)");
+  cmd->add_option("input", o->input, "Input mesh (.vtu, .pvtu, .vtp, .vtk, .msh)")->required();
   cmd->add_option("output", o->output, "Output mesh (.vtu, .pvtu, .vtp)")->required();
   cmd->add_option("--pieces", o->pieces,
                   "Pieces of a .pvtu output: runs of consecutive cells (points as Float32); 1 keeps the mesh as it is")
       ->check(CLI::Range(1, 1 << 20))
       ->capture_default_str();
   add_write_options(cmd, o->write);
+  add_read_options(cmd, o->read);
   cmd->add_flag("--json", o->json, "Print one JSON object: cells, points, bytes written, times");
   cmd->callback([o] { convert(*o); });
 }

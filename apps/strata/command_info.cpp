@@ -2,15 +2,16 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/strata/commands.hpp"
-#include "apps/strata/input_file.hpp"
+#include "apps/strata/read_options.hpp"
 #include "io/mesh_io.hpp"
 
 namespace strata::cli {
 namespace {
 
 struct InfoOptions {
-  InputFile file;
+  std::string file;
   bool json = false;
+  io::ReadOptions read;
 };
 
 nlohmann::json describe(const mesh::Mesh& m) {
@@ -93,17 +94,18 @@ void print_text(const std::string& file, const nlohmann::json& j) {
 void add_info_command(CLI::App& app) {
   auto options = std::make_shared<InfoOptions>();
   CLI::App* cmd = app.add_subcommand("info", "Print cells by shape, points, fields, bounds and memory of a mesh file");
-  add_input_file(cmd, options->file, "file", "Mesh file (any format docs/io.md lists)");
+  cmd->add_option("file", options->file, "Mesh file (any format docs/io.md lists)")->required();
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
+  add_read_options(cmd, options->read);
   cmd->callback([options] {
-    const mesh::Mesh m = options->file.read();
+    const mesh::Mesh m = io::read_mesh(options->file, options->read);
     nlohmann::json j = describe(m);
-    if (const std::vector<double> times = io::read_times(options->file.path); !times.empty()) {
+    if (const std::vector<double> times = io::read_times(options->file); !times.empty()) {
       j["times"] = times;
-      j["step"] = io::select_time_step(options->file.path, times, options->file.read_options());
+      j["step"] = io::select_time_step(options->file, times, options->read);
     }
     if (options->json) fmt::print("{}\n", j.dump());
-    else print_text(options->file.path, j);
+    else print_text(options->file, j);
   });
 }
 

@@ -10,7 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "apps/strata/input_file.hpp"
+#include "apps/strata/read_options.hpp"
 #include "apps/strata/write_options.hpp"
 #include "core/timer.hpp"
 #include "filters/filter_report.hpp"
@@ -19,14 +19,14 @@
 namespace strata::cli {
 
 struct FilterIo {
-  InputFile input;
-  std::string output;
+  std::string input, output;
   bool json = false;
   WriteOptions write;
+  io::ReadOptions read;
   Stopwatch clock;  ///< from the start: total_s
 };
 
-/// Adds IN (with --step/--time), -o OUT, --json and the write options to `cmd`.
+/// Adds IN, -o OUT, --json and the read and write options to `cmd`.
 void add_filter_io(CLI::App* cmd, FilterIo& io);
 
 /// Adds --carry NAMES to a surface filter: the fields the output carries ('*', the default

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "io/cell_arrays.hpp"
+#include "io/cell_tessellation.hpp"
 #include "io/hybrid_input.hpp"
 #include "io/legacy_vtk_attributes.hpp"
 #include "io/legacy_vtk_cells.hpp"
@@ -72,7 +73,8 @@ DataArray read_points(HybridInput& in) {
 
 class LegacyVtkParser {
  public:
-  explicit LegacyVtkParser(const FileBuffer& buffer) : in_(buffer), file_bytes_(buffer.size()) {}
+  LegacyVtkParser(const FileBuffer& buffer, const ReadOptions& options)
+      : in_(buffer), options_(options), file_bytes_(buffer.size()) {}
 
   mesh::Mesh parse() {
     dataset_ = read_header(in_);
@@ -167,6 +169,12 @@ class LegacyVtkParser {
   }
 
   mesh::Mesh build() {
+    if (dataset_ == Dataset::UnstructuredGrid) {
+      if (cells_.shapes.size() + 1 != cells_.offsets.size())
+        in_.error("the file ends without the CELL_TYPES of its {} cells", cells_.offsets.size() - 1);
+      if (has_nonlinear_cells(cells_.shapes))
+        return tessellated(points_ ? *points_ : owned_array(std::vector<float>{}, 3));
+    }
     mesh::Geometry grid;
     try {
       grid = geometry();
@@ -182,6 +190,17 @@ class LegacyVtkParser {
         field.data = gather_tuples(field.data, poly_origin_);
       mesh.add_field(std::move(field));
     }
+    return mesh;
+  }
+
+  // Quadratic cells and prisms (read with their VTK codes by read_cell_types) made linear.
+  mesh::Mesh tessellated(DataArray points) {
+    Tessellation linear = tessellate_cells(std::move(points), std::move(cells_), {}, std::move(fields_),
+                                           options_.subdivision, in_.name());
+    mesh::Mesh mesh(std::move(linear.cells));
+    for (auto& field : linear.fields) mesh.add_field(std::move(field));
+    report_warning(options_,
+                   tessellation_warning(in_.name(), linear.split_cells, linear.linear_cells, options_.subdivision));
     return mesh;
   }
 
@@ -237,6 +256,7 @@ class LegacyVtkParser {
   }
 
   HybridInput in_;
+  const ReadOptions& options_;
   std::uint64_t file_bytes_;
   Dataset dataset_ = Dataset::UnstructuredGrid;
   std::optional<std::array<std::int64_t, 3>> dims_;  // the structured datasets
@@ -252,8 +272,12 @@ class LegacyVtkParser {
 
 }  // namespace
 
-mesh::Mesh read_legacy_vtk(const std::string& path) { return read_legacy_vtk_buffer(FileBuffer::read(path)); }
+mesh::Mesh read_legacy_vtk(const std::string& path, const ReadOptions& options) {
+  return read_legacy_vtk_buffer(FileBuffer::read(path), options);
+}
 
-mesh::Mesh read_legacy_vtk_buffer(std::shared_ptr<const FileBuffer> buffer) { return LegacyVtkParser(*buffer).parse(); }
+mesh::Mesh read_legacy_vtk_buffer(std::shared_ptr<const FileBuffer> buffer, const ReadOptions& options) {
+  return LegacyVtkParser(*buffer, options).parse();
+}
 
 }  // namespace strata::io

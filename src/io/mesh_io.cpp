@@ -45,10 +45,10 @@ mesh::Mesh read_mesh(const std::string& path, const ReadOptions& options) {
   if (ext == ".pvd") return read_pvd(path, options);
   if (options.step.value_or(0) != 0 || options.time)
     fail("{}: a {} file holds one state: no time step or time can be chosen", path, ext);
-  if (ext == ".vtu") return read_vtu(path);
-  if (ext == ".pvtu") return read_pvtu(path);
+  if (ext == ".vtu") return read_vtu(path, options);
+  if (ext == ".pvtu") return read_pvtu(path, options);
   if (ext == ".vtp") return read_vtp(path);
-  if (ext == ".vtk") return read_legacy_vtk(path);
+  if (ext == ".vtk") return read_legacy_vtk(path, options);
   if (ext == ".msh") return read_gmsh(path);
   if (ext == ".vti") return read_structured(path, StructuredKind::Image);
   if (ext == ".vts") return read_structured(path, StructuredKind::Curvilinear);
@@ -56,7 +56,7 @@ mesh::Mesh read_mesh(const std::string& path, const ReadOptions& options) {
   if (ext == ".pvti") return read_pstructured(path, StructuredKind::Image);
   if (ext == ".pvts") return read_pstructured(path, StructuredKind::Curvilinear);
   if (ext == ".pvtr") return read_pstructured(path, StructuredKind::Rectilinear);
-  if (ext == ".vtm") return read_vtm(path);
+  if (ext == ".vtm") return read_vtm(path, options);
   fail("{}: unknown mesh format '{}' (strata reads .vtu, .pvtu, .vtp, .vti, .pvti, .vts, .pvts, .vtr, .pvtr, .vtk, "
        ".vtm, .pvd, .msh and Exodus II .e .ex2 .exo .g .gen)",
        path, ext);

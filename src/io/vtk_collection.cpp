@@ -33,9 +33,12 @@ CollectionEntry entry_of(const VtkXmlDocument& doc, pugi::xml_node node, const s
   return entry;
 }
 
-mesh::Mesh read_entry(const CollectionEntry& entry) {
+// Reads a leaf with the collection's options (subdivision, warnings), not its time step.
+mesh::Mesh read_entry(const CollectionEntry& entry, ReadOptions options) {
+  options.step.reset();
+  options.time.reset();
   try {
-    return read_mesh(entry.path);
+    return read_mesh(entry.path, options);
   } catch (const Error& e) {
     fail_at(entry.where, "{}: {}", entry.file, e.what());
   }
@@ -82,13 +85,13 @@ std::vector<double> distinct_times(const std::vector<CollectionEntry>& entries) 
 
 }  // namespace
 
-mesh::Mesh read_vtm(const std::string& path) {
+mesh::Mesh read_vtm(const std::string& path, const ReadOptions& options) {
   const VtkXmlDocument doc(FileBuffer::read(path), "vtkMultiBlockDataSet");
   std::vector<CollectionEntry> leaves;
   collect_leaves(doc, doc.dataset(), path, leaves);
   if (leaves.empty()) doc.error(doc.dataset(), "has no <DataSet> with a file");
   std::vector<mesh::Mesh> blocks;
-  for (const auto& leaf : leaves) blocks.push_back(read_entry(leaf));
+  for (const auto& leaf : leaves) blocks.push_back(read_entry(leaf, options));
   return join_blocks(blocks);
 }
 
@@ -99,7 +102,7 @@ mesh::Mesh read_pvd(const std::string& path, const ReadOptions& options) {
   const double time = times[select_time_step(path, times, options)];
   std::vector<mesh::Mesh> parts;
   for (const auto& entry : entries)
-    if (entry.time == time) parts.push_back(read_entry(entry));
+    if (entry.time == time) parts.push_back(read_entry(entry, options));
   if (parts.size() == 1) return std::move(parts[0]);
   return join_blocks(parts);
 }

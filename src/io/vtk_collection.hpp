@@ -17,7 +17,7 @@
 
 namespace strata::io {
 
-mesh::Mesh read_vtm(const std::string& path);
+mesh::Mesh read_vtm(const std::string& path, const ReadOptions& options = {});
 mesh::Mesh read_pvd(const std::string& path, const ReadOptions& options = {});
 /// The distinct times of a .pvd's DataSets, ascending.
 std::vector<double> pvd_times(const std::string& path);

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -271,7 +272,8 @@ mesh::Mesh build_mesh(StructuredDataset&& d) {
 
 // Reads every <Piece> of one serial document into `d`, checked against d.whole.
 void read_document_pieces(const VtkXmlDocument& doc, StructuredDataset& d, std::string_view label) {
-  const VtkXmlParser parser(doc);
+  const std::unique_ptr<VtkXmlParser> parsed = make_xml_parser(doc);
+  const VtkXmlParser& parser = *parsed;
   for (pugi::xml_node element : doc.dataset().children("Piece")) {
     StructuredPiece piece = read_piece(parser, element, d.kind, d.whole);
     piece.name = label.empty() ? fmt::format("piece {}", d.pieces.size()) : std::string(label);

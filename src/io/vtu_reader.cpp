@@ -7,10 +7,12 @@
 #include "core/parallel.hpp"
 #include "io/array_ops.hpp"
 #include "io/cell_arrays.hpp"
+#include "io/cell_tessellation.hpp"
 #include "io/owned_array.hpp"
 #include "io/piece_merge.hpp"
 #include "io/vtk_xml_document.hpp"
 #include "io/vtk_xml_parser.hpp"
+#include "mesh/nonlinear_cells.hpp"
 
 namespace strata::io {
 namespace {
@@ -35,74 +37,14 @@ pugi::xml_node named_array(pugi::xml_node parent, const char* name) {
   return {};
 }
 
-
-}  // namespace
-
-std::optional<DataArray> VtkXmlParser::array(pugi::xml_node node, std::optional<std::uint64_t> tuples) const {
-  const std::string_view type = node.attribute("type").value();
-  if (type == "String") return std::nullopt;
-  const auto dtype = dtype_from_name(type);
-  if (!dtype) doc_.error(node, "unknown type '{}'", type);
-  const std::uint64_t components = doc_.count_attribute(node, "NumberOfComponents", 1);
-  if (components < 1 || components > static_cast<std::uint64_t>(kMaxComponents))
-    doc_.error(node, "{} components (strata reads 1 to {})", components, kMaxComponents);
-  const ArrayRequest request{*dtype, static_cast<int>(components), tuples, VtkXmlDocument::describe(node), &budget_};
-  return decode_array(doc_.array_source(node), request, doc_.format(), doc_.buffer());
-}
-
-DataArray VtkXmlParser::integer_array(pugi::xml_node node, std::uint64_t tuples) const {
-  auto values = array(node, tuples);
-  if (!values || !dtype_is_integer(values->dtype()) || values->components() != 1)
-    doc_.error(node, "must be one integer per entry, not {}", node.attribute("type").value());
-  return *values;
-}
-
-DataArray VtkXmlParser::points(pugi::xml_node piece, std::uint64_t count) const {
-  const pugi::xml_node node = piece.child("Points").child("DataArray");
-  if (!node) {
-    if (count == 0) return owned_array(std::vector<float>{}, 3);
-    doc_.error(piece, "has {} points but no <Points> array", count);
-  }
-  auto values = array(node, count);
-  if (!values || values->components() != 3) doc_.error(node, "points must have 3 components");
-  if (values->dtype() == DType::Float32 || values->dtype() == DType::Float64) return *values;
-  return convert_array(*values, DType::Float64);
-}
-
-
-namespace {
-
-template <class Id>
-DataArray strata_offsets(const VtkXmlDocument& doc, pugi::xml_node node, const DataArray& vtk,
-                         std::uint64_t connectivity_size) {
-  // VTK stores where each cell ends; strata wants where each starts plus the end of the last.
-  const std::size_t n = vtk.size();
-  std::span<std::byte> bytes;
-  DataArray result = uninitialized_array(dtype_v<Id>, n + 1, 1, bytes);
-  Id* out = reinterpret_cast<Id*>(bytes.data());
-  out[0] = 0;
-  FirstIndex bad;
-  const auto limit = static_cast<std::int64_t>(connectivity_size);
-  vtk.visit([&](auto view) {
-    for_each_chunk(IndexRange{0, n}, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) {
-        const auto value = static_cast<std::int64_t>(view(i));
-        const auto previous = i == 0 ? std::int64_t{0} : static_cast<std::int64_t>(view(i - 1));
-        if (value < previous || value > limit) {
-          bad.record(i);
-          return;
-        }
-        out[i + 1] = static_cast<Id>(value);
-      }
-    });
-  });
-  if (bad.any()) {
-    const std::size_t i = bad.index.load();
-    doc.error(node, "cell {} ends at offset {}: offsets must not decrease and must stay within the {} ids", i,
-               vtk.as_int64(i), connectivity_size);
-  }
-  return result;
-}
+// A piece's cells as read: linear ones as a mesh, or, when some cell is nonlinear or a
+// polyhedron, VTK's cells as they are for cell_tessellation (with the points, which grow).
+struct VtuCells {
+  mesh::UnstructuredMesh linear;
+  std::optional<CellArrays> vtk;
+  PolyhedronFaces faces;
+  DataArray points;
+};
 
 constexpr std::uint8_t kVtuPixel = 8, kVtuVoxel = 11;
 
@@ -136,6 +78,111 @@ void reorder_raster_cells(std::vector<std::uint8_t>& codes, const DataArray& vtk
   }
 }
 
+bool any_nonlinear(const DataArray& types) {
+  const auto codes = types.view<std::uint8_t>();
+  for (std::size_t i = 0; i < codes.size(); ++i)
+    if (mesh::nonlinear_type(codes(i))) return true;
+  return false;
+}
+
+class VtuParser {
+ public:
+  explicit VtuParser(const VtkXmlDocument& document, int subdivision = 1)
+      : doc_(document), budget_(read_budget(document.buffer()->size())), subdivision_(subdivision) {}
+
+  MeshPiece piece(pugi::xml_node element) const;
+  MeshPiece poly_piece(pugi::xml_node element) const;
+  std::vector<mesh::Field> fields(pugi::xml_node section, Association association,
+                                  std::optional<std::uint64_t> tuples) const;
+  /// The arrays of every section read so far that strata cannot hold (see fields()).
+  const std::vector<mesh::SetAsideArray>& set_aside() const { return set_aside_; }
+  /// Nonlinear and polyhedral cells read so far, and the linear cells they became.
+  std::uint64_t split_cells() const { return split_cells_; }
+  std::uint64_t linear_cells() const { return linear_cells_; }
+  /// The array's values, or nullopt for a String array (which strata has no use for).
+  std::optional<DataArray> array(pugi::xml_node node, std::optional<std::uint64_t> tuples) const;
+  DataArray points(pugi::xml_node piece, std::uint64_t count) const;
+
+ private:
+  DataArray integer_array(pugi::xml_node node, std::uint64_t tuples) const;
+  VtuCells cells(pugi::xml_node piece, DataArray points, std::uint64_t count) const;
+  VtuCells vtk_cells(pugi::xml_node cells, DataArray points, const DataArray& offsets, const DataArray& types,
+                     const DataArray& connectivity, std::uint64_t count) const;
+  template <class Id>
+  DataArray strata_offsets(pugi::xml_node node, const DataArray& vtk, std::uint64_t connectivity_size) const;
+  std::optional<CellShape> check_types(pugi::xml_node node, const DataArray& types) const;
+  mesh::UnstructuredMesh poly_cells(pugi::xml_node piece, DataArray points, std::vector<std::size_t>& origin,
+                                    std::uint64_t& vtk_cells) const;
+
+  const VtkXmlDocument& doc_;
+  mutable std::uint64_t budget_;  // shared by every array of the file
+  mutable std::vector<mesh::SetAsideArray> set_aside_;
+  int subdivision_;
+  mutable std::uint64_t split_cells_ = 0, linear_cells_ = 0;
+};
+
+std::optional<DataArray> VtuParser::array(pugi::xml_node node, std::optional<std::uint64_t> tuples) const {
+  const std::string_view type = node.attribute("type").value();
+  if (type == "String") return std::nullopt;
+  const auto dtype = dtype_from_name(type);
+  if (!dtype) doc_.error(node, "unknown type '{}'", type);
+  const std::uint64_t components = doc_.count_attribute(node, "NumberOfComponents", 1);
+  if (components < 1 || components > static_cast<std::uint64_t>(kMaxComponents))
+    doc_.error(node, "{} components (strata reads 1 to {})", components, kMaxComponents);
+  const ArrayRequest request{*dtype, static_cast<int>(components), tuples, VtkXmlDocument::describe(node), &budget_};
+  return decode_array(doc_.array_source(node), request, doc_.format(), doc_.buffer());
+}
+
+DataArray VtuParser::integer_array(pugi::xml_node node, std::uint64_t tuples) const {
+  auto values = array(node, tuples);
+  if (!values || !dtype_is_integer(values->dtype()) || values->components() != 1)
+    doc_.error(node, "must be one integer per entry, not {}", node.attribute("type").value());
+  return *values;
+}
+
+DataArray VtuParser::points(pugi::xml_node piece, std::uint64_t count) const {
+  const pugi::xml_node node = piece.child("Points").child("DataArray");
+  if (!node) {
+    if (count == 0) return owned_array(std::vector<float>{}, 3);
+    doc_.error(piece, "has {} points but no <Points> array", count);
+  }
+  auto values = array(node, count);
+  if (!values || values->components() != 3) doc_.error(node, "points must have 3 components");
+  if (values->dtype() == DType::Float32 || values->dtype() == DType::Float64) return *values;
+  return convert_array(*values, DType::Float64);
+}
+
+template <class Id>
+DataArray VtuParser::strata_offsets(pugi::xml_node node, const DataArray& vtk, std::uint64_t connectivity_size) const {
+  // VTK stores where each cell ends; strata wants where each starts plus the end of the last.
+  const std::size_t n = vtk.size();
+  std::span<std::byte> bytes;
+  DataArray result = uninitialized_array(dtype_v<Id>, n + 1, 1, bytes);
+  Id* out = reinterpret_cast<Id*>(bytes.data());
+  out[0] = 0;
+  FirstIndex bad;
+  const auto limit = static_cast<std::int64_t>(connectivity_size);
+  vtk.visit([&](auto view) {
+    for_each_chunk(IndexRange{0, n}, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const auto value = static_cast<std::int64_t>(view(i));
+        const auto previous = i == 0 ? std::int64_t{0} : static_cast<std::int64_t>(view(i - 1));
+        if (value < previous || value > limit) {
+          bad.record(i);
+          return;
+        }
+        out[i + 1] = static_cast<Id>(value);
+      }
+    });
+  });
+  if (bad.any()) {
+    const std::size_t i = bad.index.load();
+    doc_.error(node, "cell {} ends at offset {}: offsets must not decrease and must stay within the {} ids", i,
+               vtk.as_int64(i), connectivity_size);
+  }
+  return result;
+}
+
 // True when cell i ends at (i + 1) * per_cell for every i: one shape's cells back to back.
 bool regular_offsets(const DataArray& vtk, std::int64_t per_cell) {
   FirstIndex irregular;
@@ -151,10 +198,8 @@ bool regular_offsets(const DataArray& vtk, std::int64_t per_cell) {
   return !irregular.any();
 }
 
-}  // namespace
-
 // Checks every type code; returns the shape when all cells have the same one.
-std::optional<CellShape> VtkXmlParser::check_types(pugi::xml_node node, const DataArray& types) const {
+std::optional<CellShape> VtuParser::check_types(pugi::xml_node node, const DataArray& types) const {
   const auto codes = types.view<std::uint8_t>();
   if (codes.empty()) return std::nullopt;
   FirstIndex bad;
@@ -179,16 +224,58 @@ std::optional<CellShape> VtkXmlParser::check_types(pugi::xml_node node, const Da
   return static_cast<CellShape>(first);
 }
 
-mesh::UnstructuredMesh VtkXmlParser::cells(pugi::xml_node piece, DataArray points, std::uint64_t count) const {
+// VTK's cells as they are, with a polyhedron's faces: `faces` holds each polyhedron's stream
+// and `faceoffsets` where each cell's ends (-1 for cells that are no polyhedron).
+VtuCells VtuParser::vtk_cells(pugi::xml_node cells, DataArray points, const DataArray& offsets, const DataArray& types,
+                              const DataArray& connectivity, std::uint64_t count) const {
+  VtuCells out;
+  out.points = std::move(points);
+  CellArrays& vtk = out.vtk.emplace();
+  const auto codes = types.view<std::uint8_t>();
+  vtk.shapes.reserve(count);
+  vtk.connectivity = connectivity.to_vector<std::int64_t>();
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::int64_t end = offsets.as_int64(i);
+    if (end < vtk.offsets.back() || end > static_cast<std::int64_t>(vtk.connectivity.size()))
+      doc_.error(named_array(cells, "offsets"),
+                 "cell {} ends at offset {}: offsets must not decrease and must stay within the {} ids", i, end,
+                 vtk.connectivity.size());
+    vtk.shapes.push_back(codes(i));
+    vtk.offsets.push_back(end);
+  }
+  const pugi::xml_node faces_node = named_array(cells, "faces");
+  const pugi::xml_node face_offsets_node = named_array(cells, "faceoffsets");
+  if (!faces_node || !face_offsets_node) return out;
+  const std::vector<std::int64_t> ends = integer_array(face_offsets_node, count).to_vector<std::int64_t>();
+  std::int64_t size = 0;
+  for (std::int64_t end : ends) size = std::max(size, end);
+  out.faces.stream = integer_array(faces_node, static_cast<std::uint64_t>(size)).to_vector<std::int64_t>();
+  // A cell's faces start where the previous polyhedron's end; cells that are no polyhedron
+  // have none (VTK's faceoffsets give -1 for them).
+  out.faces.begin.assign(1, 0);
+  for (std::size_t i = 0; i < ends.size(); ++i) {
+    const std::int64_t begin = out.faces.begin.back();
+    const std::int64_t end = ends[i] < 0 ? begin : ends[i];
+    if (end < begin)
+      doc_.error(face_offsets_node, "cell {} ends at face offset {}, before its start {}", i, end, begin);
+    out.faces.begin.push_back(end);
+  }
+  return out;
+}
+
+VtuCells VtuParser::cells(pugi::xml_node piece, DataArray points, std::uint64_t count) const {
   const pugi::xml_node cells = piece.child("Cells");
   const pugi::xml_node connectivity_node = named_array(cells, "connectivity");
   const pugi::xml_node offsets_node = named_array(cells, "offsets");
   const pugi::xml_node types_node = named_array(cells, "types");
   if (!connectivity_node || !offsets_node || !types_node) {
     if (count == 0)
-      return mesh::UnstructuredMesh(std::move(points), DataArray::owned(std::vector<std::uint8_t>{}),
-                                    DataArray::owned(std::vector<std::int64_t>{0}),
-                                    DataArray::owned(std::vector<std::int64_t>{}));
+      return {mesh::UnstructuredMesh(std::move(points), DataArray::owned(std::vector<std::uint8_t>{}),
+                                     DataArray::owned(std::vector<std::int64_t>{0}),
+                                     DataArray::owned(std::vector<std::int64_t>{})),
+              {},
+              {},
+              {}};
     doc_.error(piece, "<Cells> needs connectivity, offsets and types arrays");
   }
   const DataArray vtk_offsets = integer_array(offsets_node, count);
@@ -219,18 +306,22 @@ mesh::UnstructuredMesh VtkXmlParser::cells(pugi::xml_node piece, DataArray point
     types = DataArray::owned(std::move(codes));
     connectivity = narrow_ids(owned_array(std::move(ids)));
   }
+  if (any_nonlinear(types)) return vtk_cells(cells, std::move(points), vtk_offsets, types, connectivity, count);
   const std::optional<CellShape> single = check_types(types_node, types);
   // One shape whose cells lie back to back needs only the connectivity.
   if (single && regular_offsets(vtk_offsets, mesh::vertex_count(*single)))
-    return mesh::UnstructuredMesh(std::move(points), *single, std::move(connectivity));
+    return {mesh::UnstructuredMesh(std::move(points), *single, std::move(connectivity)), {}, {}, {}};
   const auto size = static_cast<std::uint64_t>(last);
   DataArray offsets = connectivity.dtype() == DType::Int32
-                          ? strata_offsets<std::int32_t>(doc_, offsets_node, vtk_offsets, size)
-                          : strata_offsets<std::int64_t>(doc_, offsets_node, vtk_offsets, size);
-  return mesh::UnstructuredMesh(std::move(points), std::move(types), std::move(offsets), std::move(connectivity));
+                          ? strata_offsets<std::int32_t>(offsets_node, vtk_offsets, size)
+                          : strata_offsets<std::int64_t>(offsets_node, vtk_offsets, size);
+  return {mesh::UnstructuredMesh(std::move(points), std::move(types), std::move(offsets), std::move(connectivity)),
+          {},
+          {},
+          {}};
 }
 
-std::vector<mesh::Field> VtkXmlParser::fields(pugi::xml_node section, Association association,
+std::vector<mesh::Field> VtuParser::fields(pugi::xml_node section, Association association,
                                            std::optional<std::uint64_t> tuples) const {
   std::vector<mesh::Field> out;
   int unnamed = 0;
@@ -258,36 +349,49 @@ std::vector<mesh::Field> VtkXmlParser::fields(pugi::xml_node section, Associatio
   return out;
 }
 
-MeshPiece VtkXmlParser::piece(pugi::xml_node element) const {
+MeshPiece VtuParser::piece(pugi::xml_node element) const {
   const std::uint64_t point_count = doc_.count_attribute(element, "NumberOfPoints");
   const std::uint64_t cell_count = doc_.count_attribute(element, "NumberOfCells");
   MeshPiece piece;
   piece.where = doc_.location(element);
+  VtuCells read;
   try {
-    piece.cells = cells(element, points(element, point_count), cell_count);
+    read = cells(element, points(element, point_count), cell_count);
   } catch (const Error& e) {
     if (e.where()) throw;
     doc_.error(element, "{}", e.message());
   }
-  try {
-    piece.cells.verify(VtkXmlDocument::describe(element));
-  } catch (const Error& e) {
-    fail_at(piece.where, "{}", e.message());
+  if (!read.vtk) {
+    piece.cells = std::move(read.linear);
+    try {
+      piece.cells.verify(VtkXmlDocument::describe(element));
+    } catch (const Error& e) {
+      fail_at(piece.where, "{}", e.message());
+    }
   }
   piece.fields = fields(element.child("PointData"), Association::Point, point_count);
   auto cell_fields = fields(element.child("CellData"), Association::Cell, cell_count);
   for (auto& field : cell_fields) piece.fields.push_back(std::move(field));
+  if (read.vtk) {
+    Tessellation linear;
+    try {
+      linear = tessellate_cells(std::move(read.points), std::move(*read.vtk), read.faces, std::move(piece.fields),
+                                subdivision_, VtkXmlDocument::describe(element));
+    } catch (const Error& e) {
+      fail_at(piece.where, "{}", e.message());
+    }
+    piece.cells = std::move(linear.cells);
+    piece.fields = std::move(linear.fields);
+    split_cells_ += linear.split_cells;
+    linear_cells_ += linear.linear_cells;
+  }
   return piece;
 }
-
-namespace {
 
 // PolyData's cell sections in VTK's order, which is also the order of its cell data.
 constexpr std::array<const char*, 4> kPolySections = {"Verts", "Lines", "Polys", "Strips"};
 
-}  // namespace
-
-mesh::UnstructuredMesh VtkXmlParser::poly_cells(pugi::xml_node piece, DataArray points, std::vector<std::size_t>& origin,
+mesh::UnstructuredMesh VtuParser::poly_cells(pugi::xml_node piece, DataArray points, std::vector<std::size_t>& origin,
                                              std::uint64_t& vtk_cells) const {
   CellArrays cells;
   std::size_t cell = 0;
@@ -322,7 +426,7 @@ mesh::UnstructuredMesh VtkXmlParser::poly_cells(pugi::xml_node piece, DataArray 
   return make_unstructured(std::move(points), std::move(cells));
 }
 
-MeshPiece VtkXmlParser::poly_piece(pugi::xml_node element) const {
+MeshPiece VtuParser::poly_piece(pugi::xml_node element) const {
   const std::uint64_t point_count = doc_.count_attribute(element, "NumberOfPoints");
   MeshPiece piece;
   piece.where = doc_.location(element);
@@ -344,13 +448,12 @@ MeshPiece VtkXmlParser::poly_piece(pugi::xml_node element) const {
   return piece;
 }
 
-namespace {
-
 // Reads every <Piece> of a VTK XML dataset with `read_piece`, merges them, and adds FieldData.
 mesh::Mesh read_xml_mesh(std::shared_ptr<const FileBuffer> buffer, std::string_view dataset_type,
-                         MeshPiece (VtkXmlParser::*read_piece)(pugi::xml_node) const) {
+                         MeshPiece (VtuParser::*read_piece)(pugi::xml_node) const, const ReadOptions& options) {
+  const std::string name = buffer->name();
   const VtkXmlDocument document(std::move(buffer), dataset_type);
-  const VtkXmlParser parser(document);
+  const VtuParser parser(document, options.subdivision);
   std::vector<MeshPiece> pieces;
   for (pugi::xml_node element : document.dataset().children("Piece")) pieces.push_back((parser.*read_piece)(element));
   if (pieces.empty()) document.error(document.dataset(), "no <Piece> element");
@@ -358,25 +461,52 @@ mesh::Mesh read_xml_mesh(std::shared_ptr<const FileBuffer> buffer, std::string_v
   for (auto& field : parser.fields(document.dataset().child("FieldData"), Association::Global, std::nullopt))
     mesh.add_field(std::move(field));
   for (const auto& array : parser.set_aside()) mesh.fields().set_aside(array);
+  if (parser.split_cells() > 0)
+    report_warning(options,
+                   tessellation_warning(name, parser.split_cells(), parser.linear_cells(), options.subdivision));
   return mesh;
 }
 
+// The structured readers' view of the parser (vtk_xml_parser.hpp).
+class VtuArrayParser final : public VtkXmlParser {
+ public:
+  explicit VtuArrayParser(const VtkXmlDocument& document) : VtkXmlParser(document), parser_(document) {}
+  std::vector<mesh::Field> fields(pugi::xml_node section, Association association,
+                                  std::optional<std::uint64_t> tuples) const override {
+    return parser_.fields(section, association, tuples);
+  }
+  const std::vector<mesh::SetAsideArray>& set_aside() const override { return parser_.set_aside(); }
+  std::optional<DataArray> array(pugi::xml_node node, std::optional<std::uint64_t> tuples) const override {
+    return parser_.array(node, tuples);
+  }
+  DataArray points(pugi::xml_node piece, std::uint64_t count) const override { return parser_.points(piece, count); }
+
+ private:
+  VtuParser parser_;
+};
+
 }  // namespace
 
-std::vector<mesh::Field> read_field_data(const VtkXmlDocument& document) {
-  return VtkXmlParser(document).fields(document.dataset().child("FieldData"), Association::Global, std::nullopt);
+std::unique_ptr<VtkXmlParser> make_xml_parser(const VtkXmlDocument& document) {
+  return std::make_unique<VtuArrayParser>(document);
 }
 
-mesh::Mesh read_vtu(const std::string& path) { return read_vtu_buffer(FileBuffer::read(path)); }
+std::vector<mesh::Field> read_field_data(const VtkXmlDocument& document) {
+  return VtuParser(document).fields(document.dataset().child("FieldData"), Association::Global, std::nullopt);
+}
 
-mesh::Mesh read_vtu_buffer(std::shared_ptr<const FileBuffer> buffer) {
-  return read_xml_mesh(std::move(buffer), "UnstructuredGrid", &VtkXmlParser::piece);
+mesh::Mesh read_vtu(const std::string& path, const ReadOptions& options) {
+  return read_vtu_buffer(FileBuffer::read(path), options);
+}
+
+mesh::Mesh read_vtu_buffer(std::shared_ptr<const FileBuffer> buffer, const ReadOptions& options) {
+  return read_xml_mesh(std::move(buffer), "UnstructuredGrid", &VtuParser::piece, options);
 }
 
 mesh::Mesh read_vtp(const std::string& path) { return read_vtp_buffer(FileBuffer::read(path)); }
 
 mesh::Mesh read_vtp_buffer(std::shared_ptr<const FileBuffer> buffer) {
-  return read_xml_mesh(std::move(buffer), "PolyData", &VtkXmlParser::poly_piece);
+  return read_xml_mesh(std::move(buffer), "PolyData", &VtuParser::poly_piece, {});
 }
 
 }  // namespace strata::io
