@@ -82,7 +82,8 @@ void print_text(const std::string& file, const nlohmann::json& j) {
     std::string list;
     for (std::size_t i = 0; i < times.size() && i < 8; ++i) list += fmt::format("{}{:.6g}", i ? ", " : "", times[i].get<double>());
     if (times.size() > 8) list += fmt::format(", ... {:.6g}", times.back().get<double>());
-    fmt::print("  times:  {} step{}: {} (the fields are step 0's)\n", times.size(), times.size() == 1 ? "" : "s", list);
+    fmt::print("  times:  {} step{}: {} (the fields are step {}'s)\n", times.size(), times.size() == 1 ? "" : "s", list,
+               j.value("step", std::size_t{0}));
   }
   fmt::print("  memory: {} owned, {} viewed\n", mib(j["memory"]["owned_bytes"].get<std::size_t>()),
              mib(j["memory"]["viewed_bytes"].get<std::size_t>()));
@@ -93,13 +94,16 @@ void print_text(const std::string& file, const nlohmann::json& j) {
 void add_info_command(CLI::App& app) {
   auto options = std::make_shared<InfoOptions>();
   CLI::App* cmd = app.add_subcommand("info", "Print cells by shape, points, fields, bounds and memory of a mesh file");
-  cmd->add_option("file", options->file, "Mesh file (.vtu, .vtk, .msh, Exodus .e)")->required();
+  cmd->add_option("file", options->file, "Mesh file (any format docs/io.md lists)")->required();
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
   add_read_options(cmd, options->read);
   cmd->callback([options] {
     const mesh::Mesh m = io::read_mesh(options->file, options->read);
     nlohmann::json j = describe(m);
-    if (const std::vector<double> times = io::read_times(options->file); !times.empty()) j["times"] = times;
+    if (const std::vector<double> times = io::read_times(options->file); !times.empty()) {
+      j["times"] = times;
+      j["step"] = io::select_time_step(options->file, times, options->read);
+    }
     if (options->json) fmt::print("{}\n", j.dump());
     else print_text(options->file, j);
   });

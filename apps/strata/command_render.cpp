@@ -22,6 +22,7 @@
 #include "apps/strata/commands.hpp"
 #include "apps/strata/diagnostics.hpp"
 #include "apps/strata/filter_command.hpp"
+#include "apps/strata/read_options.hpp"
 #include "core/parallel.hpp"
 #include "core/timer.hpp"
 #include "filters/plane.hpp"
@@ -42,6 +43,7 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
 
 struct RenderCommand {
   std::string input, output, depth_output, rgba_output;
+  io::ReadOptions read;  ///< --subdivision, --step, --time: for every file the scene reads
   bool boundary = false, edges = false, wireframe = false, ssaa = false, json = false, parallel = false;
   std::vector<std::string> contours, slices, texture_slices;
   std::string color_by, colormap = "viridis", range, size = "1280x1024";
@@ -268,12 +270,13 @@ insitu::ParallelRenderOptions parallel_options(const insitu::SceneSpec& spec, co
   insitu::ParallelRenderOptions p = insitu::parallel_render_options(spec.parallel);
   p.frames = o.frames;
   p.depth = !o.depth_output.empty();
+  p.distribute.read = o.read;
   return p;
 }
 
 /// With a scene file only these say something the scene does not: where the output goes.
 bool outside_the_scene(const CLI::Option& option) {
-  for (const char* name : {"input", "--output", "--depth", "--rgba", "--frames", "--json", "--help"})
+  for (const char* name : {"input", "--output", "--depth", "--rgba", "--frames", "--json", "--help", "--subdivision", "--step", "--time"})
     if (option.get_name() == name) return true;
   return false;
 }
@@ -379,8 +382,9 @@ void run(const RenderCommand& o, const CLI::App& cmd) {
 void add_render_command(CLI::App& app) {
   auto o = std::make_shared<RenderCommand>();
   CLI::App* cmd = app.add_subcommand("render", "Render surfaces of a mesh (boundary, contours, slices) to a PNG");
-  cmd->add_option("input", o->input, "Input mesh (.vtu, .vtp, .vtk, .msh), or a scene file (.json, docs/scene.md)")
+  cmd->add_option("input", o->input, "Input mesh (any format docs/io.md lists), or a scene file (.json, docs/scene.md)")
       ->required();
+  add_read_options(cmd, o->read);
   cmd->add_option("-o,--output", o->output, "Output image (.png)")->required();
   cmd->add_flag("--boundary", o->boundary, "Draw the boundary surface (the default when nothing else is asked)");
   cmd->add_option("--contour", o->contours, "Isosurfaces FIELD=V1,V2,... (repeat for more fields)")->take_all();

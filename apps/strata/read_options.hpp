@@ -7,13 +7,19 @@
 
 namespace strata::cli {
 
-/// Adds --subdivision N: how finely quadratic cells are tessellated (io::ReadOptions).
+/// Adds --subdivision N (how finely quadratic cells are tessellated) and --step N /
+/// --time T (which time step of a .pvd series or an Exodus file is read; the first by
+/// default, as ParaView opens them) to `cmd` (io::ReadOptions).
 inline void add_read_options(CLI::App* cmd, io::ReadOptions& o) {
   cmd->add_option("--subdivision", o.subdivision,
                   "Nonlinear subdivision level of quadratic cells, as ParaView's: 0 (their corners) or 1 (the "
                   "linear cells between their nodes)")
       ->check(CLI::Range(0, 1))
       ->capture_default_str();
+  CLI::Option* step =
+      cmd->add_option("--step", o.step, "Time step to read, from 0 (.pvd series, Exodus; default: the first)");
+  CLI::Option* time = cmd->add_option("--time", o.time, "Read the time step nearest this time (.pvd, Exodus)");
+  step->excludes(time);
 }
 
 }  // namespace strata::cli

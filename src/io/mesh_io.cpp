@@ -11,6 +11,8 @@
 #include "io/gmsh_reader.hpp"
 #include "io/legacy_vtk_reader.hpp"
 #include "io/pvtu.hpp"
+#include "io/vtk_collection.hpp"
+#include "io/vtk_structured_reader.hpp"
 #include "io/vtp_writer.hpp"
 #include "io/vtu_reader.hpp"
 
@@ -24,7 +26,9 @@ std::string extension(const std::string& path) {
 }
 
 bool is_known_extension(const std::string& ext) {
-  return ext == ".vtu" || ext == ".pvtu" || ext == ".vtp" || ext == ".vtk" || ext == ".msh";
+  for (const char* known : {".vtu", ".pvtu", ".vtp", ".vtk", ".msh", ".vti", ".vts", ".vtr", ".pvti", ".pvts", ".pvtr", ".vtm", ".pvd"})
+    if (ext == known) return true;
+  return false;
 }
 
 }  // namespace
@@ -38,6 +42,7 @@ mesh::Mesh read_mesh(const std::string& path, const ReadOptions& options) {
   const std::string ext = extension(path);
   if (is_exodus_extension(ext) || (!is_known_extension(ext) && has_netcdf_signature(path)))
     return read_exodus(path, options);
+  if (ext == ".pvd") return read_pvd(path, options);
   if (options.step.value_or(0) != 0 || options.time)
     fail("{}: a {} file holds one state: no time step or time can be chosen", path, ext);
   if (ext == ".vtu") return read_vtu(path, options);
@@ -45,14 +50,22 @@ mesh::Mesh read_mesh(const std::string& path, const ReadOptions& options) {
   if (ext == ".vtp") return read_vtp(path);
   if (ext == ".vtk") return read_legacy_vtk(path, options);
   if (ext == ".msh") return read_gmsh(path);
-  fail("{}: unknown mesh format '{}' (strata reads .vtu, .pvtu, .vtp, .vtk, .msh and Exodus II .e .ex2 .exo .g "
-       ".gen)",
+  if (ext == ".vti") return read_structured(path, StructuredKind::Image);
+  if (ext == ".vts") return read_structured(path, StructuredKind::Curvilinear);
+  if (ext == ".vtr") return read_structured(path, StructuredKind::Rectilinear);
+  if (ext == ".pvti") return read_pstructured(path, StructuredKind::Image);
+  if (ext == ".pvts") return read_pstructured(path, StructuredKind::Curvilinear);
+  if (ext == ".pvtr") return read_pstructured(path, StructuredKind::Rectilinear);
+  if (ext == ".vtm") return read_vtm(path, options);
+  fail("{}: unknown mesh format '{}' (strata reads .vtu, .pvtu, .vtp, .vti, .pvti, .vts, .pvts, .vtr, .pvtr, .vtk, "
+       ".vtm, .pvd, .msh and Exodus II .e .ex2 .exo .g .gen)",
        path, ext);
 }
 
 std::vector<double> read_times(const std::string& path) {
   const std::string ext = extension(path);
   if (is_exodus_extension(ext) || (!is_known_extension(ext) && has_netcdf_signature(path))) return exodus_times(path);
+  if (ext == ".pvd") return pvd_times(path);
   return {};
 }
 

@@ -11,6 +11,7 @@
 #include "io/owned_array.hpp"
 #include "io/piece_merge.hpp"
 #include "io/vtk_xml_document.hpp"
+#include "io/vtk_xml_parser.hpp"
 #include "mesh/nonlinear_cells.hpp"
 
 namespace strata::io {
@@ -45,6 +46,38 @@ struct VtuCells {
   DataArray points;
 };
 
+constexpr std::uint8_t kVtuPixel = 8, kVtuVoxel = 11;
+
+bool has_raster_cells(const DataArray& types) {
+  const auto codes = types.view<std::uint8_t>();
+  std::atomic<bool> found{false};
+  for_each_chunk(IndexRange{0, codes.size()}, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      if (codes(i) == kVtuPixel || codes(i) == kVtuVoxel) {
+        found = true;
+        return;
+      }
+  });
+  return found;
+}
+
+// A pixel's or voxel's vertices go in raster order; a quad's and hexahedron's around each
+// face: swap 2 and 3 (and 6 and 7). Cells whose offsets are bad are left for the checks.
+void reorder_raster_cells(std::vector<std::uint8_t>& codes, const DataArray& vtk_offsets,
+                          std::vector<std::int64_t>& ids) {
+  for (std::size_t i = 0; i < codes.size(); ++i) {
+    if (codes[i] != kVtuPixel && codes[i] != kVtuVoxel) continue;
+    const bool voxel = codes[i] == kVtuVoxel;
+    const std::int64_t end = vtk_offsets.as_int64(i), begin = end - (voxel ? 8 : 4);
+    if (begin < 0 || end > static_cast<std::int64_t>(ids.size()) || (i > 0 && vtk_offsets.as_int64(i - 1) != begin))
+      continue;
+    codes[i] = static_cast<std::uint8_t>(voxel ? CellShape::Hexahedron : CellShape::Quad);
+    std::int64_t* v = ids.data() + begin;
+    std::swap(v[2], v[3]);
+    if (voxel) std::swap(v[6], v[7]);
+  }
+}
+
 bool any_nonlinear(const DataArray& types) {
   const auto codes = types.view<std::uint8_t>();
   for (std::size_t i = 0; i < codes.size(); ++i)
@@ -66,12 +99,12 @@ class VtuParser {
   /// Nonlinear and polyhedral cells read so far, and the linear cells they became.
   std::uint64_t split_cells() const { return split_cells_; }
   std::uint64_t linear_cells() const { return linear_cells_; }
-
- private:
   /// The array's values, or nullopt for a String array (which strata has no use for).
   std::optional<DataArray> array(pugi::xml_node node, std::optional<std::uint64_t> tuples) const;
-  DataArray integer_array(pugi::xml_node node, std::uint64_t tuples) const;
   DataArray points(pugi::xml_node piece, std::uint64_t count) const;
+
+ private:
+  DataArray integer_array(pugi::xml_node node, std::uint64_t tuples) const;
   VtuCells cells(pugi::xml_node piece, DataArray points, std::uint64_t count) const;
   VtuCells vtk_cells(pugi::xml_node cells, DataArray points, const DataArray& offsets, const DataArray& types,
                      const DataArray& connectivity, std::uint64_t count) const;
@@ -264,6 +297,15 @@ VtuCells VtuParser::cells(pugi::xml_node piece, DataArray points, std::uint64_t 
       return DataArray::owned(std::move(codes));
     });
   }
+  if (has_raster_cells(types)) {
+    // Pixels and voxels are read as quads and hexahedra: their ids are reordered, so the
+    // connectivity becomes an owned copy.
+    std::vector<std::uint8_t> codes = types.to_vector<std::uint8_t>();
+    std::vector<std::int64_t> ids = as_dtype(connectivity, DType::Int64).to_vector<std::int64_t>();
+    reorder_raster_cells(codes, vtk_offsets, ids);
+    types = DataArray::owned(std::move(codes));
+    connectivity = narrow_ids(owned_array(std::move(ids)));
+  }
   if (any_nonlinear(types)) return vtk_cells(cells, std::move(points), vtk_offsets, types, connectivity, count);
   const std::optional<CellShape> single = check_types(types_node, types);
   // One shape whose cells lie back to back needs only the connectivity.
@@ -349,43 +391,6 @@ MeshPiece VtuParser::piece(pugi::xml_node element) const {
 // PolyData's cell sections in VTK's order, which is also the order of its cell data.
 constexpr std::array<const char*, 4> kPolySections = {"Verts", "Lines", "Polys", "Strips"};
 
-// Adds the strata cells of one PolyData cell: a poly-vertex becomes vertices, a polyline
-// segments, a polygon of more than four points a triangle fan and a strip its triangles
-// (every other one flipped, so all keep the strip's orientation). `origin` records the
-// PolyData cell of each strata cell, for its cell data. False when there are too few ids.
-bool add_poly_cell(int section, std::span<const std::int64_t> v, std::size_t cell, CellArrays& out,
-                   std::vector<std::size_t>& origin) {
-  const std::size_t n = v.size();
-  auto add = [&](CellShape shape, std::initializer_list<std::int64_t> ids) {
-    out.add(shape, std::span<const std::int64_t>(ids.begin(), ids.size()));
-    origin.push_back(cell);
-  };
-  switch (section) {
-    case 0:
-      if (n < 1) return false;
-      for (std::int64_t id : v) add(CellShape::Vertex, {id});
-      return true;
-    case 1:
-      if (n < 2) return false;
-      for (std::size_t i = 0; i + 1 < n; ++i) add(CellShape::Line, {v[i], v[i + 1]});
-      return true;
-    case 2:
-      if (n < 3) return false;
-      if (n == 4) {
-        add(CellShape::Quad, {v[0], v[1], v[2], v[3]});
-        return true;
-      }
-      for (std::size_t i = 1; i + 1 < n; ++i) add(CellShape::Triangle, {v[0], v[i], v[i + 1]});
-      return true;
-    default:
-      if (n < 3) return false;
-      for (std::size_t i = 0; i + 2 < n; ++i)
-        i % 2 == 0 ? add(CellShape::Triangle, {v[i], v[i + 1], v[i + 2]})
-                   : add(CellShape::Triangle, {v[i + 1], v[i], v[i + 2]});
-      return true;
-  }
-}
-
 mesh::UnstructuredMesh VtuParser::poly_cells(pugi::xml_node piece, DataArray points, std::vector<std::size_t>& origin,
                                              std::uint64_t& vtk_cells) const {
   CellArrays cells;
@@ -412,7 +417,7 @@ mesh::UnstructuredMesh VtuParser::poly_cells(pugi::xml_node piece, DataArray poi
                    i, end, last);
       ids.clear();
       for (std::int64_t k = begin; k < end; ++k) ids.push_back(connectivity.as_int64(static_cast<std::size_t>(k)));
-      if (!add_poly_cell(s, ids, cell, cells, origin))
+      if (!add_poly_cell(static_cast<PolySection>(s), ids, cell, cells, origin))
         doc_.error(offsets_node, "cell {} has {} points, too few for {}", i, ids.size(), name);
       begin = end;
     }
@@ -462,7 +467,29 @@ mesh::Mesh read_xml_mesh(std::shared_ptr<const FileBuffer> buffer, std::string_v
   return mesh;
 }
 
+// The structured readers' view of the parser (vtk_xml_parser.hpp).
+class VtuArrayParser final : public VtkXmlParser {
+ public:
+  explicit VtuArrayParser(const VtkXmlDocument& document) : VtkXmlParser(document), parser_(document) {}
+  std::vector<mesh::Field> fields(pugi::xml_node section, Association association,
+                                  std::optional<std::uint64_t> tuples) const override {
+    return parser_.fields(section, association, tuples);
+  }
+  const std::vector<mesh::SetAsideArray>& set_aside() const override { return parser_.set_aside(); }
+  std::optional<DataArray> array(pugi::xml_node node, std::optional<std::uint64_t> tuples) const override {
+    return parser_.array(node, tuples);
+  }
+  DataArray points(pugi::xml_node piece, std::uint64_t count) const override { return parser_.points(piece, count); }
+
+ private:
+  VtuParser parser_;
+};
+
 }  // namespace
+
+std::unique_ptr<VtkXmlParser> make_xml_parser(const VtkXmlDocument& document) {
+  return std::make_unique<VtuArrayParser>(document);
+}
 
 std::vector<mesh::Field> read_field_data(const VtkXmlDocument& document) {
   return VtuParser(document).fields(document.dataset().child("FieldData"), Association::Global, std::nullopt);

@@ -52,3 +52,10 @@ add_test(NAME interop_nonlinear COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_
                                         --strata $<TARGET_FILE:strata_cli> --workdir ${CMAKE_CURRENT_BINARY_DIR}/nonlinear
                                         ${STRATA_NONLINEAR_INTEROP_ARGS})
 set_tests_properties(interop_nonlinear PROPERTIES LABELS interop TIMEOUT 300)
+
+# VTK's structured datasets (.vti/.vts/.vtr, their parallel forms and legacy forms), .vtm
+# multiblocks, .pvd series and image voxels, written by VTK and read by strata: counts,
+# arrays and ranges equal VTK's, boundary areas within 0.5 %, bad files exit 2.
+add_test(NAME interop_structured COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/structured_interop.py
+                                         --strata $<TARGET_FILE:strata_cli>)
+set_tests_properties(interop_structured PROPERTIES LABELS interop TIMEOUT 300)
