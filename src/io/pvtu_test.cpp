@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "io/mesh_io.hpp"
+#include "io/test_files.hpp"
 #include "mesh/generate.hpp"
 
 namespace strata::io {
@@ -17,19 +18,9 @@ namespace pvtu_test {
 namespace fs = std::filesystem;
 using mesh::Association;
 
-// A fresh folder per test, so that tests never read each other's pieces.
-fs::path test_folder() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path folder = fs::temp_directory_path() / "strata_pvtu_test" / info->name();
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
+fs::path test_folder() { return test_files::test_folder("strata_pvtu_test"); }
 
-void write_text(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path) << text;
-}
+using test_files::write_text;
 
 // The cell field "cell" (Int32: the cell's number plus `first`) and the global "time".
 void add_cell_and_global_fields(mesh::Mesh& m, std::int32_t first) {

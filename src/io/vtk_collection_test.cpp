@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "io/block_join.hpp"
 #include "io/mesh_io.hpp"
+#include "io/test_files.hpp"
 #include "mesh/generate.hpp"
 
 namespace strata::io {
@@ -17,19 +18,9 @@ namespace vtk_collection_test {
 namespace fs = std::filesystem;
 using mesh::Association;
 
-fs::path test_folder() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path folder = fs::temp_directory_path() / "strata_collection_test" / info->name();
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
+fs::path test_folder() { return test_files::test_folder("strata_collection_test"); }
 
-std::string write_text(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path) << text;
-  return path.string();
-}
+using test_files::write_text;
 
 ReadOptions at_step(std::size_t step) {
   ReadOptions options;

@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "io/mesh_io.hpp"
+#include "io/test_files.hpp"
 
 namespace strata::io {
 namespace vtk_structured_reader_test {
@@ -16,20 +17,9 @@ namespace fs = std::filesystem;
 using mesh::Association;
 using mesh::CellShape;
 
-// A fresh folder per test.
-fs::path test_folder() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path folder = fs::temp_directory_path() / "strata_structured_test" / info->name();
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
+fs::path test_folder() { return test_files::test_folder("strata_structured_test"); }
 
-std::string write_text(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path) << text;
-  return path.string();
-}
+using test_files::write_text;
 
 std::string vtk_file(const std::string& type, const std::string& body) {
   return "<?xml version=\"1.0\"?>\n<VTKFile type=\"" + type + "\" version=\"1.0\" byte_order=\"LittleEndian\">\n" +
