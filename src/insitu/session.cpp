@@ -244,7 +244,8 @@ Status Session::execute(const Node& actions) {
     s.step.execute_s = clock.seconds();
   });
   // The step boundary: read even when the actions failed, so that a run whose pipeline
-  // keeps failing can still be paused and stopped.
+  // keeps failing can still be paused and stopped (a closed session has logged its line).
+  if (s.closed) return status;
   const Status read = run("execute", [&] { s.read_commands(true); });
   return status ? read : status;
 }

@@ -316,6 +316,10 @@ TEST_F(SessionTest, AClosedSessionRefusesCalls) {
   Session session(options());
   ASSERT_TRUE(session.close());
   EXPECT_FALSE(session.publish(solver.mesh));
+  const Status executed = session.execute(actions(kContourScene));
+  EXPECT_FALSE(executed);
+  EXPECT_EQ(executed.message, "the session is closed");
+  EXPECT_EQ(log_.size(), 2u);  // one line per failed call
   EXPECT_TRUE(session.close());  // closing twice is harmless
 }
 
