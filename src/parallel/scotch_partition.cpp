@@ -110,8 +110,20 @@ Partition partition_distributed(const Communicator& comm, const LocalPiece& piec
         // Every rank must reach the partitioner together: agree on the build first.
         const bool built = comm.max(static_cast<std::int64_t>(status != 0)) == 0;
         if (built) {
+          // Through a context that makes PT-Scotch deterministic: its folding threads race
+          // otherwise, and the same cells got other partitions from one run to the next.
+          SCOTCH_Context context;
+          SCOTCH_contextInit(&context);
+          SCOTCH_contextOptionSetNum(&context, SCOTCH_OPTIONNUMDETERMINISTIC, 1);
+          SCOTCH_contextOptionSetNum(&context, SCOTCH_OPTIONNUMRANDOMFIXEDSEED, 1);
+          SCOTCH_contextRandomSeed(&context, options.seed);
+          SCOTCH_Dgraph bound;
+          status = SCOTCH_dgraphInit(&bound, comm.handle());
+          if (status == 0) status = SCOTCH_contextBindDgraph(&context, &graph, &bound);
           SCOTCH_stratDgraphMapBuild(&strategy.strat, SCOTCH_STRATBALANCE, options.parts, options.parts, 0.05);
-          status = SCOTCH_dgraphPart(&graph, options.parts, &strategy.strat, part.data());
+          if (status == 0) status = SCOTCH_dgraphPart(&bound, options.parts, &strategy.strat, part.data());
+          SCOTCH_dgraphExit(&bound);
+          SCOTCH_contextExit(&context);
         }
         SCOTCH_dgraphExit(&graph);
         comm.agree(built && status == 0
