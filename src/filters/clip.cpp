@@ -102,7 +102,10 @@ mesh::Mesh clip_cells(const mesh::Mesh& input, const ClipOptions& options, Filte
   if (options.mode == ClipOptions::Element) {
     out = extract_cells(input, element_mask(input, planes, options.inside_out));
   } else if (is_triangle_surface(input) && planes.size() <= 8) {
-    out = clip_triangles(input, planes, options.inside_out);  // the surfaces a scene clips every frame
+    // The surfaces a scene clips every frame.
+    PointBlend blend;
+    out = clip_triangles(input, planes, options.inside_out, options.report_blend && report ? &blend : nullptr);
+    if (options.report_blend && report) report->blend = std::move(blend);
   } else {
     const ExactCells split = exact_cells(input, planes, options.inside_out);
     out = extract_cells(split.cells, split.keep);
@@ -116,7 +119,7 @@ mesh::Mesh clip(const mesh::Mesh& input, const ClipOptions& options, FilterRepor
   const std::vector<Plane> planes = unit_planes(options);
   mesh::Mesh out;
   if (input.dimension() < 3) {
-    out = clip_cells(input, options);
+    out = clip_cells(input, options, report);
     if (options.normals) add_vertex_normals(out);
   } else if (options.mode == ClipOptions::Element) {
     out = boundary(input, {.normals = options.normals}, nullptr, element_mask(input, planes, options.inside_out));

@@ -24,6 +24,9 @@ struct ClipOptions {
   enum Mode { Element, Exact } mode = Exact;
   bool inside_out = false;
   bool normals = true;  ///< per-vertex "Normals" on clip()'s surface (outward)
+  /// Fill FilterReport::blend where the clip blends its input's points: a triangle surface
+  /// clipped exactly by at most 8 planes (apply() with same_type gives its point fields).
+  bool report_blend = false;
 };
 
 /// The surface of the kept part: triangles (Float32 points, Int32 ids) with the input's

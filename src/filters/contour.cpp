@@ -68,11 +68,18 @@ mesh::Mesh contour(const mesh::Mesh& input, const ContourOptions& options, Filte
     iso.cells = active;
     iso.use_cell_list = true;
     r.cells_tested = query.cells_tested;
+  } else if (options.cells) {
+    iso.cells = *options.cells;
+    iso.use_cell_list = true;
   }
+  iso.report_cut_cells = options.report_cut_cells;
+  iso.report_blend = options.report_blend;
   IsoStats stats;
   mesh::Mesh out = extract_iso_surface(input, scalars, iso, &stats);
   r.seconds = clock.seconds();
   r.cells_visited = stats.cells_visited;
+  if (options.report_cut_cells) r.cut_cells = {std::move(stats.cut_cells)};
+  if (options.report_blend) r.blend = std::move(stats.blend);
   return out;
 }
 

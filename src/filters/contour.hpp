@@ -1,6 +1,9 @@
 // Contour: isosurfaces of a point field for one or many values, in one pass.
 #pragma once
 
+#include <cstdint>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -21,6 +24,12 @@ struct ContourOptions {
   std::vector<std::string> carry = {"*"};
   bool normals = true;               ///< "Normals" from the field gradient (towards increasing value)
   bool seam_keys = false;            ///< see IsoOptions::seam_keys (distributed runs)
+  /// Only these cells, ascending: a superset of those the surfaces cross, such as the
+  /// FilterReport::cut_cells of an earlier contour of the same values on the same field
+  /// contents. The surface is then the same as a full scan's, in the same order.
+  std::optional<std::span<const std::uint32_t>> cells;
+  bool report_cut_cells = false;     ///< fill FilterReport::cut_cells (one list)
+  bool report_blend = false;         ///< fill FilterReport::blend
 };
 
 /// Triangles (Float32 points, Int32 ids, shared vertices) carrying the contoured field, the

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -126,6 +127,46 @@ TEST(Contour, SameTrianglesWhateverTheThreadCount) {
   ASSERT_EQ(a.connectivity().size(), b.connectivity().size());
   EXPECT_EQ(a.connectivity().to_vector<int>(), b.connectivity().to_vector<int>());
   EXPECT_EQ(a.points().to_vector<float>(), b.points().to_vector<float>());
+}
+
+void expect_same_surface(const Mesh& a, const Mesh& b) {
+  const auto& ma = std::get<mesh::UnstructuredMesh>(a.geometry());
+  const auto& mb = std::get<mesh::UnstructuredMesh>(b.geometry());
+  EXPECT_EQ(ma.connectivity().to_vector<int>(), mb.connectivity().to_vector<int>());
+  EXPECT_EQ(ma.points().to_vector<float>(), mb.points().to_vector<float>());
+  ASSERT_EQ(a.fields().all().size(), b.fields().all().size());
+  for (const auto& f : a.fields().all())
+    EXPECT_EQ(f.data.to_vector<double>(), b.fields().get(f.name).data.to_vector<double>()) << f.name;
+}
+
+TEST(Contour, CutCellsOfOneRunGiveTheNextTheSameSurface) {
+  // What a Session does between steps: the cells a contour crossed, given back while the
+  // field keeps its values, are all the next contour visits.
+  for (const Mesh& input : {box(mesh::BoxShape::Mixed, 16), mesh::generate_shell(12, 6, 0.5, 1.0)}) {
+    ContourOptions o;
+    o.field = input.fields().find("gauss") ? "gauss" : "radius";
+    o.values = {0.62, 0.8};
+    o.report_cut_cells = true;
+    FilterReport first;
+    const Mesh full = contour(input, o, &first);
+    ASSERT_EQ(first.cut_cells.size(), 1u);
+    const std::vector<std::uint32_t> cut = first.cut_cells[0];
+    ASSERT_FALSE(cut.empty());
+    EXPECT_LT(cut.size(), input.cell_count() / 2);
+    EXPECT_TRUE(std::is_sorted(cut.begin(), cut.end()));
+    EXPECT_EQ(first.cells_visited, input.cell_count());
+
+    o.cells = std::span<const std::uint32_t>(cut);
+    FilterReport again;
+    expect_same_surface(full, contour(input, o, &again));
+    EXPECT_EQ(again.cells_visited, cut.size());
+    EXPECT_EQ(again.cut_cells.at(0), cut);
+    // Every listed cell counts: without one of them the surface has a hole.
+    const std::vector<std::uint32_t> fewer(cut.begin() + 1, cut.end());
+    o.cells = std::span<const std::uint32_t>(fewer);
+    const Mesh holed = contour(input, o);
+    EXPECT_LT(holed.cell_count(), full.cell_count());
+  }
 }
 
 }  // namespace contour_test

@@ -229,6 +229,15 @@ std::vector<RawTriangle> generate_triangles(const Source& source, ScalarArray<S>
   return all;
 }
 
+// The cells the triangles came from, each once: chunks are concatenated in order and each
+// visits its cells ascending, so the triangles' cells never decrease.
+std::vector<std::uint32_t> cut_cells(const std::vector<RawTriangle>& tris) {
+  std::vector<std::uint32_t> cells;
+  for (const RawTriangle& t : tris)
+    if (cells.empty() || cells.back() != t.cell) cells.push_back(t.cell);
+  return cells;
+}
+
 // A merged output vertex: on edge (a, b) for values[value].
 struct VertexKey {
   std::uint32_t a, b, value;
@@ -348,9 +357,32 @@ class PointResolver {
   std::size_t npoints_;
 };
 
+// The carried fields' recipe (PointBlend): the terms resolver.blend() sums, in its order.
+template <class Source>
+PointBlend point_blend(const PointResolver<Source>& resolver, const std::vector<Interpolant>& interp) {
+  PointBlend b;
+  b.input_points = resolver.source().point_count();
+  std::vector<std::uint32_t> terms(interp.size());
+  for_each(IndexRange{0, interp.size()}, [&](std::size_t v) {
+    resolver.blend(interp[v], [&](std::int64_t, double) { ++terms[v]; });
+  });
+  b.offsets.resize(interp.size() + 1);
+  for (std::size_t v = 0; v < interp.size(); ++v) b.offsets[v + 1] = b.offsets[v] + terms[v];
+  b.ids.resize(b.offsets.back());
+  b.weights.resize(b.offsets.back());
+  for_each(IndexRange{0, interp.size()}, [&](std::size_t v) {
+    std::uint32_t k = b.offsets[v];
+    resolver.blend(interp[v], [&](std::int64_t id, double w) {
+      b.ids[k] = static_cast<std::uint32_t>(id);
+      b.weights[k++] = w;
+    });
+  });
+  return b;
+}
+
 template <class Source, class S>
 mesh::Mesh assemble(const Source& source, ScalarArray<S> scalars, const IsoOptions& options,
-                    const std::vector<RawTriangle>& tris, bool centers) {
+                    const std::vector<RawTriangle>& tris, bool centers, PointBlend* blend) {
   const std::size_t id_space = source.point_count() + (centers ? source.cell_count() : 0);
   std::vector<VertexKey> keys;
   std::vector<std::int32_t> connectivity;
@@ -377,6 +409,7 @@ mesh::Mesh assemble(const Source& source, ScalarArray<S> scalars, const IsoOptio
 
   mesh::Mesh out(mesh::UnstructuredMesh(DataArray::owned(std::move(xyz), 3), CellShape::Triangle,
                                         DataArray::owned(std::move(connectivity))));
+  if (blend) *blend = point_blend(resolver, interp);
   for (const mesh::Field* field : options.carry) {
     const int nc = field->data.components();
     std::vector<float> values(nv * static_cast<std::size_t>(nc));
@@ -497,8 +530,10 @@ mesh::Mesh extract_iso_surface(const mesh::Mesh& input, const IsoScalars& scalar
       if (stats) {
         stats->cells_visited = visited;
         stats->triangles = tris.size();
+        if (options.report_cut_cells) stats->cut_cells = cut_cells(tris);
       }
-      return assemble(source, array, options, tris, centers);
+      return assemble(source, array, options, tris, centers,
+                      stats && options.report_blend ? &stats->blend : nullptr);
     };
     return as_float ? run(ScalarArray<float>{as_float}) : run(ScalarArray<double>{as_double});
   });

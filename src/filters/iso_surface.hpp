@@ -17,6 +17,7 @@
 
 #include "core/data_array.hpp"
 #include "filters/plane.hpp"
+#include "filters/point_blend.hpp"
 #include "mesh/mesh.hpp"
 
 namespace strata::filters {
@@ -43,13 +44,20 @@ struct IsoOptions {
   /// "NormalSums" (Float64 x 3: the normals before normalising), so that a distributed run
   /// can finish the normals of vertices on partition seams exactly (parallel/seam_normals).
   bool seam_keys = false;
-  std::span<const std::uint32_t> cells; ///< only these cells (an index's answer); empty = all
+  /// With use_cell_list, only these cells, ascending: an index's answer, or the cut cells an
+  /// earlier extraction of the same scalars reported (any superset of the crossed cells
+  /// gives the same triangles in the same order as a full scan).
+  std::span<const std::uint32_t> cells;
   bool use_cell_list = false;
+  bool report_cut_cells = false;  ///< fill IsoStats::cut_cells
+  bool report_blend = false;      ///< fill IsoStats::blend
 };
 
 struct IsoStats {
   std::size_t cells_visited = 0;
   std::size_t triangles = 0;
+  std::vector<std::uint32_t> cut_cells;  ///< with report_cut_cells: the cells that gave triangles, ascending
+  PointBlend blend;                      ///< with report_blend: how the carried fields were made
 };
 
 /// Extracts the level sets. The output is an UnstructuredMesh of triangles (Float32

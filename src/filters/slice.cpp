@@ -52,6 +52,8 @@ mesh::Mesh append_surfaces(const std::vector<mesh::Mesh>& parts) {
 
 mesh::Mesh slice(const mesh::Mesh& input, const SliceOptions& options, FilterReport* report) {
   if (options.planes.empty()) fail("slice: no planes given");
+  if (!options.cells.empty() && options.cells.size() != options.planes.size())
+    fail("slice: {} cell lists for {} planes", options.cells.size(), options.planes.size());
   Stopwatch clock;
   IsoOptions iso;
   iso.values = {0.0};
@@ -59,21 +61,32 @@ mesh::Mesh slice(const mesh::Mesh& input, const SliceOptions& options, FilterRep
   CarriedFields carried = select_carried_fields(input, options.carry);
   iso.carry = std::move(carried.points);
   iso.carry_cells = std::move(carried.cells);
+  iso.report_cut_cells = options.report_cut_cells;
+  iso.report_blend = options.report_blend;
   std::vector<mesh::Mesh> parts;
+  PointBlend blend;
+  blend.input_points = input.point_count();
+  std::vector<std::vector<std::uint32_t>> cut;
   std::size_t visited = 0;
-  for (const Plane& given : options.planes) {
-    const Plane plane = given.unit();
+  for (std::size_t k = 0; k < options.planes.size(); ++k) {
+    const Plane plane = options.planes[k].unit();
+    iso.use_cell_list = !options.cells.empty();
+    if (iso.use_cell_list) iso.cells = options.cells[k];
     IsoScalars scalars;
     scalars.plane = plane;
     scalars.function = [plane](const Vec3d& p) { return plane.distance(p); };
     IsoStats stats;
     parts.push_back(extract_iso_surface(input, scalars, iso, &stats));
     visited += stats.cells_visited;
+    if (options.report_cut_cells) cut.push_back(std::move(stats.cut_cells));
+    if (options.report_blend) blend.append(stats.blend);  // append_surfaces keeps the parts' order
   }
   mesh::Mesh out = append_surfaces(parts);
   if (report) {
     report->seconds = clock.seconds();
     report->cells_visited = visited;
+    report->cut_cells = std::move(cut);
+    if (options.report_blend) report->blend = std::move(blend);
   }
   return out;
 }

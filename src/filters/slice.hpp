@@ -3,6 +3,8 @@
 // builds no geometry, belongs to the renderer.)
 #pragma once
 
+#include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,12 @@ struct SliceOptions {
   std::vector<Plane> planes;
   std::vector<std::string> carry = {"*"};  ///< fields to carry ({"*"}: all), as ContourOptions::carry
   bool normals = true;                     ///< "Normals": the plane's normal at each vertex
+  /// Empty: every cell is tested. Otherwise one list per plane, ascending: a superset of the
+  /// cells that plane crosses, such as the FilterReport::cut_cells of an earlier slice of
+  /// the same points (the same surface results, in the same order).
+  std::vector<std::span<const std::uint32_t>> cells;
+  bool report_cut_cells = false;           ///< fill FilterReport::cut_cells (one list per plane)
+  bool report_blend = false;               ///< fill FilterReport::blend (the planes' one after the other)
 };
 
 /// Triangles of every plane's cut, one after the other, with shared vertices within each.

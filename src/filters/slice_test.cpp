@@ -70,6 +70,29 @@ TEST(Slice, ShellEquatorIsAnAnnulus) {
   EXPECT_EQ(f.euler, 0);  // an annulus
 }
 
+TEST(Slice, CutCellsPerPlaneGiveTheSameSlices) {
+  const Mesh shell = mesh::generate_shell(12, 6, 0.5, 1.0);
+  SliceOptions s;
+  s.planes = {{{0, 0, 0}, {0, 0, 1}}, {{0.1, 0, 0}, {1, 0, 0}}};
+  s.report_cut_cells = true;
+  FilterReport first;
+  const Mesh full = slice(shell, s, &first);
+  ASSERT_EQ(first.cut_cells.size(), 2u);
+  s.cells = {first.cut_cells[0], first.cut_cells[1]};
+  FilterReport again;
+  const Mesh cached = slice(shell, s, &again);
+  EXPECT_EQ(again.cells_visited, first.cut_cells[0].size() + first.cut_cells[1].size());
+  EXPECT_LT(again.cells_visited, shell.cell_count() / 4);
+  const auto& a = std::get<mesh::UnstructuredMesh>(full.geometry());
+  const auto& b = std::get<mesh::UnstructuredMesh>(cached.geometry());
+  EXPECT_EQ(a.connectivity().to_vector<int>(), b.connectivity().to_vector<int>());
+  EXPECT_EQ(a.points().to_vector<float>(), b.points().to_vector<float>());
+  EXPECT_EQ(full.fields().get("temperature").data.to_vector<float>(),
+            cached.fields().get("temperature").data.to_vector<float>());
+  s.cells.pop_back();  // one list for two planes
+  EXPECT_THROW(slice(shell, s), Error);
+}
+
 TEST(Slice, BadPlanesAreErrors) {
   const Mesh input = mesh::generate_box({});
   SliceOptions s;

@@ -230,8 +230,27 @@ void for_each_blend(const PointSources& s, std::span<const std::int32_t> conn, c
   });
 }
 
+// The point fields' recipe: the blends for_each_blend gives, as a PointBlend.
+PointBlend point_blend(const PointSources& s, std::span<const std::int32_t> conn, std::size_t input_points) {
+  PointBlend b;
+  b.input_points = input_points;
+  const std::size_t ni = s.input.size(), nc = s.cuts.size(), n = s.size();
+  b.offsets.resize(n + 1);
+  for (std::size_t o = 0; o < n; ++o) b.offsets[o + 1] = b.offsets[o] + (o < ni ? 1 : o < ni + nc ? 2 : 3);
+  b.ids.resize(b.offsets.back());
+  b.weights.resize(b.offsets.back());
+  for_each_blend(s, conn, [&](std::size_t o, const std::int64_t* ids, const double* w, int count) {
+    for (int k = 0; k < count; ++k) {
+      b.ids[b.offsets[o] + k] = static_cast<std::uint32_t>(ids[k]);
+      b.weights[b.offsets[o] + k] = w[k];
+    }
+  });
+  return b;
+}
+
 mesh::Mesh assemble_clipped(const mesh::Mesh& surface, std::span<const std::int32_t> conn,
-                            const std::vector<std::vector<double>>& distance, std::vector<ChunkOutput>& chunks) {
+                            const std::vector<std::vector<double>>& distance, std::vector<ChunkOutput>& chunks,
+                            PointBlend* blend) {
   const std::size_t npoints = surface.point_count();
   PointSources sources;
   // Edge cuts: one point per (edge, plane) over all chunks.
@@ -289,6 +308,7 @@ mesh::Mesh assemble_clipped(const mesh::Mesh& surface, std::span<const std::int3
     parent.insert(parent.end(), c.parent.begin(), c.parent.end());
     sources.inner.insert(sources.inner.end(), c.inner.begin(), c.inner.end());
   }
+  if (blend) *blend = point_blend(sources, conn, npoints);
   // Positions and point fields, blended from the input's.
   std::vector<float> xyz(3 * sources.size());
   mesh::visit_cells(surface, [&](const auto& source) {
@@ -332,7 +352,8 @@ bool is_triangle_surface(const mesh::Mesh& surface) {
          u->connectivity().view<std::int32_t>().contiguous();
 }
 
-mesh::Mesh clip_triangles(const mesh::Mesh& surface, const std::vector<Plane>& planes, bool inside_out) {
+mesh::Mesh clip_triangles(const mesh::Mesh& surface, const std::vector<Plane>& planes, bool inside_out,
+                          PointBlend* blend) {
   if (!is_triangle_surface(surface)) fail("clip: the triangle path was given a mesh of other cells");
   if (planes.empty() || planes.size() > kMaxClipPlanes) fail("clip: {} planes (1 to {})", planes.size(), kMaxClipPlanes);
   const auto& u = std::get<mesh::UnstructuredMesh>(surface.geometry());
@@ -351,7 +372,7 @@ mesh::Mesh clip_triangles(const mesh::Mesh& surface, const std::vector<Plane>& p
     for (std::size_t t = k * kTriangleChunk, end = std::min(n, t + kTriangleChunk); t < end; ++t)
       clipper.triangle(static_cast<std::uint32_t>(t), chunks[k]);
   });
-  return assemble_clipped(surface, conn, distance, chunks);
+  return assemble_clipped(surface, conn, distance, chunks, blend);
 }
 
 }  // namespace strata::filters

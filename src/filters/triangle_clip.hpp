@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "filters/plane.hpp"
+#include "filters/point_blend.hpp"
 #include "mesh/mesh.hpp"
 
 namespace strata::filters {
@@ -25,6 +26,8 @@ bool is_triangle_surface(const mesh::Mesh& surface);
 /// its complement), as clip_cells' exact mode returns it: Float32 points (the used input
 /// points in input order, then the new ones), Int32 triangles, the input's point fields
 /// interpolated and its cell fields copied from each triangle's parent. `planes` are unit.
-mesh::Mesh clip_triangles(const mesh::Mesh& surface, const std::vector<Plane>& planes, bool inside_out);
+/// With `blend`, also how the point fields were made (apply() with same_type gives them).
+mesh::Mesh clip_triangles(const mesh::Mesh& surface, const std::vector<Plane>& planes, bool inside_out,
+                          PointBlend* blend = nullptr);
 
 }  // namespace strata::filters
