@@ -11,8 +11,11 @@
 //                    transparent isosurface, a core surface; 1280x1024, seed 001) through
 //                    one Session: publish + execute (aim: 100 ms)
 //   pipeline_rebuilt the same with a new Session every step: everything found again
-// Usage: mpiexec -n 2 bench_insitu [STEPS] [OUT_DIR] [THREADS]  (THREADS per rank; 0: its cores.
-// One thread makes a profile deterministic: valgrind --tool=callgrind bench_insitu 2 DIR 1)
+//   step_cache       what the cached Session's contours and slices kept (cut cells, whole
+//                    surfaces) and used (hits), or looked for in vain (misses), over its steps
+// Usage: mpiexec -n 2 bench_insitu [STEPS] [OUT_DIR] [THREADS] [REBUILT]  (THREADS per rank; 0:
+// its cores. REBUILT: steps of pipeline_rebuilt, STEPS / 2 by default; 0 skips it. One thread
+// makes a profile deterministic: valgrind --tool=callgrind bench_insitu 3 DIR 1 0)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -145,6 +148,7 @@ int main(int argc, char** argv) {
   const int steps = argc > 1 ? std::max(2, std::atoi(argv[1])) : 6;
   const std::string dir = argc > 2 ? argv[2] : "build/bench-data/insitu";
   const int threads = argc > 3 ? std::max(0, std::atoi(argv[3])) : 0;
+  const int rebuilt_steps = argc > 4 ? std::max(0, std::atoi(argv[4])) : std::max(2, steps / 2);
   {
     // The solver's piece: the shell partitioned as TERRA's ranks hold it.
     const strata::mesh::Mesh shell = strata::mesh::generate_shell(32, 64);
@@ -163,6 +167,7 @@ int main(int argc, char** argv) {
     const Node figure = Node::parse_json(figure_actions());
 
     std::vector<double> publish, execute_idle, cached, rebuilt, filters, frames;
+    int cache_hits = 0, cache_misses = 0;  // of the cached Session's step cache
     {
       strata::Session session(options);
       for (int cycle = 0; cycle <= steps; ++cycle) {
@@ -183,8 +188,9 @@ int main(int argc, char** argv) {
         publish.push_back(p), execute_idle.push_back(e), cached.push_back(f);
         filters.push_back(session.last_step().filter_s), frames.push_back(session.last_step().render_s);
       }
+      cache_hits = session.step_cache_hits(), cache_misses = session.step_cache_misses();
     }
-    for (int cycle = 0; cycle < std::max(2, steps / 2); ++cycle) {
+    for (int cycle = 0; cycle < rebuilt_steps; ++cycle) {
       solver.step(cycle);
       MPI_Barrier(MPI_COMM_WORLD);
       strata::Stopwatch clock;
@@ -196,9 +202,14 @@ int main(int argc, char** argv) {
     report(rank, ranks, "publish", publish, 1e-3);
     report(rank, ranks, "execute_idle", execute_idle, 1e-3);
     report(rank, ranks, "pipeline_cached", cached, 0.1);
-    report(rank, ranks, "pipeline_rebuilt", rebuilt, 0.1);
+    if (!rebuilt.empty()) report(rank, ranks, "pipeline_rebuilt", rebuilt, 0.1);
     report(rank, ranks, "pipeline_cached_filters", filters, 0);  // of pipeline_cached: the filters
     report(rank, ranks, "pipeline_cached_frame", frames, 0);     // and rendering, compositing, PNG
+    if (rank == 0)
+      std::printf("%s\n", nlohmann::json{{"bench", "insitu"}, {"stage", "step_cache"}, {"hits", cache_hits},
+                                         {"misses", cache_misses}, {"steps", steps + 1}}
+                             .dump()
+                             .c_str());
   }
   MPI_Finalize();
   return 0;

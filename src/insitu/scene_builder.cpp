@@ -5,6 +5,8 @@
 #include <map>
 #include <memory>
 
+#include <fmt/format.h>
+
 #include "core/error.hpp"
 #include "core/fault_injection.hpp"
 #include "core/timer.hpp"
@@ -54,6 +56,65 @@ struct FilterRun {
     return m;
   }
 };
+
+/// What names a contour or a slice of a source in the step cache.
+std::string contour_text(const filters::ContourOptions& c) {
+  return fmt::format("contour {}:{} {}", c.field, c.component, fmt::join(c.values, " "));
+}
+std::string slice_text(const std::vector<filters::Plane>& planes) {
+  std::string text = "slice";
+  for (const filters::Plane& p : planes)
+    text += fmt::format(" {} {} {} {} {} {};", p.origin.x, p.origin.y, p.origin.z, p.normal.x, p.normal.y, p.normal.z);
+  return text;
+}
+
+/// Where the context keeps cut cells and the mesh is a source itself: the key of a surface
+/// of it, decided by `decided_by` ("points" or a point field).
+std::optional<SurfaceKey> cut_cell_key(const FilterRun& run, std::string surface, std::string decided_by) {
+  if (!run.original || !run.context.known_cut_cells || !run.context.remember_cut_cells) return std::nullopt;
+  return SurfaceKey{run.path, std::move(surface), std::move(decided_by)};
+}
+
+/// A contour that visits only the cells it crossed last time, when its field kept its values.
+mesh::Mesh contour_of(const mesh::Mesh& m, filters::ContourOptions c, FilterRun& run,
+                      std::optional<filters::PointBlend>* blend = nullptr) {
+  const auto key = cut_cell_key(run, contour_text(c), c.field);
+  const CutCells* known = key ? run.context.known_cut_cells(*key) : nullptr;
+  if (known) c.cells = std::span<const std::uint32_t>(known->at(0));
+  c.report_cut_cells = key && !known;
+  c.report_blend = blend != nullptr;
+  return run([&](auto* r) {
+    mesh::Mesh out = filters::contour(m, c, r);
+    if (c.report_cut_cells) run.context.remember_cut_cells(*key, std::move(r->cut_cells));
+    if (blend) *blend = std::move(r->blend);
+    return out;
+  });
+}
+
+/// A slice that visits only the cells each plane crossed last time, when the points kept
+/// their positions.
+mesh::Mesh slice_of(const mesh::Mesh& m, filters::SliceOptions s, FilterRun& run,
+                    std::optional<filters::PointBlend>* blend = nullptr) {
+  const auto key = cut_cell_key(run, slice_text(s.planes), "points");
+  const CutCells* known = key ? run.context.known_cut_cells(*key) : nullptr;
+  if (known) s.cells.assign(known->begin(), known->end());
+  s.report_cut_cells = key && !known;
+  s.report_blend = blend != nullptr;
+  return run([&](auto* r) {
+    mesh::Mesh out = filters::slice(m, s, r);
+    if (s.report_cut_cells) run.context.remember_cut_cells(*key, std::move(r->cut_cells));
+    if (blend) *blend = std::move(r->blend);
+    return out;
+  });
+}
+
+/// Whether `local` holds on every rank (one rank: itself). Collective.
+bool on_every_rank(const SceneContext& context, bool local) {
+  if (!context.min_max) return local;
+  double lo = local ? 1 : 0, hi = lo;
+  context.min_max(std::span<double>(&lo, 1), std::span<double>(&hi, 1));
+  return lo == 1;
+}
 
 /// The boundary of `input` itself: on a distributed input, without the faces between ranks.
 filters::BoundaryOptions boundary_options(const FilterRun& run) {
@@ -126,9 +187,44 @@ Extracted extract_volume(const mesh::Mesh& input, const ObjectSpec& o, FilterRun
   return x;
 }
 
-/// A surface from a filter (or the input itself), then clipped and shrunk as asked.
+/// The key under which the whole surface of object `o` (a contour or slice of a source,
+/// then clipped) is kept from step to step; none for surfaces that cannot be kept: of a
+/// pipeline's result, shrunk or drawn with their elements' edges, or coloured by a cell
+/// field (which the blends do not remake).
+std::optional<SurfaceKey> kept_surface_key(const mesh::Mesh& input, const ObjectSpec& o, const FilterRun& run) {
+  if (!run.original || !run.context.known_surface || !run.context.remember_surface) return std::nullopt;
+  if (o.mode == ObjectMode::Shrink || o.mode == ObjectMode::ElementEdges) return std::nullopt;
+  if (!o.color_by.empty() && !input.fields().find(o.color_by, mesh::Association::Point)) return std::nullopt;
+  std::string text;
+  if (o.source == ObjectSpec::Source::Contour) {
+    filters::ContourOptions c;
+    c.field = o.contour_field;
+    c.values = o.contour_values;
+    text = contour_text(c);
+  } else if (o.source == ObjectSpec::Source::Slice)
+    text = slice_text(o.slices);
+  else
+    return std::nullopt;
+  text += fmt::format(" | clip {} {} {} | colour {}", slice_text(o.clip), static_cast<int>(o.clip_mode), o.clip_inside_out,
+                      o.color_by);
+  return SurfaceKey{run.path, std::move(text), o.source == ObjectSpec::Source::Contour ? o.contour_field : "points"};
+}
+
+/// A surface from a filter (or the input itself), then clipped and shrunk as asked. A
+/// contour or slice whose deciding array kept its contents since an earlier step is that
+/// step's surface, recoloured (on every rank, or on none).
 Extracted extract_surface(const mesh::Mesh& input, const ObjectSpec& o, FilterRun& run) {
   Extracted x;
+  const std::optional<SurfaceKey> whole = kept_surface_key(input, o, run);
+  if (whole) {
+    Stopwatch clock;
+    const KeptSurface* kept = run.context.known_surface(*whole);
+    const bool use = on_every_rank(run.context, kept != nullptr);
+    if (use) x.surface = recoloured(*kept, input);
+    run.out.filter_s += clock.seconds();
+    if (use) return x;
+  }
+  std::optional<filters::PointBlend> made, clipped;
   switch (o.source) {
     case ObjectSpec::Source::Contour: {
       filters::ContourOptions c;
@@ -136,7 +232,7 @@ Extracted extract_surface(const mesh::Mesh& input, const ObjectSpec& o, FilterRu
       c.values = o.contour_values;
       c.carry = carried(input, o);
       c.seam_keys = static_cast<bool>(run.context.finish_surface) && run.original;
-      x.surface = run([&](auto* r) { return filters::contour(input, c, r); });
+      x.surface = contour_of(input, c, run, whole ? &made : nullptr);
       run.finish(x.surface, SurfaceOrigin::Contour);
       break;
     }
@@ -144,16 +240,29 @@ Extracted extract_surface(const mesh::Mesh& input, const ObjectSpec& o, FilterRu
       filters::SliceOptions s;
       s.planes = o.slices;
       s.carry = carried(input, o);
-      x.surface = run([&](auto* r) { return filters::slice(input, s, r); });
+      x.surface = slice_of(input, s, run, whole ? &made : nullptr);
       break;
     }
     default:
       x.surface = input;  // a surface mesh draws itself
   }
-  if (!o.clip.empty()) x.surface = run([&](auto* r) { return filters::clip(x.surface, clip_options(o), r); });
+  if (!o.clip.empty()) {
+    filters::ClipOptions c = clip_options(o);
+    c.report_blend = whole.has_value();
+    x.surface = run([&](auto* r) {
+      mesh::Mesh out = filters::clip(x.surface, c, r);
+      clipped = std::move(r->blend);
+      return out;
+    });
+  }
   if (o.mode == ObjectMode::Shrink)
     x.surface = run([&](auto* r) { return filters::shrink(x.surface, {o.shrink_factor}, r); });
   if (o.mode == ObjectMode::ElementEdges) x.edges = run([&](auto* r) { return filters::edges(x.surface, {}, r); });
+  if (whole && made && (o.clip.empty() || clipped)) {
+    KeptSurface kept{x.surface, o.color_by, {std::move(*made)}, {false}};
+    if (clipped) kept.blends.push_back(std::move(*clipped)), kept.same_type.push_back(true);
+    run.context.remember_surface(*whole, std::move(kept));
+  }
   return x;
 }
 
@@ -199,7 +308,7 @@ mesh::Mesh run_step(const mesh::Mesh& m, const PipelineStep& step, FilterRun& ru
       c.field = step.field;
       c.values = step_isovalues(m, step, run.context);
       c.carry = {"*"};
-      return run([&](auto* r) { return filters::contour(m, c, r); });
+      return contour_of(m, c, run);
     }
     case Kind::Slice:
     case Kind::ThreeSlice: {
@@ -215,7 +324,7 @@ mesh::Mesh run_step(const mesh::Mesh& m, const PipelineStep& step, FilterRun& ru
                                 c.z + step.offsets.z * half.z};
         }
       }
-      return run([&](auto* r) { return filters::slice(m, s, r); });
+      return slice_of(m, s, run);
     }
     case Kind::Threshold: {
       filters::ThresholdOptions t;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "insitu/step_cache.hpp"
 #include "insitu/scene_spec.hpp"
 #include "mesh/topology.hpp"
 #include "parallel/seam_normals.hpp"
@@ -54,6 +55,16 @@ struct SceneContext {
   /// faces above), kept by the context for as long as the source's cells stay the same, so
   /// that a boundary drawn every step does not match its faces every step.
   std::function<std::span<const mesh::CellFace>(const std::string& path)> boundary_faces{};
+  /// Set (both): the cells a contour or slice of a source crossed at an earlier step, while
+  /// what decided them keeps its contents (insitu/step_cache.hpp); null: unknown, scan every
+  /// cell and remember what the scan found.
+  std::function<const CutCells*(const SurfaceKey& key)> known_cut_cells{};
+  std::function<void(const SurfaceKey& key, CutCells cells)> remember_cut_cells{};
+  /// Set (both): likewise, the whole surface an object drew from a source, with the blends
+  /// that recolour it. Every rank must take the same path (a miss finishes normals across
+  /// ranks), so build_scene agrees on a hit through min_max.
+  std::function<const KeptSurface*(const SurfaceKey& key)> known_surface{};
+  std::function<void(const SurfaceKey& key, KeptSurface surface)> remember_surface{};
 };
 
 /// Throws strata::Error for unreadable inputs, missing fields (the message lists those

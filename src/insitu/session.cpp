@@ -168,6 +168,8 @@ const mesh::Mesh* Session::source(const std::string& name) const {
 }
 int Session::seam_searches() const { return state_->sources ? state_->sources->seam_searches() : 0; }
 int Session::boundary_searches() const { return state_->sources ? state_->sources->face_searches() : 0; }
+int Session::step_cache_hits() const { return state_->sources ? state_->sources->step_cache().hits() : 0; }
+int Session::step_cache_misses() const { return state_->sources ? state_->sources->step_cache().misses() : 0; }
 const SessionOptions& Session::options() const { return state_->options; }
 int Session::rank() const { return state_->comm.rank(); }
 int Session::size() const { return state_->comm.size(); }

@@ -131,6 +131,11 @@ class Session {
   int seam_searches() const;
   /// How many times a source's boundary faces were matched (once per new topology).
   int boundary_searches() const;
+  /// What contours and slices of sources kept from an earlier step (their cut cells, the
+  /// surfaces objects drew: insitu/step_cache.hpp) and used because the arrays that decided
+  /// them kept their contents; and the times such data was looked for in vain.
+  int step_cache_hits() const;
+  int step_cache_misses() const;
   const SessionOptions& options() const;
   int rank() const;
   int size() const;

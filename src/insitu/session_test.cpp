@@ -153,6 +153,105 @@ TEST_F(SessionTest, AStaticTopologyKeepsItsBoundaryFaces) {
   EXPECT_EQ(session.boundary_searches(), 2);
 }
 
+TEST_F(SessionTest, SlicesAndContoursOfUnchangedArraysVisitOnlyTheCellsTheyCrossed) {
+  // A slice (decided by the points) and a contour of a field the solver leaves alone
+  // ("height") keep their cut cells from step to step; the temperature's contour does not.
+  Solver solver;
+  std::vector<double> height(solver.temperature.size());
+  for (std::size_t i = 0; i < height.size(); ++i) height[i] = static_cast<double>(i / (Solver::n * Solver::n)) / (Solver::n - 1);
+  solver.mesh["fields/height/association"].set("vertex");
+  solver.mesh["fields/height/topology"].set("mesh");
+  solver.mesh["fields/height/values"].set_external(height.data(), height.size());
+  const auto scene = [](const std::string& prefix) {
+    return actions(R"([
+      {"action": "add_pipelines", "pipelines": {
+        "cut": {"f1": {"type": "slice", "params": {"point": {"x": 0.4, "y": 0.5, "z": 0.5}, "normal": {"x": 1, "y": 0.2, "z": 0}}}},
+        "level": {"f1": {"type": "contour", "params": {"field": "height", "iso_values": 0.55}}},
+        "warm": {"f1": {"type": "contour", "params": {"field": "temperature", "iso_values": 0.7}}}}},
+      {"action": "add_scenes", "scenes": {"s1": {"plots": {
+        "p1": {"type": "pseudocolor", "pipeline": "cut", "field": "temperature"},
+        "p2": {"type": "pseudocolor", "pipeline": "level", "field": "temperature"},
+        "p3": {"type": "pseudocolor", "pipeline": "warm", "field": "temperature"}},
+        "renders": {"r1": {"image_prefix": ")" + prefix + R"(_%d", "image_width": 64, "image_height": 64,
+                           "camera": {"azimuth": 30, "elevation": 25}}}}}}])");
+  };
+  SessionOptions o = options();
+  o.static_topology = true;
+  Session session(o);
+  for (int cycle = 1; cycle <= 3; ++cycle) {
+    solver.step(cycle);
+    ASSERT_TRUE(session.publish(solver.mesh));
+    const Status status = session.execute(scene("kept"));
+    ASSERT_TRUE(status) << status.message;
+  }
+  EXPECT_EQ(session.step_cache_hits(), 4);  // the slice and the height's contour, steps 2 and 3
+  EXPECT_EQ(session.step_cache_misses(), 5);   // all three at step 1, the temperature's at 2 and 3
+  // What the kept cells draw is what a scan of every cell draws.
+  const auto fresh_image = [&](const std::string& prefix) {
+    Session fresh(options());
+    EXPECT_TRUE(fresh.publish(solver.mesh));
+    EXPECT_TRUE(fresh.execute(scene(prefix)));
+    EXPECT_EQ(fresh.step_cache_hits(), 0);
+    return bytes(dir_ / (prefix + "_" + std::to_string(solver.mesh["state/cycle"].as_int64()) + ".png"));
+  };
+  EXPECT_EQ(bytes(dir_ / "kept_3.png"), fresh_image("fresh"));
+  // The solver changes "height" in place (same address): its contour scans again, and
+  // draws the change.
+  for (double& h : height) h = 1 - h;
+  solver.step(4);
+  ASSERT_TRUE(session.publish(solver.mesh));
+  ASSERT_TRUE(session.execute(scene("kept")));
+  EXPECT_EQ(session.step_cache_hits(), 5);  // the slice only
+  EXPECT_EQ(bytes(dir_ / "kept_4.png"), fresh_image("again"));
+}
+
+TEST_F(SessionTest, ObjectsOfUnchangedArraysAreRecolouredNotExtractedAgain) {
+  // A strata scene's clipped slice and clipped contour of a static field, coloured by the
+  // temperature the solver changes every step: kept whole, recoloured through their blends.
+  Solver solver;
+  std::vector<double> height(solver.temperature.size());
+  for (std::size_t i = 0; i < height.size(); ++i) height[i] = static_cast<double>(i % Solver::n) / (Solver::n - 1);
+  solver.mesh["fields/height/association"].set("vertex");
+  solver.mesh["fields/height/topology"].set("mesh");
+  solver.mesh["fields/height/values"].set_external(height.data(), height.size());
+  const auto scene = [](const std::string& prefix) {
+    return actions(R"([{"action": "add_scenes", "scenes": {"s1": {"plots": {"p1": {"type": "strata_scene",
+      "params": {"scene": {"camera": {"position": [2, 1.5, 2.5], "focal_point": [0.5, 0.5, 0.5]}, "objects": [
+        {"input": "mesh", "slice": [[0.5, 0.5, 0.45, 0.1, 0.2, 1]], "clip": {"planes": [[0.6, 0.5, 0.5, 1, 0, 0]]},
+         "color_by": "temperature", "range": [0, 1]},
+        {"input": "mesh", "contour": {"field": "height", "values": [0.3]}, "color_by": "temperature", "range": [0, 1],
+         "clip": {"planes": [[0.5, 0.5, 0.5, 0, 1, 0], [0.5, 0.5, 0.5, 0, 0, 1]], "inside_out": true}}]}}}},
+      "renders": {"r1": {"image_prefix": ")" + prefix + R"(_%d", "image_width": 80, "image_height": 64}}}}}])");
+  };
+  SessionOptions o = options();
+  o.static_topology = true;
+  Session session(o);
+  for (int cycle = 1; cycle <= 3; ++cycle) {
+    solver.step(cycle);
+    ASSERT_TRUE(session.publish(solver.mesh));
+    const Status status = session.execute(scene("kept"));
+    ASSERT_TRUE(status) << status.message;
+  }
+  // Step 1 looks for two surfaces and their cut cells in vain; steps 2 and 3 find the surfaces.
+  EXPECT_EQ(session.step_cache_misses(), 4);
+  EXPECT_EQ(session.step_cache_hits(), 4);
+  const auto fresh_image = [&](const std::string& prefix) {
+    Session fresh(options());
+    EXPECT_TRUE(fresh.publish(solver.mesh));
+    EXPECT_TRUE(fresh.execute(scene(prefix)));
+    return bytes(dir_ / (prefix + "_" + std::to_string(solver.mesh["state/cycle"].as_int64()) + ".png"));
+  };
+  EXPECT_EQ(bytes(dir_ / "kept_3.png"), fresh_image("fresh"));
+  EXPECT_NE(bytes(dir_ / "kept_2.png"), bytes(dir_ / "kept_3.png"));  // recoloured: the temperature moved
+  // The solver moves "height" in place: the contour is extracted again and draws the change.
+  for (double& h : height) h = 1 - h;
+  solver.step(4);
+  ASSERT_TRUE(session.publish(solver.mesh));
+  ASSERT_TRUE(session.execute(scene("kept")));
+  EXPECT_EQ(session.step_cache_hits(), 5);  // the slice only
+  EXPECT_EQ(bytes(dir_ / "kept_4.png"), fresh_image("again"));
+}
+
 TEST_F(SessionTest, RedrawTurnsTheViewWithoutRunningTheFiltersAgain) {
   Solver solver;
   Session session(options());

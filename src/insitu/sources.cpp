@@ -36,6 +36,7 @@ void Sources::publish(const std::string& name, mesh::Mesh mesh, bool same_topolo
                     it->second.piece.mesh.cell_count() == mesh.cell_count() &&
                     it->second.piece.mesh.point_count() == mesh.point_count();
   if (!keep) faces_.erase(name);  // new cells: their boundary is found again
+  step_cache_.published(name, keep);
   if (comm_.size() == 1) {
     // No seams to find: the mesh is the source as it is.
     published_[name].piece.mesh = std::move(mesh);
@@ -153,6 +154,19 @@ SceneContext Sources::context() {
   SceneContext c;
   c.source = [this](const std::string& name) { return piece(name).mesh; };  // shares the arrays
   c.boundary_faces = [this](const std::string& name) { return boundary_faces(name); };
+  // (Not for the volumes adopt() made: they are made anew each scene, under reused names.)
+  c.known_cut_cells = [this](const SurfaceKey& key) -> const CutCells* {
+    return derived_.count(key.source) ? nullptr : step_cache_.find_cells(key, piece(key.source).mesh);
+  };
+  c.remember_cut_cells = [this](const SurfaceKey& key, CutCells cells) {
+    if (!derived_.count(key.source)) step_cache_.remember_cells(key, piece(key.source).mesh, std::move(cells));
+  };
+  c.known_surface = [this](const SurfaceKey& key) -> const KeptSurface* {
+    return derived_.count(key.source) ? nullptr : step_cache_.find_surface(key, piece(key.source).mesh);
+  };
+  c.remember_surface = [this](const SurfaceKey& key, KeptSurface surface) {
+    if (!derived_.count(key.source)) step_cache_.remember_surface(key, piece(key.source).mesh, std::move(surface));
+  };
   if (comm_.size() == 1) return c;
   c.min_max = [this](std::span<double> lo, std::span<double> hi) {
     comm_.agree("");              // a rank that failed earlier in build_scene meets the others here

@@ -72,6 +72,8 @@ class Sources {
   std::span<const mesh::CellFace> boundary_faces(const std::string& name);
   /// How many times boundary faces were found (not kept), for tests.
   int face_searches() const { return face_searches_; }
+  /// What the contours and slices of sources keep across publishes (cells, surfaces).
+  const StepCache& step_cache() const { return step_cache_; }
 
   /// This rank's piece of `name`: a published source, else the file of that name
   /// (collective the first time a file is asked for).
@@ -102,6 +104,7 @@ class Sources {
   std::map<std::string, parallel::LocalPiece> derived_;       ///< adopt()'s, by the names it gave
   std::map<std::string, std::vector<mesh::CellFace>> faces_;  ///< boundary_faces(), per source
   int face_searches_ = 0;
+  StepCache step_cache_;
   DistributeTimes times_;
   parallel::Partition last_partition_;
   int seam_searches_ = 0;

@@ -111,6 +111,36 @@ std::string actions_json(const std::string& prefix, const std::string& field = "
         "camera": {"azimuth": 30, "elevation": 20}}}}}}])";
 }
 
+/// A clipped slice and a contour of the static field "height", coloured by the temperature:
+/// what the step cache keeps whole and recolours (insitu/step_cache.hpp).
+std::string kept_scene_json(const std::string& prefix) {
+  return R"([{"action": "add_scenes", "scenes": {"s1": {"plots": {"p1": {"type": "strata_scene",
+    "params": {"scene": {"camera": {"position": [2.2, 1.6, 2.4], "focal_point": [0.5, 0.5, 0.5]}, "objects": [
+      {"input": "mesh", "slice": [[0.5, 0.5, 0.55, 0, 0.3, 1]], "clip": {"planes": [[0.4, 0.5, 0.5, 1, 0, 0]]},
+       "color_by": "temperature", "range": [0, 1]},
+      {"input": "mesh", "contour": {"field": "height", "values": [0.5]}, "color_by": "temperature", "range": [0, 1]}]}}}},
+    "renders": {"r1": {"image_prefix": ")" + prefix + R"(_%04d", "image_width": 160, "image_height": 120}}}}}])";
+}
+
+/// The slab with a "height" field (0.3 + 0.4 y), raised by `raise` at the points above the
+/// layer `above` (so that a change made on one rank's cells alone leaves the shared points be).
+struct HeightSlab : Slab {
+  std::vector<double> height;
+  HeightSlab(int piece, int pieces) : Slab(piece, pieces) {
+    height.resize(temperature.size());
+    mesh["fields/height/association"].set("vertex");
+    mesh["fields/height/topology"].set("mesh");
+    mesh["fields/height/values"].set_external(height.data(), height.size());
+    raise(0, n);
+  }
+  void raise(double by, int above) {
+    std::size_t at = 0;
+    for (int k = k0; k <= k1; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) height[at++] = 0.3 + 0.4 * j / (n - 1.0) + (k > above ? by : 0);
+  }
+};
+
 /// Pixels differing by more than 2 levels in a channel. (At most 0.5% may: a pixel centre on
 /// an edge between two ranks' triangles may go either way, as golden_support.hpp explains.)
 int differing_pixels(const std::string& a, const std::string& b) {
@@ -202,6 +232,43 @@ int main(int argc, char** argv) {
       const int differ = differing_pixels(dir + "/ranks_0003.png", dir + "/whole_0003.png");
       std::printf("%d of %d pixels differ by more than 2 levels from the one-rank image\n", differ, 160 * 120);
       expect(differ <= 160 * 120 / 200, std::to_string(differ) + " pixels differ from the one-rank image");
+    }
+
+    // Surfaces kept from step to step and recoloured: the same image as a serial session's
+    // of the whole mesh; then the last rank alone finds its "height" changed, so no rank
+    // may use what it kept (one rank finishing normals across seams while another does not
+    // would hang them), and the frame shows the change.
+    {
+      HeightSlab piece(rank, ranks);
+      strata::Session kept(options);
+      const strata::Node scene = strata::Node::parse_json(kept_scene_json("kept"));
+      for (int cycle = 1; cycle <= 4; ++cycle) {
+        piece.step(cycle);
+        const int above = ranks > 1 ? (Slab::n - 1) * (ranks - 1) / ranks + 1 : 10;
+        if (cycle == 4 && rank == ranks - 1) piece.raise(0.1, above);
+        expect(static_cast<bool>(kept.publish(piece.mesh)), "kept: publish");
+        const strata::Status executed = kept.execute(scene);
+        expect(static_cast<bool>(executed), "kept: execute: " + executed.message);
+        if (rank != 0) continue;
+        if (cycle != 3 && cycle != 4) continue;
+        HeightSlab whole(0, 1);
+        whole.step(cycle);
+        if (cycle == 4) whole.raise(0.1, above);
+        strata::SessionOptions serial;
+        serial.default_dir = dir;
+        strata::Session reference(serial);
+        expect(static_cast<bool>(reference.publish(whole.mesh)), "kept: reference publish");
+        expect(static_cast<bool>(reference.execute(strata::Node::parse_json(kept_scene_json("kept_whole")))),
+               "kept: reference execute");
+        const std::string name = "_000" + std::to_string(cycle) + ".png";
+        const int differ = differing_pixels(dir + "/kept" + name, dir + "/kept_whole" + name);
+        expect(differ <= 160 * 120 / 200, "kept: step " + std::to_string(cycle) + ": " + std::to_string(differ) +
+                                              " pixels differ from the one-rank image");
+      }
+      // Steps 2 and 3 recoloured both surfaces on every rank (4 hits); step 4 only the slice
+      // (1), though the ranks whose "height" stayed found their contour (1) and its cells (1).
+      expect(kept.step_cache_hits() == (rank == ranks - 1 ? 5 : 7),
+             "kept: " + std::to_string(kept.step_cache_hits()) + " step-cache hits");
     }
 
     // A field missing on the last rank only: that rank's error, everywhere.
