@@ -28,13 +28,14 @@ TEST(Png, RoundTripInMemoryKeepsEveryPixel) {
   const int w = 37, h = 23;
   const auto rgba = pattern(w, h);
   for (int level : {0, 1, 6, 9})
-    for (bool sub : {false, true}) {
-      const auto bytes = encode_png(rgba.data(), w, h, {level, sub, true});
-      const RgbaImage image = decode_png(bytes.data(), bytes.size());
-      EXPECT_EQ(image.width, w);
-      EXPECT_EQ(image.height, h);
-      EXPECT_EQ(image.rgba, rgba) << "level " << level;
-    }
+    for (bool sub : {false, true})
+      for (bool rle : {false, true}) {
+        const auto bytes = encode_png(rgba.data(), w, h, {level, sub, true, rle});
+        const RgbaImage image = decode_png(bytes.data(), bytes.size());
+        EXPECT_EQ(image.width, w);
+        EXPECT_EQ(image.height, h);
+        EXPECT_EQ(image.rgba, rgba) << "level " << level << (rle ? ", Z_RLE" : "");
+      }
 }
 
 TEST(Png, ManyBandsRoundTripAndTheBytesDoNotDependOnTheThreadCount) {

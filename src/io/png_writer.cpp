@@ -58,7 +58,8 @@ Band deflate_band(const std::uint8_t* rgba, int width, int y0, int y1, bool last
   band.raw_bytes = raw.size();
   band.adler = adler32(adler32(0, nullptr, 0), raw.data(), static_cast<uInt>(raw.size()));
   z_stream z{};
-  if (deflateInit2(&z, options.level, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) fail("png: out of memory");
+  const int strategy = options.run_length ? Z_RLE : Z_DEFAULT_STRATEGY;
+  if (deflateInit2(&z, options.level, Z_DEFLATED, -15, 8, strategy) != Z_OK) fail("png: out of memory");
   band.deflated.resize(deflateBound(&z, static_cast<uLong>(raw.size())) + 16);
   z.next_in = raw.data();
   z.avail_in = static_cast<uInt>(raw.size());
