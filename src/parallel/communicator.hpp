@@ -12,6 +12,11 @@
 // RemoteError carrying the lowest failing rank's message, so all of them exit non-zero with
 // it instead of leaving the healthy ranks blocked in the next message (which is how pvbatch
 // hangs). The stages between agreements are pure message passing whose sizes every rank knows.
+//
+// Builds without MPI (STRATA_MPI=OFF, which defines STRATA_WITHOUT_MPI for this layer and
+// those after it): every communicator is a job of one rank, through the same one-rank paths
+// below; the messages between ranks (communicator_mpi.cpp) are not compiled, nor is mpi.h
+// included (communicator_serial.cpp stands in for the MPI entry points).
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -23,11 +28,26 @@
 #include <type_traits>
 #include <vector>
 
+#ifndef STRATA_WITHOUT_MPI
 #include <mpi.h>
+#endif
 
 #include "core/error.hpp"
 
 namespace strata::parallel {
+
+#ifndef STRATA_WITHOUT_MPI
+inline constexpr bool kBuiltWithMpi = true;
+using NativeComm = MPI_Comm;  ///< a solver's communicator, as MPI hands it out
+#else
+/// Without MPI there is no communicator to hold: this stands where MPI_Comm would
+/// (SessionOptions::comm), and a Session given one refuses it.
+inline constexpr bool kBuiltWithMpi = false;
+enum class NativeComm : std::intptr_t {};
+#endif
+/// The communicator of a Fortran handle (MPI_Comm_c2f's), as the C and Fortran APIs pass it
+/// (defined with MPI only: callers test kBuiltWithMpi first).
+NativeComm native_comm_from_fortran(std::int64_t handle);
 
 /// MPI for the whole process: initialised (with thread support "funneled") when the process
 /// was launched by mpiexec, otherwise nothing. Finalised by the destructor. One per process.
@@ -37,10 +57,13 @@ class MpiSession {
   ~MpiSession();
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
-  /// Whether MPI was initialised (launched by mpiexec).
+  /// Whether MPI was initialised (launched by mpiexec). A build without MPI throws
+  /// strata::Error instead when launched on several ranks: it cannot run on them.
   static bool active();
   /// Whether this process looks launched by mpiexec (Open MPI's or PMIx's environment).
   static bool launched_by_mpiexec();
+  /// The job's size that mpiexec announces in the environment; 0 when none is announced.
+  static int launched_ranks();
 };
 
 /// An error that happened on another rank (or on this one), agreed by all ranks.
@@ -67,7 +90,7 @@ class Communicator {
   /// A duplicate of `comm` (a solver's communicator), so that strata's messages can never
   /// match the solver's; MPI must be initialised. The duplicate is strata's: release() it
   /// before MPI_Finalize.
-  static Communicator duplicate(MPI_Comm comm);
+  static Communicator duplicate(NativeComm comm);
   /// Frees the communicator made by duplicate() (and makes this a job of one rank); does
   /// nothing for the others, or when MPI is already finalised.
   void release();
@@ -76,7 +99,7 @@ class Communicator {
   int size() const { return size_; }
   bool is_root() const { return rank_ == 0; }
   /// Null when MPI is not active.
-  MPI_Comm handle() const { return comm_; }
+  NativeComm handle() const { return comm_; }
 
   void barrier() const;
 
@@ -114,9 +137,22 @@ class Communicator {
   void agree(const std::string& local_error) const;
 
  private:
-  Communicator(MPI_Comm comm, int rank, int size, bool owned = false)
+  Communicator(NativeComm comm, int rank, int size, bool owned = false)
       : comm_(comm), rank_(rank), size_(size), owned_(owned) {}
-  MPI_Comm comm_ = MPI_COMM_NULL;
+  // The messages between ranks (size() > 1), communicator_mpi.cpp; the public calls above
+  // take the one-rank path themselves and call these only in builds with MPI.
+  void ranks_barrier() const;
+  void ranks_allreduce(std::span<double> values, ReduceOp op) const;
+  void ranks_allreduce(std::span<std::int64_t> values, ReduceOp op) const;
+  void ranks_broadcast(std::vector<std::byte>& bytes, int root) const;
+  std::vector<std::vector<std::byte>> ranks_gather(std::span<const std::byte> bytes, int root) const;
+  std::vector<std::vector<std::byte>> ranks_alltoall(const std::vector<std::vector<std::byte>>& out) const;
+  std::vector<std::vector<std::byte>> ranks_exchange(const std::vector<std::vector<std::byte>>& out, int tag) const;
+  void ranks_send(int to, int tag, std::span<const std::byte> bytes) const;
+  std::vector<std::byte> ranks_receive(int from, int tag) const;
+  int ranks_on_this_node_mpi() const;
+
+  NativeComm comm_;
   int rank_ = 0, size_ = 1;
   bool owned_ = false;  ///< made by duplicate()
 };

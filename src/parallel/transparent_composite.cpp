@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/fault_injection.hpp"
 #include "core/timer.hpp"
+#include "parallel/composite_exchange.hpp"
 #include "parallel/rle.hpp"
 
 namespace strata::parallel {
@@ -91,27 +92,13 @@ void for_each_pixel(std::span<const std::byte> message, Visit&& visit) {
 
 /// out (one message per rank, back to back in s.send, sizes in s.send_counts) to every rank;
 /// what each sent here lands in s.recv at s.recv_offsets. One rank: its own message.
-void exchange(const Communicator& comm, Scratch& s) {
-  const int p = comm.size();
-  if (p == 1) {
-    s.recv.swap(s.send);
-    s.recv_counts = s.send_counts;
-    s.recv_offsets = s.send_offsets;
-    return;
-  }
-  s.recv_counts.resize(static_cast<std::size_t>(p));
-  s.recv_offsets.resize(static_cast<std::size_t>(p));
-  MPI_Alltoall(s.send_counts.data(), 1, MPI_INT, s.recv_counts.data(), 1, MPI_INT, comm.handle());
-  std::size_t total = 0;
-  for (int r = 0; r < p; ++r) {
-    s.recv_offsets[static_cast<std::size_t>(r)] = static_cast<int>(total);
-    total += static_cast<std::size_t>(s.recv_counts[static_cast<std::size_t>(r)]);
-  }
-  if (total > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-    fail("composite: {} bytes of fragments", total);
-  s.recv.resize(total);
-  MPI_Alltoallv(s.send.data(), s.send_counts.data(), s.send_offsets.data(), MPI_BYTE, s.recv.data(),
-                s.recv_counts.data(), s.recv_offsets.data(), MPI_BYTE, comm.handle());
+void exchange([[maybe_unused]] const Communicator& comm, Scratch& s) {
+  if constexpr (kBuiltWithMpi)
+    if (comm.size() > 1)
+      return detail::alltoallv(comm, s.send, s.send_counts, s.send_offsets, s.recv, s.recv_counts, s.recv_offsets);
+  s.recv.swap(s.send);
+  s.recv_counts = s.send_counts;
+  s.recv_offsets = s.send_offsets;
 }
 
 }  // namespace
@@ -241,19 +228,7 @@ PixelRect composite_transparent(const Communicator& comm, render::Framebuffer& i
         ++s.messages;
       }
     });
-    const int bytes = static_cast<int>(sc.send.size());
-    sc.recv_counts.resize(static_cast<std::size_t>(p));
-    sc.recv_offsets.resize(static_cast<std::size_t>(p));
-    MPI_Gather(&bytes, 1, MPI_INT, sc.recv_counts.data(), 1, MPI_INT, 0, comm.handle());
-    std::size_t all = 0;
-    if (me == 0)
-      for (int r = 0; r < p; ++r) {
-        sc.recv_offsets[static_cast<std::size_t>(r)] = static_cast<int>(all);
-        all += static_cast<std::size_t>(sc.recv_counts[static_cast<std::size_t>(r)]);
-      }
-    sc.recv.resize(all);
-    MPI_Gatherv(sc.send.data(), bytes, MPI_BYTE, sc.recv.data(), sc.recv_counts.data(), sc.recv_offsets.data(),
-                MPI_BYTE, 0, comm.handle());
+    if constexpr (kBuiltWithMpi) detail::gatherv(comm, sc.send, sc.recv, sc.recv_counts, sc.recv_offsets);
     collectively(comm, [&] {
       if (me == 0)
         for (int r = 1; r < p; ++r)
