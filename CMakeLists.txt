@@ -33,11 +33,31 @@ include(cmake/build_speed.cmake)
 # listed before it, so the build enforces the layering. Sources are found by name so that
 # a new file needs no CMake edit; unit tests (*_test.cpp) sit beside their sources.
 set(STRATA_LAYERS core mesh io filters render parallel insitu)
+# The optional parts (cmake/dependencies.cmake) are chosen by file, one per variant: the
+# sources of the parts a build leaves out.
+set(strata_left_out)
+if(STRATA_MPI)
+  list(APPEND strata_left_out parallel/communicator_serial.cpp)
+else()
+  list(APPEND strata_left_out parallel/communicator_mpi.cpp parallel/composite_exchange_mpi.cpp)
+endif()
+if(STRATA_PARTITIONERS)
+  list(APPEND strata_left_out parallel/partitioners_off.cpp)
+else()
+  list(APPEND strata_left_out parallel/metis_partition.cpp)
+endif()
+if(STRATA_PARTITIONERS AND STRATA_MPI)
+  list(APPEND strata_left_out parallel/scotch_partition_off.cpp)
+else()
+  list(APPEND strata_left_out parallel/scotch_partition.cpp)
+endif()
+list(TRANSFORM strata_left_out PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/src/)
 set(STRATA_LIBRARIES)
 set(previous_layer)
 foreach(layer IN LISTS STRATA_LAYERS)
   file(GLOB layer_sources CONFIGURE_DEPENDS src/${layer}/*.cpp)
   set(sources)
+  list(REMOVE_ITEM layer_sources ${strata_left_out})
   foreach(source IN LISTS layer_sources)
     if(source MATCHES "_test\\.cpp$")
       list(APPEND STRATA_TEST_SOURCES_${layer} ${source})
@@ -75,10 +95,20 @@ target_link_libraries(strata_filters PRIVATE TBB::tbb)  # parallel_sort
 target_link_libraries(strata_render PRIVATE TBB::tbb nlohmann_json::nlohmann_json Freetype::Freetype)
 # parallel/: MPI is public (communicator.hpp includes mpi.h); the partitioners are private.
 # The partitioners are plain libraries (no imported targets); installed, strata-config.cmake
-# finds them again as strata::partitioners (cmake/strata-config.cmake.in).
-target_link_libraries(strata_parallel PUBLIC MPI::MPI_C PRIVATE TBB::tbb ZLIB::ZLIB $<BUILD_INTERFACE:strata_partitioners>
-                      $<INSTALL_INTERFACE:strata::partitioners>)
-target_compile_definitions(strata_parallel PUBLIC OMPI_SKIP_MPICXX=1)  # the C API only; no MPI C++ bindings
+# finds them again as strata::partitioners (cmake/strata-config.cmake.in). Without MPI,
+# STRATA_WITHOUT_MPI tells parallel/'s headers so, for this layer and those after it only:
+# the layers before it compile exactly as in a build with MPI (and share its ccache objects).
+if(STRATA_MPI)
+  target_link_libraries(strata_parallel PUBLIC MPI::MPI_C)
+  target_compile_definitions(strata_parallel PUBLIC OMPI_SKIP_MPICXX=1)  # the C API only; no MPI C++ bindings
+else()
+  target_compile_definitions(strata_parallel PUBLIC STRATA_WITHOUT_MPI=1)
+endif()
+target_link_libraries(strata_parallel PRIVATE TBB::tbb ZLIB::ZLIB)
+if(STRATA_PARTITIONERS)
+  target_link_libraries(strata_parallel PRIVATE $<BUILD_INTERFACE:strata_partitioners>
+                        $<INSTALL_INTERFACE:strata::partitioners>)
+endif()
 target_link_libraries(strata_insitu PRIVATE nlohmann_json::nlohmann_json)
 
 # `strata`: every layer, for the programs, tests and benchmarks that use them all.

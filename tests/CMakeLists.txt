@@ -1,3 +1,8 @@
+# The tests run mpiexec (the parallel layer at 2 to 5 ranks, the sessions, the package): a
+# serial build (STRATA_MPI=OFF) is checked from a build with MPI instead (package/serial).
+if(NOT STRATA_MPI)
+  message(FATAL_ERROR "The tests need MPI (STRATA_MPI=ON): configure a serial build with -DSTRATA_TESTS=OFF")
+endif()
 # One GoogleTest binary per layer, built from the *_test.cpp files beside the sources.
 # Each binary runs whole, split into GoogleTest shards (GTEST_TOTAL_SHARDS/GTEST_SHARD_INDEX)
 # that CTest runs side by side: a process per test case (gtest_discover_tests) cost more

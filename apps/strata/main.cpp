@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include <fmt/format.h>
@@ -28,7 +29,14 @@ std::unique_ptr<strata::ThreadLimit> share_of_cores() {
 
 int main(int argc, char** argv) {
   // MPI when launched by mpiexec (then every rank runs this same program); nothing otherwise.
-  strata::parallel::MpiSession mpi(&argc, &argv);
+  // (A build without MPI refuses to run as one of several ranks.)
+  std::optional<strata::parallel::MpiSession> mpi;
+  try {
+    mpi.emplace(&argc, &argv);
+  } catch (const strata::Error& e) {
+    fmt::print(stderr, "strata: {}\n", e.what());
+    return 2;
+  }
   CLI::App app{"strata: in-situ parallel visualization of large simulation grids"};
   app.set_version_flag("--version", std::string(STRATA_VERSION));
   app.require_subcommand(1);

@@ -83,9 +83,13 @@ SessionOptions SessionOptions::from_node(const Node& options) {
   for (const Node& n : options.children()) {
     const std::string& key = n.name();
     if (key == "mpi_comm") {
-      if (!n.is_int64())
-        fail("{}: expected the Fortran handle of a communicator (MPI_Comm_c2f), got {}", n.path(), n.kind_name());
-      o.comm = MPI_Comm_f2c(static_cast<MPI_Fint>(n.as_int64()));
+      if constexpr (!parallel::kBuiltWithMpi) {
+        fail("{}: strata was built without MPI (STRATA_MPI=OFF)", n.path());
+      } else {
+        if (!n.is_int64())
+          fail("{}: expected the Fortran handle of a communicator (MPI_Comm_c2f), got {}", n.path(), n.kind_name());
+        o.comm = parallel::native_comm_from_fortran(n.as_int64());
+      }
     } else if (key == "actions_file") {
       o.actions_file = option_string(n);
     } else if (key == "default_dir") {

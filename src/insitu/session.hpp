@@ -34,11 +34,10 @@
 #include <string>
 #include <vector>
 
-#include <mpi.h>
-
 #include "insitu/node.hpp"
 #include "insitu/steering.hpp"
 #include "mesh/mesh.hpp"
+#include "parallel/communicator.hpp"  // NativeComm: MPI_Comm, or a placeholder without MPI
 
 namespace strata::insitu {
 
@@ -60,7 +59,9 @@ struct Status {
 struct SessionOptions {
   enum class Exceptions { Catch, Forward };
 
-  std::optional<MPI_Comm> comm;   ///< the solver's communicator (duplicated); none: serial
+  /// The solver's communicator (duplicated); none: serial. A build without MPI
+  /// (STRATA_MPI=OFF) refuses one.
+  std::optional<parallel::NativeComm> comm;
   std::string actions_file;       ///< actions run by an execute() given none (JSON)
   std::string default_dir = ".";  ///< where images and extracts go (relative names)
   Exceptions exceptions = Exceptions::Catch;

@@ -19,6 +19,7 @@
 #include "parallel/distribute_interface.hpp"
 #include "parallel/migrate.hpp"
 #include "parallel/piece_codec.hpp"
+#include "parallel/partitioners.hpp"
 #include "parallel/scotch_partition.hpp"
 
 namespace strata::parallel {
@@ -327,6 +328,7 @@ TEST(Distribute, AdoptLocalCellsKeepsThePartition) {
 
 // PT-Scotch on a distributed mesh, then migration to its partition: the filters still match.
 TEST(Distribute, ScotchRepartitionAndMigrate) {
+  if (!scotch_available()) GTEST_SKIP() << "built without PT-Scotch (STRATA_PARTITIONERS=OFF or STRATA_MPI=OFF)";
   const auto comm = Communicator::world();
   for (Mesh (*make)() : {tet_box, hex_box}) {
     const Mesh global = make();
@@ -372,6 +374,7 @@ TEST(Distribute, ScotchRepartitionAndMigrate) {
 
 // Ranks without cells take part in adoption, PT-Scotch and migration.
 TEST(Distribute, EmptyRanksAdoptRepartitionAndMigrate) {
+  if (!scotch_available()) GTEST_SKIP() << "built without PT-Scotch (STRATA_PARTITIONERS=OFF or STRATA_MPI=OFF)";
   const auto comm = Communicator::world();
   mesh::BoxOptions o;
   o.shape = mesh::BoxShape::Hex;
@@ -396,6 +399,7 @@ TEST(Distribute, EmptyRanksAdoptRepartitionAndMigrate) {
 
 // A weight field missing on one (non-root) rank fails the parallel partition on every rank.
 TEST(Distribute, ScotchErrorOnOneRankReachesAll) {
+  if (!scotch_available()) GTEST_SKIP() << "built without PT-Scotch (STRATA_PARTITIONERS=OFF or STRATA_MPI=OFF)";
   const auto comm = Communicator::world();
   const Mesh global = tet_box();
   const Partition blocks = partition_mesh(global, opts(comm.size(), PartitionMethod::Blocks));

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "mesh/generate.hpp"
 #include "mesh/topology.hpp"
+#include "parallel/partitioners.hpp"
 #include "parallel/shell_partition.hpp"
 
 namespace strata::parallel {
@@ -43,6 +44,7 @@ mesh::Mesh tet_box(int n) {
 }
 
 TEST(Partition, MetisIsBalancedAndReportsTheEdgeCut) {
+  if (!metis_available()) GTEST_SKIP() << "built without METIS (STRATA_PARTITIONERS=OFF)";
   const mesh::Mesh box = tet_box(16);  // 20480 tetrahedra
   ASSERT_EQ(box.cell_count(), 20480u);
   for (int parts = 2; parts <= 5; ++parts) {
@@ -58,6 +60,7 @@ TEST(Partition, MetisIsBalancedAndReportsTheEdgeCut) {
 }
 
 TEST(Partition, OnePartAndMorePartsThanCells) {
+  if (!metis_available()) GTEST_SKIP() << "built without METIS (STRATA_PARTITIONERS=OFF)";
   mesh::BoxOptions o;
   o.shape = mesh::BoxShape::Hex;
   o.n = 2;
@@ -108,6 +111,7 @@ TEST(Partition, ShellByDiamondsAndSlabs) {
 }
 
 TEST(Partition, WeightsMovePartBoundaries) {
+  if (!metis_available()) GTEST_SKIP() << "built without METIS (STRATA_PARTITIONERS=OFF)";
   mesh::Mesh box = tet_box(12);
   // Cells in the lower x half cost ten times as much.
   std::vector<double> cost(box.cell_count());
@@ -148,6 +152,16 @@ TEST(Partition, BadOptionsAreRejected) {
   expect_error(box, opts(2, PartitionMethod::Auto, "neg"), "is -2 at cell 3 (weights must be finite and >= 0)");
   expect_error(box, opts(2, PartitionMethod::Shell), "the shell method needs a shell grid");
   EXPECT_THROW(partition_method_from_name("random"), Error);
+}
+
+// Without METIS the metis method refuses, naming itself and the build option, and auto
+// takes blocks for an unstructured mesh.
+TEST(Partition, MetisRefusesInABuildWithoutIt) {
+  if (metis_available()) GTEST_SKIP() << "built with METIS";
+  const mesh::Mesh box = tet_box(2);
+  expect_error(box, opts(2, PartitionMethod::Metis), "method 'metis' needs METIS");
+  expect_error(box, opts(2, PartitionMethod::Metis), "STRATA_PARTITIONERS=OFF");
+  EXPECT_EQ(partition_mesh(box, opts(2)).method, "blocks");
 }
 
 }  // namespace partition_test

@@ -13,6 +13,7 @@
 #include "core/timer.hpp"
 #include "mesh/topology.hpp"
 #include "parallel/distribute_interface.hpp"
+#include "parallel/partitioners.hpp"
 
 namespace strata::parallel {
 namespace {
@@ -29,6 +30,8 @@ void check(int status, const char* what) {
 }
 
 }  // namespace
+
+bool scotch_available() { return true; }
 
 Partition partition_distributed(const Communicator& comm, const LocalPiece& piece, const PartitionOptions& options) {
   // Local checks first, agreed, so that no rank is left waiting in a collective below.
