@@ -16,6 +16,17 @@ add_test(NAME c_api_doc_example_matches
                  ${CMAKE_CURRENT_SOURCE_DIR}/node_example.c)
 set_tests_properties(c_api_doc_example_matches PROPERTIES LABELS "insitu;c_api;docs")
 
+# A C solver without MPI: one process, a session without a communicator (a build without MPI
+# runs the same program from tests/package/serial_test.sh, also checking that mpi_comm is refused).
+add_executable(c_api_serial_session_example serial_session_example.c)
+set_target_properties(c_api_serial_session_example PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+                                                              LINKER_LANGUAGE CXX)
+target_link_libraries(c_api_serial_session_example PRIVATE strata_insitu strata_warnings m)
+add_test(NAME c_api_serial_session_example
+         COMMAND /bin/sh -c "rm -rf serial_out && $<TARGET_FILE:c_api_serial_session_example> serial_out"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(c_api_serial_session_example PROPERTIES LABELS "insitu;c_api")
+
 # The C solver of docs/insitu.md, instrumented with the session, under mpiexec on 2 ranks;
 # then its images and its extract series are where the page says.
 add_executable(c_api_session_example session_example.c)

@@ -17,3 +17,13 @@ add_test(NAME package_install
 # (COST: one of the longer tests, started early; see tests/interop.)
 set_tests_properties(package_install PROPERTIES LABELS "package;insitu;mpi" TIMEOUT 300 COST 20 PROCESSORS 2
                                                  ENVIRONMENT "${STRATA_MPI_ENV}")
+
+# A serial strata (STRATA_MPI=OFF, STRATA_PARTITIONERS=OFF) from the same source, built in a
+# sibling tree with this build's compiler, flags and ccache, then used: its CLI, its installed
+# package, a C and the C++ solver of docs/insitu.md (serial_test.sh). Mostly ccache hits.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" package_build_type)
+add_test(NAME package_serial_build
+         COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/serial_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_COMMAND} ${CMAKE_C_COMPILER} ${CMAKE_CXX_COMPILER} ${CMAKE_BUILD_TYPE}
+                 "${CMAKE_CXX_FLAGS_${package_build_type}}" ${STRATA_WERROR} ${STRATA_EXODUS})
+set_tests_properties(package_serial_build PROPERTIES LABELS "package;insitu" TIMEOUT 900 COST 20 PROCESSORS 2)

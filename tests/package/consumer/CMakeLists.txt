@@ -14,10 +14,16 @@ add_executable(c_example ${STRATA_EXAMPLES}/c_api/node_example.c)
 set_target_properties(c_example PROPERTIES C_STANDARD 11)
 target_link_libraries(c_example PRIVATE strata::strata)
 
-# The solvers of docs/insitu.md, instrumented with the Session: C (run under mpiexec) and C++.
-add_executable(c_session ${STRATA_EXAMPLES}/c_api/session_example.c)
-set_target_properties(c_session PROPERTIES C_STANDARD 11)
-target_link_libraries(c_session PRIVATE strata::strata m)
+# The solvers of docs/insitu.md, instrumented with the Session: C (run under mpiexec, where
+# strata has MPI: strata_HAS_MPI) and C++; and a C solver without MPI.
+if(strata_HAS_MPI)
+  add_executable(c_session ${STRATA_EXAMPLES}/c_api/session_example.c)
+  set_target_properties(c_session PROPERTIES C_STANDARD 11)
+  target_link_libraries(c_session PRIVATE strata::strata m)
+endif()
+add_executable(c_serial_session ${STRATA_EXAMPLES}/c_api/serial_session_example.c)
+set_target_properties(c_serial_session PROPERTIES C_STANDARD 11)
+target_link_libraries(c_serial_session PRIVATE strata::strata m)
 if(STRATA_DOC_EXAMPLES)
   add_executable(cpp_session ${STRATA_DOC_EXAMPLES}/insitu_session.cpp)
   target_compile_features(cpp_session PRIVATE cxx_std_20)
