@@ -1,7 +1,10 @@
 # The tests run mpiexec (the parallel layer at 2 to 5 ranks, the sessions, the package): a
-# serial build (STRATA_MPI=OFF) is checked from a build with MPI instead (package/serial).
+# serial build (STRATA_MPI=OFF) builds none, and is checked from a build with MPI instead
+# (package/serial_test.sh).
 if(NOT STRATA_MPI)
-  message(FATAL_ERROR "The tests need MPI (STRATA_MPI=ON): configure a serial build with -DSTRATA_TESTS=OFF")
+  message(WARNING "The tests need MPI: a build with STRATA_MPI=OFF builds none (configure it with -DSTRATA_TESTS=OFF "
+                  "to silence this); a build with MPI checks the serial one (test package_serial_build)")
+  return()
 endif()
 # One GoogleTest binary per layer, built from the *_test.cpp files beside the sources.
 # Each binary runs whole, split into GoogleTest shards (GTEST_TOTAL_SHARDS/GTEST_SHARD_INDEX)
