@@ -121,8 +121,16 @@ class ParallelRender(unittest.TestCase):
             got = self.render("pvtu", out, *args, ranks=ranks)
             self.assertEqual(differing(one, got)[0], 0, f"{ranks} ranks reading the pieces")
         # Repartitioned across 4 ranks with PT-Scotch (the pieces migrate): the same image.
-        got = self.render("pvtu_scotch", out, *args, "--partition-method", "scotch", ranks=4)
-        self.assertEqual(differing(one, got)[0], 0, "4 ranks after PT-Scotch")
+        # Without the partitioners every rank refuses, naming the method and the option.
+        if ARGS.partitioners == "ON":
+            got = self.render("pvtu_scotch", out, *args, "--partition-method", "scotch", ranks=4)
+            self.assertEqual(differing(one, got)[0], 0, "4 ranks after PT-Scotch")
+        else:
+            r = run("render", out, *args, "--partition-method", "scotch", "-o", work("scotch.png"), ranks=4,
+                    check=False)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn("method 'scotch' needs PT-Scotch", r.stderr)
+            self.assertIn("STRATA_PARTITIONERS=ON", r.stderr)
         # Surfaces coloured by the pieces' PartitionId: the same at 3 ranks as on one, and
         # not the plain (white) surface.
         colours = self.render("partition_colours", out, "--partition", "PartitionId")
@@ -188,5 +196,7 @@ if __name__ == "__main__":
     parser = argparse.ArgumentParser()
     parser.add_argument("--strata", required=True)
     parser.add_argument("--workdir", required=True)
+    parser.add_argument("--partitioners", choices=("ON", "OFF"), default="ON",
+                        help="whether strata was built with METIS and PT-Scotch (STRATA_PARTITIONERS)")
     ARGS, rest = parser.parse_known_args()
     unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)
