@@ -1,3 +1,11 @@
+# The tests run mpiexec (the parallel layer at 2 to 5 ranks, the sessions, the package): a
+# serial build (STRATA_MPI=OFF) builds none, and is checked from a build with MPI instead
+# (package/serial_test.sh).
+if(NOT STRATA_MPI)
+  message(WARNING "The tests need MPI: a build with STRATA_MPI=OFF builds none (configure it with -DSTRATA_TESTS=OFF "
+                  "to silence this); a build with MPI checks the serial one (test package_serial_build)")
+  return()
+endif()
 # One GoogleTest binary per layer, built from the *_test.cpp files beside the sources.
 # Each binary runs whole, split into GoogleTest shards (GTEST_TOTAL_SHARDS/GTEST_SHARD_INDEX)
 # that CTest runs side by side: a process per test case (gtest_discover_tests) cost more
