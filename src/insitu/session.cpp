@@ -17,6 +17,8 @@
 #include "insitu/distributed_render.hpp"
 #include "insitu/extracts.hpp"
 #include "insitu/sources.hpp"
+#include "io/png_writer.hpp"
+#include "parallel/distributed_png.hpp"
 #include "strata/strata.h"
 
 namespace strata::insitu {
@@ -361,11 +363,16 @@ void Session::State::render(const PlannedRender& planned) {
   } catch (const Error& e) {
     throw Error(fmt::format("{}: {}", planned.name, e.what()));
   }
+  // The PNG, encoded by every rank (parallel/distributed_png.hpp) and written by the root.
+  std::int64_t size[2] = {comm.is_root() ? frame.image.width() : 0, comm.is_root() ? frame.image.height() : 0};
+  comm.allreduce(size, parallel::ReduceOp::Max);
+  const std::vector<std::uint8_t> png = parallel::encode_png_distributed(
+      comm, comm.is_root() ? frame.image.color() : nullptr, static_cast<int>(size[0]), static_cast<int>(size[1]));
   parallel::collectively(comm, [&] {
     if (!comm.is_root()) return;
     const std::filesystem::path parent = std::filesystem::path(planned.file).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);
-    frame.image.write_png(planned.file);
+    io::write_png_bytes(planned.file, png);
   });
   if (comm.is_root()) step.images.push_back(planned.file);
   for (auto& w : frame.built.warnings) step.warnings.push_back(fmt::format("{}: {}", planned.name, w));

@@ -13,8 +13,6 @@
 namespace strata::io {
 namespace {
 
-constexpr int kBandRows = 64;  // rows deflated together; fixed, so the bytes are too
-
 void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(v >> shift));
 }
@@ -32,20 +30,14 @@ void put_chunk(std::vector<std::uint8_t>& out, const char* type, const std::uint
 
 // One band of rows, filtered ("sub": each byte less the same channel of the pixel to its
 // left) and raw-deflated; all but the last band end on a flush, so the bands join into one
-// deflate stream.
-struct Band {
-  std::vector<std::uint8_t> deflated;
-  uLong adler = 0;
-  std::size_t raw_bytes = 0;
-};
-
-Band deflate_band(const std::uint8_t* rgba, int width, int y0, int y1, bool last, const PngOptions& options) {
+// deflate stream. `rgba` points at row y0.
+PngBand deflate_band(const std::uint8_t* rgba, int width, int y0, int y1, bool last, const PngOptions& options) {
   const int channels = options.keep_alpha ? 4 : 3;
   const std::size_t w = static_cast<std::size_t>(width), row = 1 + w * static_cast<std::size_t>(channels);
   std::vector<std::uint8_t> raw(row * static_cast<std::size_t>(y1 - y0));
   for (int y = y0; y < y1; ++y) {
     std::uint8_t* out = raw.data() + row * static_cast<std::size_t>(y - y0);
-    const std::uint8_t* in = rgba + static_cast<std::size_t>(y) * w * 4;
+    const std::uint8_t* in = rgba + static_cast<std::size_t>(y - y0) * w * 4;
     out[0] = options.sub_filter ? 1 : 0;
     for (std::size_t x = 0; x < w; ++x)
       for (int c = 0; c < channels; ++c) {
@@ -54,9 +46,9 @@ Band deflate_band(const std::uint8_t* rgba, int width, int y0, int y1, bool last
             static_cast<std::uint8_t>(in[x * 4 + static_cast<std::size_t>(c)] - left);
       }
   }
-  Band band;
+  PngBand band;
   band.raw_bytes = raw.size();
-  band.adler = adler32(adler32(0, nullptr, 0), raw.data(), static_cast<uInt>(raw.size()));
+  band.adler = static_cast<std::uint32_t>(adler32(adler32(0, nullptr, 0), raw.data(), static_cast<uInt>(raw.size())));
   z_stream z{};
   const int strategy = options.run_length ? Z_RLE : Z_DEFAULT_STRATEGY;
   if (deflateInit2(&z, options.level, Z_DEFLATED, -15, 8, strategy) != Z_OK) fail("png: out of memory");
@@ -73,22 +65,39 @@ Band deflate_band(const std::uint8_t* rgba, int width, int y0, int y1, bool last
   return band;
 }
 
+void check_png(int width, int height, const PngOptions& options) {
+  if (width <= 0 || height <= 0) fail("png: image size {}x{} is empty", width, height);
+  if (options.level < 0 || options.level > 9) fail("png: zlib level {} is not in 0..9", options.level);
+}
+
 }  // namespace
 
 // Bands of rows are filtered and deflated in parallel, and their Adler-32 sums combined: the
 // encoding was most of a frame's cost to a solver (libpng deflates on one core).
-std::vector<std::uint8_t> encode_png(const std::uint8_t* rgba, int width, int height, const PngOptions& options) {
-  if (width <= 0 || height <= 0) fail("png: image size {}x{} is empty", width, height);
-  if (options.level < 0 || options.level > 9) fail("png: zlib level {} is not in 0..9", options.level);
-  const std::size_t bands = (static_cast<std::size_t>(height) + kBandRows - 1) / kBandRows;
-  std::vector<Band> band(bands);
+std::vector<PngBand> encode_png_bands(const std::uint8_t* rows, int width, int height, int y0, int y1,
+                                      const PngOptions& options) {
+  check_png(width, height, options);
+  if (y0 < 0 || y1 > height || y0 > y1 || y0 % kPngBandRows != 0 || (y1 % kPngBandRows != 0 && y1 != height))
+    fail("png: rows {}..{} of {} do not start and end on bands of {}", y0, y1, height, kPngBandRows);
+  const std::size_t bands = static_cast<std::size_t>((y1 - y0 + kPngBandRows - 1) / kPngBandRows);
+  std::vector<PngBand> band(bands);
+  const std::size_t row_bytes = static_cast<std::size_t>(width) * 4;
   for_each_task(bands, [&](std::size_t b) {
-    const int y0 = static_cast<int>(b) * kBandRows, y1 = std::min(height, y0 + kBandRows);
-    band[b] = deflate_band(rgba, width, y0, y1, b + 1 == bands, options);
+    const int first = y0 + static_cast<int>(b) * kPngBandRows, end = std::min(y1, first + kPngBandRows);
+    band[b] = deflate_band(rows + static_cast<std::size_t>(first - y0) * row_bytes, width, first, end, end == height,
+                           options);
   });
+  return band;
+}
+
+std::vector<std::uint8_t> join_png(const std::vector<PngBand>& bands, int width, int height,
+                                   const PngOptions& options) {
+  check_png(width, height, options);
+  if (bands.size() != static_cast<std::size_t>((height + kPngBandRows - 1) / kPngBandRows))
+    fail("png: {} bands for an image of {} rows", bands.size(), height);
   std::vector<std::uint8_t> idat = {0x78, 0x01};  // zlib header: deflate, 32 KiB window (no preset dictionary)
   uLong adler = adler32(0, nullptr, 0);
-  for (const Band& b : band) {
+  for (const PngBand& b : bands) {
     idat.insert(idat.end(), b.deflated.begin(), b.deflated.end());
     adler = adler32_combine(adler, b.adler, static_cast<z_off_t>(b.raw_bytes));
   }
@@ -105,8 +114,15 @@ std::vector<std::uint8_t> encode_png(const std::uint8_t* rgba, int width, int he
   return out;
 }
 
+std::vector<std::uint8_t> encode_png(const std::uint8_t* rgba, int width, int height, const PngOptions& options) {
+  return join_png(encode_png_bands(rgba, width, height, 0, height, options), width, height, options);
+}
+
 void write_png(const std::string& path, const std::uint8_t* rgba, int width, int height, const PngOptions& options) {
-  const std::vector<std::uint8_t> bytes = encode_png(rgba, width, height, options);
+  write_png_bytes(path, encode_png(rgba, width, height, options));
+}
+
+void write_png_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "wb"), std::fclose);
   if (!file) fail("{}: cannot open for writing: {}", path, std::strerror(errno));
   if (std::fwrite(bytes.data(), 1, bytes.size(), file.get()) != bytes.size())

@@ -24,8 +24,32 @@ struct PngOptions {
 /// Encodes width x height RGBA8 pixels, rows top to bottom; throws strata::Error on failure.
 std::vector<std::uint8_t> encode_png(const std::uint8_t* rgba, int width, int height, const PngOptions& options = {});
 
+/// Image rows are encoded in bands of this many (the last band of an image may be shorter):
+/// each band is filtered and deflated on its own, anywhere — on another thread, on another
+/// rank — and the bands join into one image (join_png) whose bytes do not depend on where
+/// they were made.
+inline constexpr int kPngBandRows = 64;
+
+struct PngBand {
+  std::vector<std::uint8_t> deflated;  ///< raw deflate, ending on a flush (the image's last: its end)
+  std::uint32_t adler = 1;             ///< Adler-32 of the filtered rows
+  std::uint64_t raw_bytes = 0;         ///< filtered bytes the band holds
+};
+
+/// The bands of image rows [y0, y1) of an image `height` rows tall; y0 and y1 are multiples
+/// of kPngBandRows (or height). `rows` points at row y0 (RGBA8, width pixels a row).
+/// In parallel over the bands.
+std::vector<PngBand> encode_png_bands(const std::uint8_t* rows, int width, int height, int y0, int y1,
+                                      const PngOptions& options = {});
+
+/// The PNG file of all of an image's bands, in row order.
+std::vector<std::uint8_t> join_png(const std::vector<PngBand>& bands, int width, int height,
+                                   const PngOptions& options = {});
+
 /// Writes the encoded image to `path`; the error names the file.
 void write_png(const std::string& path, const std::uint8_t* rgba, int width, int height,
                const PngOptions& options = {});
+/// Writes an image encoded already (encode_png, join_png) to `path`; the error names the file.
+void write_png_bytes(const std::string& path, const std::vector<std::uint8_t>& png);
 
 }  // namespace strata::io
