@@ -4,12 +4,16 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <memory>
+#include <mutex>
+#include <tuple>
 #include <utility>
 
 #include <fmt/format.h>
 
 #include "core/error.hpp"
 #include "mesh/cell_geometry.hpp"
+#include "mesh/cell_interpolation.hpp"
 
 namespace strata::mesh {
 // (a named namespace: unity builds join this layer's files, whose anonymous ones are one)
@@ -31,8 +35,15 @@ constexpr std::array kNonlinearTypes{
     NonlinearType{30, "quadratic linear quad", 6, CellShape::Quad},
     NonlinearType{31, "quadratic linear wedge", 12, CellShape::Wedge},
     NonlinearType{32, "biquadratic quadratic wedge", 18, CellShape::Wedge},
+    NonlinearType{33, "biquadratic quadratic hexahedron", 24, CellShape::Hexahedron},
     NonlinearType{34, "biquadratic triangle", 7, CellShape::Triangle},
     NonlinearType{kVtkPolyhedron, "polyhedron", 0, CellShape::Tetra},
+    NonlinearType{kVtkLagrangeCurve, "Lagrange curve", -1, CellShape::Line},
+    NonlinearType{kVtkLagrangeTriangle, "Lagrange triangle", -1, CellShape::Triangle},
+    NonlinearType{kVtkLagrangeQuadrilateral, "Lagrange quadrilateral", -1, CellShape::Quad},
+    NonlinearType{kVtkLagrangeTetra, "Lagrange tetra", -1, CellShape::Tetra},
+    NonlinearType{kVtkLagrangeHexahedron, "Lagrange hexahedron", -1, CellShape::Hexahedron},
+    NonlinearType{kVtkLagrangeWedge, "Lagrange wedge", -1, CellShape::Wedge},
 };
 
 // ---- Building blocks ------------------------------------------------------------------
@@ -202,6 +213,14 @@ Layout layout_of(std::uint8_t vtk_type) {
           {{0, 0.5, 0.5}, {1, 0.5, 0.5}, {0.5, 0, 0.5}, {0.5, 1, 0.5}, {0.5, 0.5, 0}, {0.5, 0.5, 1}, {0.5, 0.5, 0.5}});
       return {p, {}, lattice_hexahedra()};
     }
+    case 33: {  // HEX20 and the centres of its four side faces; the bottom, top and centre added
+      auto p = hex20();
+      p.insert(p.end(), {{0, 0.5, 0.5}, {1, 0.5, 0.5}, {0.5, 0, 0.5}, {0.5, 1, 0.5}});
+      return {p,
+              {face_centre({0, 1, 2, 3}, {8, 9, 10, 11}), face_centre({4, 5, 6, 7}, {12, 13, 14, 15}),
+               face_centre({16, 17, 18, 19}, {20, 21, 22, 23})},
+              lattice_hexahedra()};
+    }
     case 26:
       return {wedge15(),
               {face_centre({0, 1, 4, 3}, {6, 13, 9, 12}), face_centre({1, 2, 5, 4}, {7, 14, 10, 13}),
@@ -273,7 +292,7 @@ CellSplit lattice_split(const Layout& layout, CellShape parent) {
 const CellSplit& lattice_table(std::uint8_t vtk_type) {
   static const std::map<std::uint8_t, CellSplit> tables = [] {
     std::map<std::uint8_t, CellSplit> t;
-    for (std::uint8_t type : {21, 22, 23, 25, 26, 28, 29, 30, 31, 32})
+    for (std::uint8_t type : {21, 22, 23, 25, 26, 28, 29, 30, 31, 32, 33})
       t[type] = lattice_split(layout_of(type), nonlinear_type(type)->corner_shape);
     return t;
   }();
@@ -288,9 +307,13 @@ const CellSplit& lattice_table(std::uint8_t vtk_type) {
 constexpr std::array<std::array<std::int32_t, 6>, 3> kTetraDiagonals = {
     {{4, 9, 5, 6, 7, 8}, {5, 7, 4, 6, 9, 8}, {6, 8, 4, 5, 9, 7}}};
 
+std::vector<Vec3d> tetra10() {
+  return {{0, 0, 0},     {1, 0, 0},   {0, 1, 0},   {0, 0, 1},     {0.5, 0, 0},
+          {0.5, 0.5, 0}, {0, 0.5, 0}, {0, 0, 0.5}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+}
+
 CellSplit tetra_table(int diagonal) {
-  const std::vector<Vec3d> params = {{0, 0, 0},     {1, 0, 0},   {0, 1, 0},   {0, 0, 1},     {0.5, 0, 0},
-                                     {0.5, 0.5, 0}, {0, 0.5, 0}, {0, 0, 0.5}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+  const std::vector<Vec3d> params = tetra10();
   CellSplit split;
   for (const auto& t :
        std::array<std::array<std::int32_t, 4>, 4>{{{0, 4, 6, 7}, {4, 1, 5, 8}, {6, 5, 2, 9}, {7, 8, 9, 3}}})
@@ -316,11 +339,14 @@ int shortest_tetra_diagonal(std::span<const Vec3d> nodes) {
 
 // PYRAMID13 (as vtkQuadraticPyramid): the base centre is added; four pyramids on the base,
 // one under the apex, one upside down between them, and four tets in the gaps.
+std::vector<Vec3d> pyramid13() {
+  return {{0, 0, 0},   {1, 0, 0},   {1, 1, 0},   {0, 1, 0},         {0.5, 0.5, 1},     {0.5, 0, 0},       {1, 0.5, 0},
+          {0.5, 1, 0}, {0, 0.5, 0}, {0.25, 0.25, 0.5}, {0.75, 0.25, 0.5}, {0.75, 0.75, 0.5}, {0.25, 0.75, 0.5}};
+}
+
 CellSplit pyramid_table() {
-  const std::vector<Vec3d> params = {{0, 0, 0},         {1, 0, 0},         {1, 1, 0},         {0, 1, 0},
-                                     {0.5, 0.5, 1},     {0.5, 0, 0},       {1, 0.5, 0},       {0.5, 1, 0},
-                                     {0, 0.5, 0},       {0.25, 0.25, 0.5}, {0.75, 0.25, 0.5}, {0.75, 0.75, 0.5},
-                                     {0.25, 0.75, 0.5}, {0.5, 0.5, 0}};
+  std::vector<Vec3d> params = pyramid13();
+  params.push_back({0.5, 0.5, 0});  // the base centre it adds
   CellSplit split;
   add_point(split, std::array<std::int32_t, 8>{0, 1, 2, 3, 5, 6, 7, 8},
             std::array{-0.25, -0.25, -0.25, -0.25, 0.5, 0.5, 0.5, 0.5});
@@ -410,6 +436,174 @@ void split_polyhedron(std::span<const Vec3d> nodes, std::span<const std::int32_t
                                                 static_cast<std::size_t>(out.ref_begin[c + 1] - out.ref_begin[c])));
 }
 
+
+// ---- Lagrange cells --------------------------------------------------------------------
+
+// The level-1 split of a Lagrange cell: the linear cells of its lattice, on its nodes.
+CellSplit lagrange_table(std::uint8_t vtk_type, const LagrangeDegrees& degrees) {
+  const std::vector<LatticePoint> lattice = lagrange_lattice(vtk_type, degrees);
+  std::map<LatticePoint, std::int32_t> index;
+  std::vector<Vec3d> params;
+  for (std::size_t k = 0; k < lattice.size(); ++k) {
+    index[lattice[k]] = static_cast<std::int32_t>(k);
+    params.push_back(lagrange_parametric(degrees, lattice[k]));
+  }
+  CellSplit split;
+  std::vector<std::int32_t> refs;
+  for (const auto& [shape, points] : lagrange_sub_grid(vtk_type, degrees)) {
+    refs.clear();
+    for (const LatticePoint& p : points) refs.push_back(index.at(p));
+    add_cell(split, shape, refs);
+  }
+  orient(split, params, nonlinear_type(vtk_type)->corner_shape);
+  return split;
+}
+
+// ---- Levels above 1 --------------------------------------------------------------------
+
+// A linear cell in its parent's parametric space.
+struct ParametricCell {
+  CellShape shape;
+  std::vector<Vec3d> vertices;
+};
+
+// The quadratic type whose level-1 split halves a linear cell of a shape, with the edges
+// its mid-edge nodes sit on, in VTK's order.
+struct HalvingRule {
+  std::uint8_t quadratic_type;
+  std::vector<std::array<std::size_t, 2>> mid_edges;
+};
+
+const HalvingRule& halving_rule(CellShape shape) {
+  static const std::map<CellShape, HalvingRule> rules = {
+      {CellShape::Line, {21, {{0, 1}}}},
+      {CellShape::Triangle, {22, {{0, 1}, {1, 2}, {2, 0}}}},
+      {CellShape::Quad, {23, {{0, 1}, {1, 2}, {2, 3}, {3, 0}}}},
+      {CellShape::Tetra, {24, {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}}}},
+      {CellShape::Hexahedron,
+       {25, {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}}},
+      {CellShape::Wedge, {26, {{0, 1}, {1, 2}, {2, 0}, {3, 4}, {4, 5}, {5, 3}, {0, 3}, {1, 4}, {2, 5}}}},
+      {CellShape::Pyramid, {27, {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {0, 4}, {1, 4}, {2, 4}, {3, 4}}}},
+  };
+  return rules.at(shape);
+}
+
+// The cells of `split`, of a cell whose nodes sit at `params`, with their vertices at the
+// nodes' parameters or the added points' (weighted sums of those).
+std::vector<ParametricCell> parametric_cells(const CellSplit& split, std::vector<Vec3d> params) {
+  const std::size_t node_count = params.size();
+  for (std::size_t k = 0; k < split.added_count(); ++k) {
+    Vec3d p{};
+    for (auto w = static_cast<std::size_t>(split.added_begin[k]); w < static_cast<std::size_t>(split.added_begin[k + 1]);
+         ++w)
+      p += params[static_cast<std::size_t>(split.nodes[w])] * split.weights[w];
+    params.push_back(p);
+  }
+  std::vector<ParametricCell> cells;
+  for (std::size_t c = 0; c < split.cell_count(); ++c) {
+    ParametricCell cell{split.shapes[c], {}};
+    for (auto r = static_cast<std::size_t>(split.ref_begin[c]); r < static_cast<std::size_t>(split.ref_begin[c + 1]); ++r)
+      cell.vertices.push_back(params[static_cast<std::size_t>(split.refs[r])]);
+    cells.push_back(std::move(cell));
+  }
+  (void)node_count;
+  return cells;
+}
+
+// Halves `cell` once: the level-1 split of the quadratic cell of its shape, edges straight.
+void halve(const ParametricCell& cell, std::vector<ParametricCell>& out) {
+  const HalvingRule& rule = halving_rule(cell.shape);
+  std::vector<Vec3d> nodes = cell.vertices;
+  for (const auto& [a, b] : rule.mid_edges) nodes.push_back((cell.vertices[a] + cell.vertices[b]) * 0.5);
+  CellSplit scratch;
+  const CellSplit& split = cell_split(*nonlinear_type(rule.quadratic_type), 1, nodes, {}, {}, scratch);
+  for (ParametricCell& c : parametric_cells(split, nodes)) out.push_back(std::move(c));
+}
+
+// True when parametric point `p` lies on the boundary of the reference cell of `shape`.
+bool on_boundary(CellShape shape, const Vec3d& p) {
+  auto zero = [](double v) { return std::abs(v) < 1e-9; };
+  auto one = [](double v) { return std::abs(v - 1) < 1e-9; };
+  switch (shape) {
+    case CellShape::Line: return zero(p.x) || one(p.x);
+    case CellShape::Triangle: return zero(p.x) || zero(p.y) || one(p.x + p.y);
+    case CellShape::Quad: return zero(p.x) || one(p.x) || zero(p.y) || one(p.y);
+    case CellShape::Tetra: return zero(p.x) || zero(p.y) || zero(p.z) || one(p.x + p.y + p.z);
+    case CellShape::Wedge: return zero(p.x) || zero(p.y) || one(p.x + p.y) || zero(p.z) || one(p.z);
+    default: return zero(p.x) || one(p.x) || zero(p.y) || one(p.y) || zero(p.z) || one(p.z);
+  }
+}
+
+// The split at `level` > 1 of a cell whose level-1 split is `level1`: its cells halved
+// level - 1 times in parametric space, every point that is no node added with the weights
+// of `interpolation` there, rounded to 2^-40 (so that the cells on either side of a face
+// weight its points alike) and those that round to 0 left out.
+CellSplit refined_table(const CellSplit& level1, const CellInterpolation& interpolation, CellShape parent, int level) {
+  const std::span<const Vec3d> node_params = interpolation.nodes();
+  std::vector<ParametricCell> cells = parametric_cells(level1, {node_params.begin(), node_params.end()});
+  for (int l = 1; l < level; ++l) {
+    std::vector<ParametricCell> next;
+    next.reserve(cells.size() * 8);
+    for (const ParametricCell& c : cells) halve(c, next);
+    cells = std::move(next);
+  }
+  using Key = std::array<std::int64_t, 3>;
+  auto key = [](const Vec3d& p) { return Key{std::llround(p.x * 1e9), std::llround(p.y * 1e9), std::llround(p.z * 1e9)}; };
+  std::map<Key, std::int32_t> ref_at;
+  const auto node_count = static_cast<std::int32_t>(node_params.size());
+  for (std::int32_t k = 0; k < node_count; ++k) ref_at[key(node_params[static_cast<std::size_t>(k)])] = k;
+  std::vector<Vec3d> params(node_params.begin(), node_params.end());
+  CellSplit split;
+  std::vector<double> weights(node_params.size()), kept;
+  std::vector<std::int32_t> nodes, refs;
+  for (const ParametricCell& c : cells) {
+    refs.clear();
+    for (const Vec3d& p : c.vertices) {
+      const auto [at, inserted] = ref_at.try_emplace(key(p), static_cast<std::int32_t>(params.size()));
+      if (inserted) {
+        interpolation.weights(p, weights);
+        nodes.clear(), kept.clear();
+        for (std::size_t n = 0; n < weights.size(); ++n) {
+          const double w = std::ldexp(static_cast<double>(std::llround(std::ldexp(weights[n], 40))), -40);
+          if (w != 0) nodes.push_back(static_cast<std::int32_t>(n)), kept.push_back(w);
+        }
+        add_point(split, nodes, kept);
+        split.shared.push_back(on_boundary(parent, p) ? 1 : 0);
+        params.push_back(p);
+      }
+      refs.push_back(at->second);
+    }
+    add_cell(split, c.shape, refs);
+  }
+  orient(split, params, parent);
+  return split;
+}
+
+// The split of a type at a level (and, for the quadratic tet, a diagonal), built anew.
+CellSplit build_table(const NonlinearType& type, int level, int diagonal, const LagrangeDegrees& degrees) {
+  if (level <= 0) {
+    std::array<std::int32_t, kMaxCellVertices> corners{};
+    const int n = vertex_count(type.corner_shape);
+    for (int k = 0; k < n; ++k) corners[static_cast<std::size_t>(k)] = k;
+    CellSplit split;
+    add_cell(split, type.corner_shape, std::span<const std::int32_t>(corners.data(), static_cast<std::size_t>(n)));
+    return split;
+  }
+  if (level == 1) {
+    if (is_lagrange(type.vtk_type)) return lagrange_table(type.vtk_type, degrees);
+    switch (type.vtk_type) {
+      case 24: return tetra_table(diagonal);
+      case 27: return pyramid_table();
+      case 34: return triangle7_table();
+      default: return lattice_table(type.vtk_type);
+    }
+  }
+  const CellInterpolation* interpolation = CellInterpolation::of(type.vtk_type, degrees);
+  const CellSplit level1 = build_table(type, 1, diagonal, degrees);
+  if (!interpolation) return level1;  // (the quadratic pyramid)
+  return refined_table(level1, *interpolation, type.corner_shape, level);
+}
+
 }  // namespace
 }  // namespace nonlinear_cells_detail
 
@@ -420,6 +614,7 @@ void CellSplit::clear() {
   shapes.clear();
   ref_begin.assign(1, 0);
   refs.clear();
+  shared.clear();
 }
 
 const NonlinearType* nonlinear_type(std::uint8_t vtk_type) {
@@ -428,47 +623,50 @@ const NonlinearType* nonlinear_type(std::uint8_t vtk_type) {
   return nullptr;
 }
 
+const CellSplit& cell_split(const NonlinearType& type, int level, std::span<const Vec3d> nodes,
+                            std::span<const std::int32_t> faces, const LagrangeDegrees& degrees, CellSplit& scratch) {
+  if (type.vtk_type == kVtkPolyhedron) {
+    scratch.clear();
+    nonlinear_cells_detail::split_polyhedron(nodes, faces, scratch);
+    return scratch;
+  }
+  const bool prism = type.vtk_type == 15 || type.vtk_type == 16;
+  level = prism ? 0 : std::clamp(level, 0, kMaxSubdivision);
+  const int diagonal = type.vtk_type == 24 && level >= 1 ? nonlinear_cells_detail::shortest_tetra_diagonal(nodes) : 0;
+  const LagrangeDegrees key_degrees = is_lagrange(type.vtk_type) ? degrees : LagrangeDegrees{};
+  // Built once per key, kept for the program's life. Recursive: a table above level 1
+  // halves its cells with the level-1 tables of the linear shapes.
+  static std::recursive_mutex mutex;
+  static std::map<std::tuple<std::uint8_t, int, int, LagrangeDegrees>, std::unique_ptr<CellSplit>> tables;
+  const std::lock_guard lock(mutex);
+  const auto key = std::tuple{type.vtk_type, level, diagonal, key_degrees};
+  if (const auto at = tables.find(key); at != tables.end()) return *at->second;
+  CellSplit table;
+  if (prism)
+    nonlinear_cells_detail::split_prism(type.vtk_type == 15 ? 5 : 6, table);
+  else
+    table = nonlinear_cells_detail::build_table(type, level, diagonal, key_degrees);
+  return *tables.emplace(key, std::make_unique<CellSplit>(std::move(table))).first->second;
+}
+
 void split_cell(const NonlinearType& type, int level, std::span<const Vec3d> nodes, std::span<const std::int32_t> faces,
-                CellSplit& out) {
-  out.clear();
-  switch (type.vtk_type) {
-    case 15:
-      return nonlinear_cells_detail::split_prism(5, out);
-    case 16:
-      return nonlinear_cells_detail::split_prism(6, out);
-    case kVtkPolyhedron:
-      return nonlinear_cells_detail::split_polyhedron(nodes, faces, out);
-    default:
-      break;
-  }
-  if (level <= 0) {
-    std::array<std::int32_t, kMaxCellVertices> corners{};
-    const int n = vertex_count(type.corner_shape);
-    for (int k = 0; k < n; ++k) corners[static_cast<std::size_t>(k)] = k;
-    return nonlinear_cells_detail::add_cell(out, type.corner_shape,
-                                            std::span<const std::int32_t>(corners.data(), static_cast<std::size_t>(n)));
-  }
-  switch (type.vtk_type) {
-    case 24: {
-      static const std::array<CellSplit, 3> tables = {nonlinear_cells_detail::tetra_table(0),
-                                                      nonlinear_cells_detail::tetra_table(1),
-                                                      nonlinear_cells_detail::tetra_table(2)};
-      out = tables[static_cast<std::size_t>(nonlinear_cells_detail::shortest_tetra_diagonal(nodes))];
-      return;
-    }
-    case 27: {
-      static const CellSplit table = nonlinear_cells_detail::pyramid_table();
-      out = table;
-      return;
-    }
+                CellSplit& out, const LagrangeDegrees& degrees) {
+  CellSplit scratch;
+  const CellSplit& split = cell_split(type, level, nodes, faces, degrees, scratch);
+  out = &split == &scratch ? std::move(scratch) : split;
+}
+
+std::vector<Vec3d> nonlinear_parametric_nodes(std::uint8_t vtk_type) {
+  using namespace nonlinear_cells_detail;
+  switch (vtk_type) {
+    case 24: return tetra10();
+    case 27: return pyramid13();
     case 34: {
-      static const CellSplit table = nonlinear_cells_detail::triangle7_table();
-      out = table;
-      return;
+      std::vector<Vec3d> p = kTri6;
+      p.push_back({1.0 / 3, 1.0 / 3, 0});
+      return p;
     }
-    default:
-      out = nonlinear_cells_detail::lattice_table(type.vtk_type);
-      return;
+    default: return nonlinear_type(vtk_type) ? layout_of(vtk_type).params : std::vector<Vec3d>{};
   }
 }
 

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "mesh/cell_geometry.hpp"
+#include "mesh/lagrange_cells.hpp"
 
 namespace strata::mesh {
 namespace nonlinear_cells_test {
@@ -45,6 +46,8 @@ std::vector<Vec3d> parametric_nodes(std::uint8_t type) {
               {0.5, 0.5, 0}, {0, 0.5, 0}, {0, 0, 0.5}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
     case 25:
       return hex20;
+    case 33:
+      return plus(hex20, {{0, 0.5, 0.5}, {1, 0.5, 0.5}, {0.5, 0, 0.5}, {0.5, 1, 0.5}});
     case 29:
       return plus(
           hex20,
@@ -127,11 +130,11 @@ double expected_measure(std::uint8_t type, std::span<const Vec3d> nodes) {
   return cell_measure(t.corner_shape, nodes.first(static_cast<std::size_t>(vertex_count(t.corner_shape))));
 }
 
-const std::vector<std::uint8_t> kTypes = {15, 16, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 34};
+const std::vector<std::uint8_t> kTypes = {15, 16, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34};
 
-TEST(NonlinearCells, StraightCellsKeepTheirMeasureAndOrientationAtBothLevels) {
+TEST(NonlinearCells, StraightCellsKeepTheirMeasureAndOrientationAtEveryLevel) {
   for (std::uint8_t type : kTypes) {
-    for (int level : {0, 1}) {
+    for (int level : {0, 1, 2, 3}) {
       SCOPED_TRACE(::testing::Message() << "type " << int(type) << " level " << level);
       std::vector<Vec3d> nodes = parametric_nodes(type);
       ASSERT_EQ(static_cast<int>(nodes.size()), nonlinear_type(type)->nodes);
@@ -153,7 +156,8 @@ TEST(NonlinearCells, StraightCellsKeepTheirMeasureAndOrientationAtBothLevels) {
 TEST(NonlinearCells, LevelOneSplitsAsParaViewDoes) {
   const std::map<std::uint8_t, std::size_t> cells = {{21, 2}, {22, 4},  {23, 4}, {24, 8}, {25, 8},
                                                      {26, 8}, {27, 10}, {28, 4}, {29, 8}, {30, 2},
-                                                     {31, 4}, {32, 8},  {34, 6}, {15, 5}, {16, 6}};
+                                                     {31, 4}, {32, 8},  {33, 8}, {34, 6}, {15, 5},
+                                                     {16, 6}};
   for (const auto& [type, count] : cells) {
     CellSplit split;
     split_cell(*nonlinear_type(type), 1, parametric_nodes(type), {}, split);
@@ -162,7 +166,7 @@ TEST(NonlinearCells, LevelOneSplitsAsParaViewDoes) {
 }
 
 TEST(NonlinearCells, AddedPointsInterpolateQuadraticFieldsExactly) {
-  for (std::uint8_t type : {22, 23, 24, 25, 26, 27, 28, 29, 31, 32}) {
+  for (std::uint8_t type : {22, 23, 24, 25, 26, 27, 28, 29, 31, 32, 33}) {
     SCOPED_TRACE(::testing::Message() << "type " << int(type));
     std::vector<Vec3d> nodes = parametric_nodes(type);
     for (Vec3d& p : nodes) p = affine(p);
@@ -266,6 +270,103 @@ TEST(NonlinearCells, OpenPolyhedraAreNamedWithTheEdgeThatIsOpen) {
   EXPECT_NE(polyhedron_problem(std::vector<std::int32_t>{4, 2, 0, 1}, kCubeIds).find("3 at least"), std::string::npos);
   EXPECT_NE(polyhedron_problem(std::vector<std::int32_t>{4, 3, 0, 1, 9}, kCubeIds).find("not among"),
             std::string::npos);
+}
+
+
+TEST(NonlinearCells, EachLevelAboveOneHalvesTheSubCellsAgain) {
+  // (cells of one type at levels 1..4: 3D 8 times more per level, 2D 4, 1D 2; the pyramid
+  // has no shape functions here and stays at level 1)
+  const std::map<std::uint8_t, std::size_t> growth = {{21, 2}, {22, 4}, {23, 4}, {24, 8}, {25, 8},
+                                                      {26, 8}, {27, 1}, {29, 8}, {33, 8}, {34, 4}};
+  for (const auto& [type, factor] : growth) {
+    CellSplit split;
+    split_cell(*nonlinear_type(type), 1, parametric_nodes(type), {}, split);
+    std::size_t expected = split.cell_count();
+    for (int level = 2; level <= kMaxSubdivision + 1; ++level) {
+      split_cell(*nonlinear_type(type), level, parametric_nodes(type), {}, split);
+      if (level <= kMaxSubdivision) expected *= factor;
+      EXPECT_EQ(split.cell_count(), expected) << "type " << int(type) << " level " << level;
+    }
+  }
+  // A quadratic tet at level 2: 64 tets on the 35 points of an order-4 lattice.
+  CellSplit split;
+  split_cell(*nonlinear_type(24), 2, parametric_nodes(24), {}, split);
+  EXPECT_EQ(split.cell_count(), 64u);
+  EXPECT_EQ(split.added_count() + 10, 35u);
+}
+
+TEST(NonlinearCells, PointsAddedAboveLevelOneFollowTheShapeFunctions) {
+  for (std::uint8_t type : {21, 22, 23, 24, 25, 26, 28, 29, 30, 31, 32, 33, 34}) {
+    SCOPED_TRACE(::testing::Message() << "type " << int(type));
+    std::vector<Vec3d> nodes = parametric_nodes(type);
+    for (Vec3d& p : nodes) p = affine(p);
+    CellSplit split;
+    split_cell(*nonlinear_type(type), 3, nodes, {}, split);
+    ASSERT_EQ(split.shared.size(), split.added_count());
+    const Resolved r = resolve(split, nodes, quadratic);
+    for (std::size_t k = nodes.size(); k < r.points.size(); ++k) {
+      double sum = 0;
+      for (auto w = split.added_begin[k - nodes.size()]; w < split.added_begin[k - nodes.size() + 1]; ++w)
+        sum += split.weights[w];
+      EXPECT_NEAR(sum, 1, 1e-10);
+      if (type != 30 && type != 31) {
+        EXPECT_NEAR(r.values[k], quadratic(r.points[k]), 1e-9);
+      }
+    }
+  }
+}
+
+// A Lagrange cell's nodes at its lattice's parametric points.
+std::vector<Vec3d> lagrange_nodes(std::uint8_t type, const LagrangeDegrees& degrees) {
+  std::vector<Vec3d> nodes;
+  for (const LatticePoint& p : lagrange_lattice(type, degrees)) nodes.push_back(lagrange_parametric(degrees, p));
+  return nodes;
+}
+
+double cubic(const Vec3d& p) { return 1 + p.x * p.x * p.x - 2 * p.x * p.y * p.y + p.z * p.z * p.z + p.x * p.y * p.z; }
+
+TEST(NonlinearCells, LagrangeCellsSplitIntoTheLinearCellsOfTheirLattice) {
+  struct Case {
+    std::uint8_t type;
+    LagrangeDegrees degrees;
+    std::size_t cells;  // at level 1
+    int growth;         // per level above
+  };
+  const std::vector<Case> cases = {
+      {kVtkLagrangeCurve, {3, 0, 0}, 3, 2},           {kVtkLagrangeTriangle, {3, 3, 0}, 9, 4},
+      {kVtkLagrangeQuadrilateral, {3, 2, 0}, 6, 4},   {kVtkLagrangeTetra, {3, 3, 3}, 27, 8},
+      {kVtkLagrangeTetra, {4, 4, 4}, 64, 8},          {kVtkLagrangeHexahedron, {2, 3, 4}, 24, 8},
+      {kVtkLagrangeHexahedron, {3, 3, 3}, 27, 8},     {kVtkLagrangeWedge, {3, 3, 2}, 18, 8},
+      {kVtkLagrangeWedge, {2, 2, 2}, 8, 8},
+  };
+  for (const Case& c : cases) {
+    for (int level : {0, 1, 2}) {
+      SCOPED_TRACE(::testing::Message() << "type " << int(c.type) << " level " << level);
+      std::vector<Vec3d> nodes = lagrange_nodes(c.type, c.degrees);
+      for (Vec3d& p : nodes) p = affine(p);
+      CellSplit split;
+      split_cell(*nonlinear_type(c.type), level, nodes, {}, split, c.degrees);
+      EXPECT_EQ(split.cell_count(), level == 0 ? 1 : level == 1 ? c.cells : c.cells * c.growth);
+      if (level == 1) {
+        EXPECT_EQ(split.added_count(), 0u);  // on its own nodes
+      }
+      const CellShape corner = nonlinear_type(c.type)->corner_shape;
+      const double expected =
+          cell_measure(corner, std::span<const Vec3d>(nodes).first(static_cast<std::size_t>(vertex_count(corner))));
+      const Resolved r = resolve(split, nodes, cubic);
+      double sum = 0;
+      for (double m : measures(split, r)) {
+        sum += m;
+        EXPECT_GT(m * expected, 0) << "a sub-cell is inside out or flat";
+      }
+      EXPECT_NEAR(sum, expected, 1e-9 * std::abs(expected));
+      // Order 3 and up reproduce a cubic field (in the affine image's coordinates too,
+      // which are affine in the parametric ones).
+      if (c.degrees[0] >= 3 && (c.type == kVtkLagrangeTetra || c.type == kVtkLagrangeTriangle)) {
+        for (std::size_t k = nodes.size(); k < r.points.size(); ++k) EXPECT_NEAR(r.values[k], cubic(r.points[k]), 1e-9);
+      }
+    }
+  }
 }
 
 }  // namespace nonlinear_cells_test
