@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "io/read_options.hpp"
+#include "mesh/nonlinear_cells.hpp"
 
 namespace strata::cli {
 
@@ -12,9 +13,9 @@ namespace strata::cli {
 /// default, as ParaView opens them) to `cmd` (io::ReadOptions).
 inline void add_read_options(CLI::App* cmd, io::ReadOptions& o) {
   cmd->add_option("--subdivision", o.subdivision,
-                  "Nonlinear subdivision level of quadratic cells, as ParaView's: 0 (their corners) or 1 (the "
-                  "linear cells between their nodes)")
-      ->check(CLI::Range(0, 1))
+                  "Nonlinear subdivision level of quadratic and Lagrange cells, as ParaView's: 0 (their corners), 1 "
+                  "(the linear cells between their nodes), up to 4 (each level halves those again)")
+      ->check(CLI::Range(0, mesh::kMaxSubdivision))
       ->capture_default_str();
   CLI::Option* step =
       cmd->add_option("--step", o.step, "Time step to read, from 0 (.pvd series, Exodus; default: the first)");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -17,22 +18,38 @@ namespace {
 
 using mesh::CellShape;
 
-// The points a tessellation adds: point k is the sum of weights[w] * point[ids[w]] for w in
-// [begin[k], begin[k + 1]) (global point ids of the input).
-struct AddedPoints {
-  std::vector<std::int64_t> begin{0};
-  std::vector<std::int64_t> ids;
-  std::vector<double> weights;
-  std::size_t size() const { return begin.size() - 1; }
+// The points a tessellation adds: point k is added point added[k].k of the split
+// added[k].split of input cell added[k].cell, a weighted sum of that cell's points. (A
+// reference, not the sum's terms, so that a level-4 cell of 27 nodes costs its points 24
+// bytes each rather than 27 weights.)
+struct AddedPoint {
+  const mesh::CellSplit* split;
+  std::int64_t cell;
+  std::int32_t k;
 };
 
-struct IdsHash {
-  std::size_t operator()(const std::vector<std::int64_t>& ids) const {
-    std::size_t h = ids.size();
-    for (std::int64_t id : ids) h ^= std::hash<std::int64_t>()(id) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-    return h;
+// Added point `point`'s terms (input point id, weight), sorted by id: the same sum in the
+// same order wherever the point is made, so that pieces of a .pvtu that add it on their
+// shared wall get the very same coordinates (and weld).
+void point_terms(const AddedPoint& point, const CellArrays& cells, std::vector<std::pair<std::int64_t, double>>& out) {
+  out.clear();
+  const mesh::CellSplit& split = *point.split;
+  const std::int64_t* ids = cells.connectivity.data() + cells.offsets[static_cast<std::size_t>(point.cell)];
+  const auto k = static_cast<std::size_t>(point.k);
+  for (auto w = static_cast<std::size_t>(split.added_begin[k]); w < static_cast<std::size_t>(split.added_begin[k + 1]);
+       ++w)
+    if (split.weights[w] != 0) out.emplace_back(ids[split.nodes[w]], split.weights[w]);
+  std::sort(out.begin(), out.end());
+}
+
+std::uint64_t terms_hash(const std::vector<std::pair<std::int64_t, double>>& terms) {
+  std::uint64_t h = terms.size();
+  for (const auto& [id, weight] : terms) {
+    h ^= std::hash<std::int64_t>()(id) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+    h ^= std::hash<double>()(weight) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
   }
-};
+  return h;
+}
 
 std::string_view type_name(std::uint8_t code) {
   if (const mesh::NonlinearType* type = mesh::nonlinear_type(code)) return type->name;
@@ -51,20 +68,20 @@ std::vector<Vec3d> coordinates(const DataArray& points) {
 
 // `data` (one tuple per input point) followed by a tuple per added point, of the same
 // element type: weighted sums, rounded for integer types.
-DataArray extend(const DataArray& data, const AddedPoints& added) {
+DataArray extend(const DataArray& data, const std::vector<AddedPoint>& added, const CellArrays& cells) {
   return data.visit([&](auto view) {
     using T = typename decltype(view)::value_type;
     const auto nc = static_cast<std::size_t>(view.components());
     std::vector<T> out((view.size() + added.size()) * nc);
     for (std::size_t i = 0; i < view.size(); ++i)
       for (std::size_t c = 0; c < nc; ++c) out[i * nc + c] = view(i, static_cast<int>(c));
+    std::vector<std::pair<std::int64_t, double>> terms;
     for (std::size_t k = 0; k < added.size(); ++k) {
+      point_terms(added[k], cells, terms);
       for (std::size_t c = 0; c < nc; ++c) {
         double sum = 0;
-        for (auto w = added.begin[k]; w < added.begin[k + 1]; ++w)
-          sum += added.weights[static_cast<std::size_t>(w)] *
-                 static_cast<double>(
-                     view(static_cast<std::size_t>(added.ids[static_cast<std::size_t>(w)]), static_cast<int>(c)));
+        for (const auto& [id, weight] : terms)
+          sum += weight * static_cast<double>(view(static_cast<std::size_t>(id), static_cast<int>(c)));
         if constexpr (std::is_integral_v<T>) sum = std::round(sum);
         out[(view.size() + k) * nc + c] = static_cast<T>(sum);
       }
@@ -75,15 +92,16 @@ DataArray extend(const DataArray& data, const AddedPoints& added) {
 
 class Tessellator {
  public:
-  Tessellator(const DataArray& points, const PolyhedronFaces& faces, int level, std::string_view context)
-      : xyz_(coordinates(points)), faces_(faces), level_(level), context_(context) {}
+  Tessellator(const DataArray& points, const CellArrays& cells, const PolyhedronFaces& faces,
+              const DataArray* degrees, int level, std::string_view context)
+      : xyz_(coordinates(points)), cells_(cells), faces_(faces), degrees_(degrees), level_(level), context_(context) {}
 
   /// Adds the linear cells of input cell `cell` (VTK type `code`, point ids `ids`).
   void add(std::size_t cell, std::uint8_t code, std::span<const std::int64_t> ids);
 
   CellArrays out;
   std::vector<std::size_t> origin;  // per output cell: its input cell
-  AddedPoints added;
+  std::vector<AddedPoint> added;
   std::uint64_t split_cells = 0, linear_cells = 0;
 
  private:
@@ -94,19 +112,38 @@ class Tessellator {
   }
   void check_ids(std::size_t cell, std::uint8_t code, std::span<const std::int64_t> ids) const;
   std::span<const std::int32_t> local_faces(std::size_t cell, std::uint8_t code, std::span<const std::int64_t> ids);
-  std::int64_t added_point(std::span<const std::int64_t> ids, std::size_t k);
+  mesh::LagrangeDegrees lagrange_degrees(std::size_t cell, std::uint8_t code, std::size_t nodes) const;
+  std::int64_t added_point(const mesh::CellSplit& split, std::size_t cell, std::size_t k);
 
   std::vector<Vec3d> xyz_;
+  const CellArrays& cells_;
   const PolyhedronFaces& faces_;
+  const DataArray* degrees_;  // the cells' HigherOrderDegrees, or null
   int level_;
   std::string_view context_;
-  mesh::CellSplit split_;
+  mesh::CellSplit scratch_;
+  std::deque<mesh::CellSplit> owned_;  // the splits made for one cell (polyhedra), which added points refer to
   std::vector<Vec3d> nodes_;
   std::vector<std::int32_t> local_;
-  std::vector<std::int64_t> key_;
-  std::vector<std::pair<std::int64_t, double>> terms_;
-  std::unordered_map<std::vector<std::int64_t>, std::int64_t, IdsHash> merged_;
+  std::vector<std::pair<std::int64_t, double>> terms_, other_;
+  // Added points that other cells may add too, by the hash of their terms.
+  std::unordered_multimap<std::uint64_t, std::int64_t> merged_;
 };
+
+// A Lagrange cell's degrees, from the file's HigherOrderDegrees or its point count.
+mesh::LagrangeDegrees Tessellator::lagrange_degrees(std::size_t cell, std::uint8_t code, std::size_t nodes) const {
+  std::array<double, 3> given{};
+  if (degrees_) {
+    degrees_->visit([&](auto view) {
+      for (int c = 0; c < 3; ++c) given[static_cast<std::size_t>(c)] = static_cast<double>(view(cell, c));
+    });
+  }
+  mesh::LagrangeDegrees degrees{};
+  const std::string problem =
+      mesh::lagrange_degrees(code, static_cast<std::int64_t>(nodes), degrees_ ? given.data() : nullptr, degrees);
+  if (!problem.empty()) fail_cell(cell, code, "{}", problem);
+  return degrees;
+}
 
 void Tessellator::check_ids(std::size_t cell, std::uint8_t code, std::span<const std::int64_t> ids) const {
   for (std::size_t k = 0; k < ids.size(); ++k)
@@ -144,29 +181,23 @@ std::span<const std::int32_t> Tessellator::local_faces(std::size_t cell, std::ui
   return local_;
 }
 
-// The output point for added point k of the current split, merged with any earlier one
-// made from the same input points.
-std::int64_t Tessellator::added_point(std::span<const std::int64_t> ids, std::size_t k) {
-  key_.clear();
-  for (auto w = split_.added_begin[k]; w < split_.added_begin[k + 1]; ++w)
-    if (split_.weights[static_cast<std::size_t>(w)] != 0)
-      key_.push_back(ids[static_cast<std::size_t>(split_.nodes[static_cast<std::size_t>(w)])]);
-  std::sort(key_.begin(), key_.end());
+// The output point for added point k of `split` (input cell `cell`), merged with any
+// earlier one made from the same input points with the same weights.
+std::int64_t Tessellator::added_point(const mesh::CellSplit& split, std::size_t cell, std::size_t k) {
   const auto next = static_cast<std::int64_t>(xyz_.size() + added.size());
-  const auto [at, inserted] = merged_.try_emplace(key_, next);
-  if (!inserted) return at->second;
-  // By point id: the same sum in the same order wherever the point is made, so that pieces
-  // of a .pvtu that add it on their shared wall get the very same coordinates (and weld).
-  terms_.clear();
-  for (auto w = split_.added_begin[k]; w < split_.added_begin[k + 1]; ++w)
-    terms_.emplace_back(ids[static_cast<std::size_t>(split_.nodes[static_cast<std::size_t>(w)])],
-                        split_.weights[static_cast<std::size_t>(w)]);
-  std::sort(terms_.begin(), terms_.end());
-  for (const auto& [id, weight] : terms_) {
-    added.ids.push_back(id);
-    added.weights.push_back(weight);
+  const AddedPoint point{&split, static_cast<std::int64_t>(cell), static_cast<std::int32_t>(k)};
+  if (!split.shared.empty() && split.shared[k] == 0) {  // inside the cell: no other cell adds it
+    added.push_back(point);
+    return next;
   }
-  added.begin.push_back(static_cast<std::int64_t>(added.ids.size()));
+  point_terms(point, cells_, terms_);
+  const std::uint64_t hash = terms_hash(terms_);
+  for (auto [at, end] = merged_.equal_range(hash); at != end; ++at) {
+    point_terms(added[static_cast<std::size_t>(at->second - static_cast<std::int64_t>(xyz_.size()))], cells_, other_);
+    if (other_ == terms_) return at->second;
+  }
+  merged_.emplace(hash, next);
+  added.push_back(point);
   return next;
 }
 
@@ -184,32 +215,39 @@ void Tessellator::add(std::size_t cell, std::uint8_t code, std::span<const std::
     origin.push_back(cell);
     return;
   }
-  if (type->nodes != 0 && static_cast<int>(ids.size()) != type->nodes)
+  if (type->nodes > 0 && static_cast<int>(ids.size()) != type->nodes)
     fail_cell(cell, code, "it has {} point ids (a {} has {})", ids.size(), type->name, type->nodes);
   if (type->nodes == 0 && ids.size() < 4) fail_cell(cell, code, "it has {} points (4 at least)", ids.size());
+  const mesh::LagrangeDegrees degrees =
+      type->nodes < 0 ? lagrange_degrees(cell, code, ids.size()) : mesh::LagrangeDegrees{};
   check_ids(cell, code, ids);
   std::span<const std::int32_t> faces;
   if (code == mesh::kVtkPolyhedron) faces = local_faces(cell, code, ids);
   nodes_.clear();
   for (std::int64_t id : ids) nodes_.push_back(xyz_[static_cast<std::size_t>(id)]);
-  mesh::split_cell(*type, level_, nodes_, faces, split_);
+  const mesh::CellSplit* split = &mesh::cell_split(*type, level_, nodes_, faces, degrees, scratch_);
+  if (split == &scratch_) {  // made for this cell: kept while added points refer to it
+    owned_.push_back(std::move(scratch_));
+    scratch_ = {};
+    split = &owned_.back();
+  }
   const auto node_count = static_cast<std::int32_t>(ids.size());
-  std::vector<std::int64_t> added_ids(split_.added_count());
-  for (std::size_t k = 0; k < added_ids.size(); ++k) added_ids[k] = added_point(ids, k);
+  std::vector<std::int64_t> added_ids(split->added_count());
+  for (std::size_t k = 0; k < added_ids.size(); ++k) added_ids[k] = added_point(*split, cell, k);
   std::array<std::int64_t, mesh::kMaxCellVertices> vertices{};
-  for (std::size_t c = 0; c < split_.cell_count(); ++c) {
-    const auto begin = static_cast<std::size_t>(split_.ref_begin[c]);
-    const auto count = static_cast<std::size_t>(split_.ref_begin[c + 1]) - begin;
+  for (std::size_t c = 0; c < split->cell_count(); ++c) {
+    const auto begin = static_cast<std::size_t>(split->ref_begin[c]);
+    const auto count = static_cast<std::size_t>(split->ref_begin[c + 1]) - begin;
     for (std::size_t v = 0; v < count; ++v) {
-      const std::int32_t ref = split_.refs[begin + v];
+      const std::int32_t ref = split->refs[begin + v];
       vertices[v] =
           ref < node_count ? ids[static_cast<std::size_t>(ref)] : added_ids[static_cast<std::size_t>(ref - node_count)];
     }
-    out.add(split_.shapes[c], std::span<const std::int64_t>(vertices.data(), count));
+    out.add(split->shapes[c], std::span<const std::int64_t>(vertices.data(), count));
     origin.push_back(cell);
   }
   ++split_cells;
-  linear_cells += split_.cell_count();
+  linear_cells += split->cell_count();
 }
 
 }  // namespace
@@ -222,7 +260,12 @@ bool has_nonlinear_cells(std::span<const std::uint8_t> vtk_types) {
 
 Tessellation tessellate_cells(DataArray points, CellArrays&& cells, const PolyhedronFaces& faces,
                               std::vector<mesh::Field> fields, int level, std::string_view context) {
-  cell_tessellation_detail::Tessellator t(points, faces, level, context);
+  const DataArray* degrees = nullptr;  // VTK's HigherOrderDegrees cell array, when the file has one
+  for (const mesh::Field& field : fields)
+    if (field.association == mesh::Association::Cell && field.name == "HigherOrderDegrees" &&
+        field.data.components() == 3 && field.data.size() == cells.size())
+      degrees = &field.data;
+  cell_tessellation_detail::Tessellator t(points, cells, faces, degrees, level, context);
   t.out.offsets.reserve(cells.size() + 1);
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const auto begin = static_cast<std::size_t>(cells.offsets[i]);
@@ -234,19 +277,20 @@ Tessellation tessellate_cells(DataArray points, CellArrays&& cells, const Polyhe
   result.linear_cells = t.linear_cells;
   const bool same_cells = t.origin.size() == cells.size();
   for (mesh::Field& field : fields) {
+    if (&field.data == degrees) continue;  // (it describes cells that are no more)
     if (field.association == mesh::Association::Point)
-      field.data = cell_tessellation_detail::extend(field.data, t.added);
+      field.data = cell_tessellation_detail::extend(field.data, t.added, cells);
     if (field.association == mesh::Association::Cell && !same_cells) field.data = gather_tuples(field.data, t.origin);
     result.fields.push_back(std::move(field));
   }
-  result.cells = make_unstructured(cell_tessellation_detail::extend(points, t.added), std::move(t.out));
+  result.cells = make_unstructured(cell_tessellation_detail::extend(points, t.added, cells), std::move(t.out));
   result.cells.verify(context);
   return result;
 }
 
 std::string tessellation_warning(std::string_view file, std::uint64_t split, std::uint64_t produced, int level) {
   return fmt::format("{}: {} nonlinear or polyhedral cell{} tessellated into {} linear cells (subdivision level {})",
-                     file, split, split == 1 ? "" : "s", produced, std::clamp(level, 0, 1));
+                     file, split, split == 1 ? "" : "s", produced, std::clamp(level, 0, mesh::kMaxSubdivision));
 }
 
 }  // namespace strata::io

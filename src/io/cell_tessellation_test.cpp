@@ -8,6 +8,7 @@
 #include "io/owned_array.hpp"
 #include "io/vtu_test_support.hpp"
 #include "mesh/cell_geometry.hpp"
+#include "mesh/lagrange_cells.hpp"
 #include "mesh/topology.hpp"
 
 namespace strata::io {
@@ -176,6 +177,60 @@ TEST(CellTessellation, BadCellsAreNamed) {
   expect_error(with(42, {0, 1, 2, 3}), "it is not closed: the edge between its points", open);
   PolyhedronFaces stranger{{0, 0, 17}, {4, 3, 0, 2, 1, 3, 0, 1, 3, 3, 1, 2, 3, 3, 2, 0, 9}};
   expect_error(with(42, {0, 1, 2, 3}), "face 3 names point 9, which is not among the cell's points", stranger);
+}
+
+TEST(CellTessellation, HigherLevelsStayConformingAndInterpolateWithTheShapeFunctions) {
+  for (int level : {2, 3}) {
+    SCOPED_TRACE(::testing::Message() << "level " << level);
+    TwoHexes t = two_hexes();
+    const std::size_t nodes = t.xyz.size() / 3;
+    std::vector<double> f;
+    for (std::size_t i = 0; i < nodes; ++i) f.push_back(quadratic(t.xyz[3 * i], t.xyz[3 * i + 1], t.xyz[3 * i + 2]));
+    std::vector<mesh::Field> fields = {{"f", Association::Point, owned_array(f)}};
+    Tessellation out = tessellate_cells(owned_array(t.xyz, 3), std::move(t.cells), {}, fields, level, "two.vtu");
+    const std::size_t per_axis = std::size_t{1} << level;  // sub-hexes along a cell's edge
+    EXPECT_EQ(out.linear_cells, 2 * per_axis * per_axis * per_axis);
+    const mesh::Mesh m = as_mesh(std::move(out));
+    // the lattice of 2n x n x n sub-hexes: the shared face's points once
+    EXPECT_EQ(m.point_count(), (2 * per_axis + 1) * (per_axis + 1) * (per_axis + 1));
+    EXPECT_EQ(mesh::exposed_faces(m).size(), 2 * per_axis * per_axis * 5);
+    EXPECT_NEAR(boundary_area(m), 2 * (2 + 2 + 1), 1e-9);
+    const auto& points = std::get<mesh::UnstructuredMesh>(m.geometry()).points();
+    const DataArray& fv = m.fields().get("f").data;
+    for (std::size_t i = nodes; i < m.point_count(); ++i)
+      EXPECT_NEAR(fv.as_double(i), quadratic(points.as_double(i, 0), points.as_double(i, 1), points.as_double(i, 2)),
+                  1e-9)
+          << i;
+  }
+}
+
+TEST(CellTessellation, LagrangeCellsTakeTheirDegreesFromTheFileOrTheirCount) {
+  // A Lagrange quadrilateral of degrees (3, 1): 8 nodes, 3 quads; HigherOrderDegrees says so.
+  const std::vector<double> xyz = {0, 0, 0, 3, 0, 0, 3, 1, 0, 0, 1, 0, 1, 0, 0, 2, 0, 0, 1, 1, 0, 2, 1, 0};
+  auto read = [&](std::vector<double> degrees, std::size_t ids) {
+    CellArrays cells;
+    std::vector<std::int64_t> v(ids);
+    for (std::size_t k = 0; k < ids; ++k) v[k] = static_cast<std::int64_t>(k);
+    cells.add_vtk(mesh::kVtkLagrangeQuadrilateral, v);
+    std::vector<mesh::Field> fields;
+    if (!degrees.empty()) fields.push_back({"HigherOrderDegrees", Association::Cell, owned_array(degrees, 3)});
+    return tessellate_cells(owned_array(xyz, 3), std::move(cells), {}, std::move(fields), 1, "lagrange.vtu");
+  };
+  const Tessellation out = read({3, 1, 1}, 8);
+  EXPECT_EQ(out.linear_cells, 3u);
+  EXPECT_TRUE(out.fields.empty());  // (HigherOrderDegrees describes the cells that were split)
+  const std::vector<std::pair<std::vector<double>, std::string>> bad = {
+      {{}, "lagrange.vtu: cell 0 (Lagrange quadrilateral): it has 8 points, which no order gives"},
+      {{2, 2, 1}, "lagrange.vtu: cell 0 (Lagrange quadrilateral): it has 8 points, but its HigherOrderDegrees (2, 2, 1)"},
+      {{0, 8, 1}, "lagrange.vtu: cell 0 (Lagrange quadrilateral): its HigherOrderDegrees are (0, 8, 1)"}};
+  for (const auto& [degrees, needle] : bad) {
+    try {
+      read(degrees, 8);
+      ADD_FAILURE() << "no error; expected " << needle;
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(needle, 0), 0u) << e.what();
+    }
+  }
 }
 
 TEST(CellTessellation, VtuPolyhedraComeWithTheirFaces) {

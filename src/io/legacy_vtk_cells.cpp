@@ -169,7 +169,7 @@ void read_cell_types(HybridInput& in, CellArrays& cells) {
                                                    : nullptr;
         if (nonlinear) {
           const std::int64_t nodes = cells.offsets[i + 1] - cells.offsets[i];
-          if (nodes != nonlinear->nodes)
+          if (nonlinear->nodes > 0 && nodes != nonlinear->nodes)  // (a Lagrange cell's count: by its order, checked later)
             in.error_at(pos, "cell {} is a {} but has {} point ids (a {} has {})", i, nonlinear->name, nodes,
                         nonlinear->name, nonlinear->nodes);
           cells.shapes.push_back(static_cast<std::uint8_t>(type));

@@ -18,10 +18,11 @@ struct ReadOptions {
   /// with `step`.
   std::optional<double> time;
   /// ParaView's nonlinear subdivision level: how finely cells that strata cannot hold as they
-  /// are (quadratic cells, 5- and 6-sided prisms, polyhedra) are tessellated into linear ones.
-  /// 0: a quadratic cell becomes its corner cell; 1 (the default, as ParaView's): the linear
-  /// cells between its nodes (mesh/nonlinear_cells.hpp). Prisms and polyhedra are split
-  /// exactly at every level; levels above 1 read as 1.
+  /// are (quadratic and Lagrange cells, 5- and 6-sided prisms, polyhedra) are tessellated
+  /// into linear ones. 0: a quadratic cell becomes its corner cell; 1 (the default, as
+  /// ParaView's): the linear cells between its nodes; each level above halves those again,
+  /// up to 4, ParaView's highest (mesh/nonlinear_cells.hpp; higher levels read as 4).
+  /// Prisms and polyhedra are split exactly at every level.
   int subdivision = 1;
   /// Receives each warning (e.g. "curved edges drawn straight"), without a prefix. Unset:
   /// warnings are printed on stderr as "strata: warning: ...".
