@@ -48,6 +48,10 @@ std::string_view vtk_type_name(std::int64_t type) {
       return "quadratic pyramid";
     case 42:
       return "polyhedron";
+    case 74:
+      return "Lagrange pyramid, which VTK 9.1 has no class for";
+    case 75: case 76: case 77: case 78: case 79: case 80:
+      return "Bezier cell";
     default:
       return "unknown";
   }

@@ -139,8 +139,8 @@ std::vector<std::array<LatticePoint, 3>> lattice_triangles(int n, int k) {
 }
 
 // An order-n tetrahedron's lattice: the tet at each lattice cube's corner, the octahedron
-// beyond it cut along its diagonal from (i+1, j, k) to (i, j+1, k+1) into four, and the
-// upside-down tet beyond that.
+// beyond it cut into four along its diagonal from (i, j+1, k) to (i+1, j, k+1) (VTK's
+// choice, vtkHigherOrderTetra's first linearization), and the upside-down tet beyond that.
 void lattice_tetrahedra(int n, SubGrid& out) {
   for (int k = 0; k < n; ++k)
     for (int j = 0; j + k < n; ++j)
@@ -148,8 +148,8 @@ void lattice_tetrahedra(int n, SubGrid& out) {
         const int s = i + j + k;
         out.push_back({CellShape::Tetra, {{i, j, k}, {i + 1, j, k}, {i, j + 1, k}, {i, j, k + 1}}});
         if (s + 2 <= n) {
-          const LatticePoint a{i + 1, j, k}, a2{i, j + 1, k + 1};
-          const std::array<LatticePoint, 4> ring = {{{i, j + 1, k}, {i, j, k + 1}, {i + 1, j, k + 1}, {i + 1, j + 1, k}}};
+          const LatticePoint a{i, j + 1, k}, a2{i + 1, j, k + 1};
+          const std::array<LatticePoint, 4> ring = {{{i + 1, j, k}, {i, j, k + 1}, {i, j + 1, k + 1}, {i + 1, j + 1, k}}};
           for (std::size_t m = 0; m < 4; ++m) out.push_back({CellShape::Tetra, {a, a2, ring[m], ring[(m + 1) % 4]}});
         }
         if (s + 3 <= n)

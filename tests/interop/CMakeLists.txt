@@ -53,6 +53,17 @@ add_test(NAME interop_nonlinear COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_
                                         ${STRATA_NONLINEAR_INTEROP_ARGS})
 set_tests_properties(interop_nonlinear PROPERTIES LABELS interop TIMEOUT 300)
 
+# Lagrange cells (VTK types 68-73, HigherOrderDegrees), the biquadratic-quadratic hexahedron
+# (33) and subdivision levels 2-4 made with VTK, against VTK's surface at the same level and
+# the analytic areas of a spherical shell mapped by Lagrange hexahedra of orders 2 and 3;
+# bad cells exit 2 naming the file and the cell. In three parts, to keep each short.
+foreach(part IN ITEMS blocks sphere levels)
+  add_test(NAME interop_lagrange_${part}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lagrange_interop.py --strata $<TARGET_FILE:strata_cli>
+                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/lagrange_${part} --part ${part})
+  set_tests_properties(interop_lagrange_${part} PROPERTIES LABELS interop TIMEOUT 300)
+endforeach()
+
 # VTK's structured datasets (.vti/.vts/.vtr, their parallel forms and legacy forms), .vtm
 # multiblocks, .pvd series and image voxels, written by VTK and read by strata: counts,
 # arrays and ranges equal VTK's, boundary areas within 0.5 %, bad files exit 2.

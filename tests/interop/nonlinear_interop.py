@@ -175,11 +175,11 @@ def strata(args, *command, expect=0):
     return r
 
 
-def vtk_measure(grid, two_d):
-    """VTK's boundary at nonlinear subdivision 1: area (3D cells) or length (2D cells)."""
+def vtk_measure(grid, two_d, level=1):
+    """VTK's boundary at nonlinear subdivision `level`: area (3D cells) or length (2D cells)."""
     surface = vtk.vtkDataSetSurfaceFilter()
     surface.SetInputData(grid)
-    surface.SetNonlinearSubdivisionLevel(1)
+    surface.SetNonlinearSubdivisionLevel(level)
     if two_d:
         edges = vtk.vtkFeatureEdges()
         edges.SetInputConnection(surface.GetOutputPort())
@@ -220,16 +220,22 @@ def close(what, ours, theirs, tolerance):
 
 
 def check(args, path, grid, expected_cells, tolerance, two_d=False, reference=None, contoured="distance",
-          contour_grid=None):
+          contour_grid=None, level=1, expected_points=None, vtk_min_volume=None):
     """Compares strata on `path` with VTK on `grid` (the same cells; `reference` for .vtk/.e
-    files that VTK reads itself)."""
-    name = os.path.basename(path)
-    r = strata(args, "info", "--json", path)
+    files that VTK reads itself) at subdivision `level` (contours at level 1 only: VTK's
+    contour filter does not subdivide). Every sub-cell's volume must be positive, or equal
+    `vtk_min_volume` at the least (the smallest of VTK's own linear sub-cells, where the
+    cells' curvature turns some inside out)."""
+    name = os.path.basename(path) + ("" if level == 1 else f" (level {level})")
+    path_args = [path] if level == 1 else ["--subdivision", str(level), path]
+    r = strata(args, "info", "--json", *path_args)
     if r is None:
         return
     info = json.loads(r.stdout)
     if info["cells"] != expected_cells:
         FAILURES.append(f"{name}: {info['cells']} cells, expected {expected_cells}")
+    if expected_points is not None and info["points"] != expected_points:
+        FAILURES.append(f"{name}: {info['points']} points, expected {expected_points}")
     if "tessellated into" not in r.stderr:
         FAILURES.append(f"{name}: no tessellation warning: {r.stderr!r}")
     fields = {f["name"]: f for f in info["fields"]}
@@ -245,17 +251,20 @@ def check(args, path, grid, expected_cells, tolerance, two_d=False, reference=No
     if "cell_number" in fields and fields["cell_number"]["range"] != [0, grid.GetNumberOfCells() - 1]:
         FAILURES.append(f"{name}: cell_number range {fields['cell_number']['range']}")
     if not two_d:  # every sub-cell in VTK's orientation
-        q = strata(args, "quality", "--json", "--metric", "volume", path)
-        if q is not None and json.loads(q.stdout)["metrics"][0]["min"] <= 0:
-            FAILURES.append(f"{name}: a cell of volume {json.loads(q.stdout)['metrics'][0]['min']} <= 0")
-    b = strata(args, "boundary", "--json", path)
+        q = strata(args, "quality", "--json", "--metric", "volume", *path_args)
+        smallest = json.loads(q.stdout)["metrics"][0]["min"] if q is not None else 1
+        if vtk_min_volume is not None and abs(smallest - vtk_min_volume) > 1e-9 + 1e-3 * abs(vtk_min_volume):
+            FAILURES.append(f"{name}: the smallest sub-cell's volume is {smallest}, VTK's {vtk_min_volume}")
+        elif vtk_min_volume is None and smallest <= 0:
+            FAILURES.append(f"{name}: a cell of volume {smallest} <= 0")
+    b = strata(args, "boundary", "--json", *path_args)
     c_value = sum(data.GetArray(contoured).GetRange()) / 2
-    c = strata(args, "contour", "--json", "--field", contoured, "--values", str(c_value), path)
+    c = strata(args, "contour", "--json", "--field", contoured, "--values", str(c_value), *path_args)
     if b is None or c is None:
         return
     key = "length" if two_d else "area"
-    ok = close(f"{name} boundary {key}", json.loads(b.stdout)[key], vtk_measure(grid, two_d), tolerance)
-    if not two_d:  # (strata's contour makes isosurfaces of 3D cells only)
+    ok = close(f"{name} boundary {key}", json.loads(b.stdout)[key], vtk_measure(grid, two_d, level), tolerance)
+    if not two_d and level == 1:  # (strata's contour makes isosurfaces of 3D cells only)
         ok &= close(f"{name} contour area", json.loads(c.stdout)["area"], vtk_contour(contour_grid or grid, contoured, c_value),
                     tolerance)
     print(f"{name}: {info['cells']} cells, {info['points']} points, boundary {key} "
