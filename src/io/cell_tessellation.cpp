@@ -28,10 +28,16 @@ struct AddedPoint {
   std::int32_t k;
 };
 
-// Added point `point`'s terms (input point id, weight), sorted by id: the same sum in the
-// same order wherever the point is made, so that pieces of a .pvtu that add it on their
-// shared wall get the very same coordinates (and weld).
-void point_terms(const AddedPoint& point, const CellArrays& cells, std::vector<std::pair<std::int64_t, double>>& out) {
+bool is_shared(const AddedPoint& point) {
+  return point.split->shared.empty() || point.split->shared[static_cast<std::size_t>(point.k)] != 0;
+}
+
+// Added point `point`'s terms (input point id, weight). A point that other cells may add
+// too gets them sorted by id: the same sum in the same order wherever the point is made,
+// so that pieces of a .pvtu that add it on their shared wall get the very same
+// coordinates (and weld).
+void point_terms(const AddedPoint& point, const CellArrays& cells, std::vector<std::pair<std::int64_t, double>>& out,
+                 bool sort = true) {
   out.clear();
   const mesh::CellSplit& split = *point.split;
   const std::int64_t* ids = cells.connectivity.data() + cells.offsets[static_cast<std::size_t>(point.cell)];
@@ -39,14 +45,16 @@ void point_terms(const AddedPoint& point, const CellArrays& cells, std::vector<s
   for (auto w = static_cast<std::size_t>(split.added_begin[k]); w < static_cast<std::size_t>(split.added_begin[k + 1]);
        ++w)
     if (split.weights[w] != 0) out.emplace_back(ids[split.nodes[w]], split.weights[w]);
-  std::sort(out.begin(), out.end());
+  if (sort && is_shared(point)) std::sort(out.begin(), out.end());
 }
 
+// A hash of terms in any order (a sum of the terms' hashes).
 std::uint64_t terms_hash(const std::vector<std::pair<std::int64_t, double>>& terms) {
   std::uint64_t h = terms.size();
   for (const auto& [id, weight] : terms) {
-    h ^= std::hash<std::int64_t>()(id) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-    h ^= std::hash<double>()(weight) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+    std::uint64_t x = static_cast<std::uint64_t>(id) * 0x9e3779b97f4a7c15ULL ^ std::hash<double>()(weight);
+    x ^= x >> 31, x *= 0xbf58476d1ce4e5b9ULL, x ^= x >> 27;
+    h += x;
   }
   return h;
 }
@@ -190,9 +198,11 @@ std::int64_t Tessellator::added_point(const mesh::CellSplit& split, std::size_t 
     added.push_back(point);
     return next;
   }
-  point_terms(point, cells_, terms_);
+  point_terms(point, cells_, terms_, false);  // (sorted only to compare with a candidate)
   const std::uint64_t hash = terms_hash(terms_);
+  bool sorted = false;
   for (auto [at, end] = merged_.equal_range(hash); at != end; ++at) {
+    if (!sorted) std::sort(terms_.begin(), terms_.end()), sorted = true;
     point_terms(added[static_cast<std::size_t>(at->second - static_cast<std::int64_t>(xyz_.size()))], cells_, other_);
     if (other_ == terms_) return at->second;
   }
