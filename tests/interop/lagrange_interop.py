@@ -316,11 +316,7 @@ def check_malformed(args, work):
     writer.Write()
     cases.append((legacy, "cell 0 (Lagrange hexahedron): it has 26 points, which no order gives"))
     for path, needle in cases:
-        r = nl.strata(args, "info", path, expect=2)
-        if r is not None and (os.path.basename(path) not in r.stderr or needle not in r.stderr):
-            nl.FAILURES.append(f"{path}: the error does not name the file and '{needle}': {r.stderr.strip()}")
-        elif r is not None:
-            print(f"{os.path.basename(path)}: exit 2: {r.stderr.strip()}")
+        nl.expect_exit_2(args, path, needle)
 
 
 def main():

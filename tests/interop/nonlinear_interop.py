@@ -329,11 +329,17 @@ def check_malformed(args, work):
     expect = {"missing_node.vtu": "point id 12", "node_count.vtu": "has 9 point ids",
               "open_polyhedron.vtu": "not closed"}
     for name, needle in expect.items():
-        r = strata(args, "info", os.path.join(work, name), expect=2)
-        if r is not None and (name not in r.stderr or needle not in r.stderr or "cell 0" not in r.stderr):
-            FAILURES.append(f"{name}: the error does not name the file, the cell and '{needle}': {r.stderr.strip()}")
-        elif r is not None:
-            print(f"{name}: exit 2: {r.stderr.strip()}")
+        expect_exit_2(args, os.path.join(work, name), "cell 0", needle)
+
+
+def expect_exit_2(args, path, *needles):
+    """`strata info path` must exit 2, naming the file and saying each of `needles`."""
+    name = os.path.basename(path)
+    r = strata(args, "info", path, expect=2)
+    if r is not None and not all(n in r.stderr for n in (name, *needles)):
+        FAILURES.append(f"{name}: the error does not name the file and say {needles}: {r.stderr.strip()}")
+    elif r is not None:
+        print(f"{name}: exit 2: {r.stderr.strip()}")
 
 
 def main():
