@@ -41,7 +41,7 @@ if(STRATA_EXODUS)
 endif()
 
 # Quadratic cells (VTK types 21-29), 5- and 6-sided prisms and polyhedra made with VTK (and
-# Exodus HEX20/TETRA10 blocks) against VTK's nonlinear subdivision level 1: counts, field
+# Exodus HEX20/HEX27/TETRA10 blocks, also at level 2) against VTK's nonlinear subdivision level 1: counts, field
 # ranges, boundary and contour areas within 1 % (curved) and 0.5 % (straight); malformed
 # cells exit 2 naming the file and the cell.
 set(STRATA_NONLINEAR_INTEROP_ARGS)

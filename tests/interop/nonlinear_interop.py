@@ -409,10 +409,12 @@ def main():
             if r is not None:
                 if json.loads(r.stdout)["cells"] != 8 * grid.GetNumberOfCells():
                     FAILURES.append(f"{path}: {json.loads(r.stdout)['cells']} cells")
-                b = strata(args, "boundary", "--json", path)
-                if b is not None and close(f"{type_name} boundary area", json.loads(b.stdout)["area"],
-                                           vtk_measure(theirs, False), 0.01):
-                    print(f"{os.path.basename(path)}: boundary area {json.loads(b.stdout)['area']:.6g} ok")
+                for level in (1, 2):  # (level 2: the Exodus nodes reordered, then halved again)
+                    b = strata(args, "boundary", "--json", "--subdivision", str(level), path)
+                    if b is not None and close(f"{type_name} boundary area at level {level}",
+                                               json.loads(b.stdout)["area"], vtk_measure(theirs, False, level), 0.01):
+                        print(f"{os.path.basename(path)}: boundary area {json.loads(b.stdout)['area']:.6g} "
+                              f"at level {level} ok")
         check_malformed(args, work)
     if FAILURES:
         sys.exit("FAIL:\n  " + "\n  ".join(FAILURES))
