@@ -8,7 +8,7 @@
 
 namespace strata::cli {
 
-/// Adds --subdivision N (how finely quadratic cells are tessellated) and --step N /
+/// Adds --subdivision N (how finely quadratic and Lagrange cells are tessellated, 0-4) and --step N /
 /// --time T (which time step of a .pvd series or an Exodus file is read; the first by
 /// default, as ParaView opens them) to `cmd` (io::ReadOptions).
 inline void add_read_options(CLI::App* cmd, io::ReadOptions& o) {
