@@ -106,6 +106,11 @@ class Tessellator {
 
   /// Adds the linear cells of input cell `cell` (VTK type `code`, point ids `ids`).
   void add(std::size_t cell, std::uint8_t code, std::span<const std::int64_t> ids);
+  /// Adds to `cells` and `ids` what add() will make of a cell (its split's cells and
+  /// their vertices), or nothing where add() is to report a problem; a polyhedron counts
+  /// as one tet a face.
+  void count(std::size_t cell, std::uint8_t code, std::span<const std::int64_t> ids, std::size_t& cells,
+             std::size_t& ids_out);
 
   CellArrays out;
   std::vector<std::size_t> origin;  // per output cell: its input cell
@@ -121,6 +126,7 @@ class Tessellator {
   void check_ids(std::size_t cell, std::uint8_t code, std::span<const std::int64_t> ids) const;
   std::span<const std::int32_t> local_faces(std::size_t cell, std::uint8_t code, std::span<const std::int64_t> ids);
   mesh::LagrangeDegrees lagrange_degrees(std::size_t cell, std::uint8_t code, std::size_t nodes) const;
+  std::string degrees_problem(std::size_t cell, std::uint8_t code, std::size_t nodes, mesh::LagrangeDegrees& out) const;
   std::int64_t added_point(const mesh::CellSplit& split, std::size_t cell, std::size_t k);
 
   std::vector<Vec3d> xyz_;
@@ -138,18 +144,46 @@ class Tessellator {
   std::unordered_multimap<std::uint64_t, std::int64_t> merged_;
 };
 
-// A Lagrange cell's degrees, from the file's HigherOrderDegrees or its point count.
-mesh::LagrangeDegrees Tessellator::lagrange_degrees(std::size_t cell, std::uint8_t code, std::size_t nodes) const {
+void Tessellator::count(std::size_t cell, std::uint8_t code, std::span<const std::int64_t> ids, std::size_t& cells,
+                        std::size_t& ids_out) {
+  const mesh::NonlinearType* type = mesh::nonlinear_type(code);
+  if (!type) {
+    ++cells, ids_out += ids.size();
+    return;
+  }
+  if (code == mesh::kVtkPolyhedron) {
+    cells += ids.size(), ids_out += 5 * ids.size();
+    return;
+  }
+  mesh::LagrangeDegrees degrees{};
+  if (type->nodes < 0 && !degrees_problem(cell, code, ids.size(), degrees).empty()) return;
+  if (type->nodes > 0 && static_cast<int>(ids.size()) != type->nodes) return;
+  nodes_.clear();
+  for (std::int64_t id : ids) {
+    if (id < 0 || static_cast<std::size_t>(id) >= xyz_.size()) return;
+    nodes_.push_back(xyz_[static_cast<std::size_t>(id)]);
+  }
+  const mesh::CellSplit& split = mesh::cell_split(*type, level_, nodes_, {}, degrees, scratch_);
+  cells += split.cell_count(), ids_out += split.refs.size();
+}
+
+// A Lagrange cell's degrees, from the file's HigherOrderDegrees or its point count, or
+// what is wrong with them.
+std::string Tessellator::degrees_problem(std::size_t cell, std::uint8_t code, std::size_t nodes,
+                                         mesh::LagrangeDegrees& out) const {
   std::array<double, 3> given{};
   if (degrees_) {
     degrees_->visit([&](auto view) {
       for (int c = 0; c < 3; ++c) given[static_cast<std::size_t>(c)] = static_cast<double>(view(cell, c));
     });
   }
+  return mesh::lagrange_degrees(code, static_cast<std::int64_t>(nodes), degrees_ ? given.data() : nullptr, out);
+}
+
+mesh::LagrangeDegrees Tessellator::lagrange_degrees(std::size_t cell, std::uint8_t code, std::size_t nodes) const {
   mesh::LagrangeDegrees degrees{};
-  const std::string problem =
-      mesh::lagrange_degrees(code, static_cast<std::int64_t>(nodes), degrees_ ? given.data() : nullptr, degrees);
-  if (!problem.empty()) fail_cell(cell, code, "{}", problem);
+  if (const std::string problem = degrees_problem(cell, code, nodes, degrees); !problem.empty())
+    fail_cell(cell, code, "{}", problem);
   return degrees;
 }
 
@@ -276,7 +310,19 @@ Tessellation tessellate_cells(DataArray points, CellArrays&& cells, const Polyhe
         field.data.components() == 3 && field.data.size() == cells.size())
       degrees = &field.data;
   cell_tessellation_detail::Tessellator t(points, cells, faces, degrees, level, context);
-  t.out.offsets.reserve(cells.size() + 1);
+  // The output's size first, so that its arrays are allocated once (a level-4 piece would
+  // otherwise copy its ids several times as they grow).
+  std::size_t out_cells = 0, out_ids = 0;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const auto begin = static_cast<std::size_t>(cells.offsets[i]);
+    const auto end = static_cast<std::size_t>(cells.offsets[i + 1]);
+    t.count(i, cells.shapes[i], std::span<const std::int64_t>(cells.connectivity.data() + begin, end - begin),
+            out_cells, out_ids);
+  }
+  t.out.offsets.reserve(out_cells + 1);
+  t.out.shapes.reserve(out_cells);
+  t.out.connectivity.reserve(out_ids);
+  t.origin.reserve(out_cells);
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const auto begin = static_cast<std::size_t>(cells.offsets[i]);
     const auto end = static_cast<std::size_t>(cells.offsets[i + 1]);
