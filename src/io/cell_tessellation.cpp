@@ -98,6 +98,12 @@ DataArray extend(const DataArray& data, const std::vector<AddedPoint>& added, co
   });
 }
 
+// The most linear cells one piece may become (its offsets and ids stay addressable, and a
+// file of a few megabytes cannot ask for terabytes).
+constexpr std::uint64_t kMaxLinearCells = std::uint64_t{1} << 31;
+// The most one cell may become (its split table is built whole, once).
+constexpr std::uint64_t kMaxCellSplit = std::uint64_t{1} << 24;
+
 class Tessellator {
  public:
   Tessellator(const DataArray& points, const CellArrays& cells, const PolyhedronFaces& faces,
@@ -157,6 +163,14 @@ void Tessellator::count(std::size_t cell, std::uint8_t code, std::span<const std
   }
   mesh::LagrangeDegrees degrees{};
   if (type->nodes < 0 && !degrees_problem(cell, code, ids.size(), degrees).empty()) return;
+  if (type->nodes < 0 && level_ >= 1) {  // (its table is built below: not for a cell too fine to hold)
+    const int dimension = mesh::shape_info(type->corner_shape).dimension;
+    const std::uint64_t made = static_cast<std::uint64_t>(mesh::lagrange_sub_cell_count(code, degrees))
+                               << (dimension * (std::min(level_, mesh::kMaxSubdivision) - 1));
+    if (made > kMaxCellSplit)
+      fail_cell(cell, code, "at subdivision level {} it would make {} linear cells (one cell makes {} at most)", level_,
+                made, kMaxCellSplit);
+  }
   if (type->nodes > 0 && static_cast<int>(ids.size()) != type->nodes) return;
   nodes_.clear();
   for (std::int64_t id : ids) {
@@ -319,6 +333,9 @@ Tessellation tessellate_cells(DataArray points, CellArrays&& cells, const Polyhe
     t.count(i, cells.shapes[i], std::span<const std::int64_t>(cells.connectivity.data() + begin, end - begin),
             out_cells, out_ids);
   }
+  if (out_cells > cell_tessellation_detail::kMaxLinearCells)
+    fail("{}: at subdivision level {} its cells would make {} linear cells (a piece holds {} at most)", context, level,
+         out_cells, cell_tessellation_detail::kMaxLinearCells);
   t.out.offsets.reserve(out_cells + 1);
   t.out.shapes.reserve(out_cells);
   t.out.connectivity.reserve(out_ids);

@@ -233,6 +233,25 @@ TEST(CellTessellation, LagrangeCellsTakeTheirDegreesFromTheFileOrTheirCount) {
   }
 }
 
+TEST(CellTessellation, ACellTooFineToHoldIsRefusedBeforeItIsSplit) {
+  // A Lagrange hexahedron of degrees 100 x 100 x 60 at level 4: 600,000 x 512 hexahedra.
+  const std::vector<double> xyz = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+  CellArrays cells;
+  cells.add_vtk(mesh::kVtkLagrangeHexahedron, std::vector<std::int64_t>(101 * 101 * 61, 0));
+  std::vector<mesh::Field> fields = {
+      {"HigherOrderDegrees", Association::Cell, owned_array(std::vector<double>{100, 100, 60}, 3)}};
+  try {
+    tessellate_cells(owned_array(xyz, 3), std::move(cells), {}, std::move(fields), 4, "fine.vtu");
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("fine.vtu: cell 0 (Lagrange hexahedron): at subdivision level 4 it would "
+                                          "make 307200000 linear cells",
+                                          0),
+              0u)
+        << e.what();
+  }
+}
+
 TEST(CellTessellation, VtuPolyhedraComeWithTheirFaces) {
   // The unit cube as one polyhedron (faces outward), and a tetrahedron beside it.
   std::string text = testing::ascii_vtu(9, 2, "0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1 2 0 0",

@@ -279,6 +279,19 @@ std::vector<LatticePoint> lagrange_lattice(std::uint8_t vtk_type, const Lagrange
   }
 }
 
+std::int64_t lagrange_sub_cell_count(std::uint8_t vtk_type, const LagrangeDegrees& d) {
+  const std::int64_t p = d[0], q = d[1], r = d[2];
+  switch (vtk_type) {
+    case kVtkLagrangeCurve: return p;
+    case kVtkLagrangeTriangle: return p * p;
+    case kVtkLagrangeQuadrilateral: return p * q;
+    case kVtkLagrangeTetra: return p * p * p;
+    case kVtkLagrangeHexahedron: return p * q * r;
+    case kVtkLagrangeWedge: return p * p * r;
+    default: return 0;
+  }
+}
+
 Vec3d lagrange_parametric(const LagrangeDegrees& d, const LatticePoint& p) {
   auto axis = [&](int a) { return d[a] == 0 ? 0.0 : static_cast<double>(p[a]) / d[a]; };
   return {axis(0), axis(1), axis(2)};

@@ -77,6 +77,9 @@ Vec3d lagrange_parametric(const LagrangeDegrees& degrees, const LatticePoint& po
 std::vector<std::pair<CellShape, std::vector<LatticePoint>>> lagrange_sub_grid(std::uint8_t vtk_type,
                                                                               const LagrangeDegrees& degrees);
 
+/// The number of linear cells of the cell's lattice (lagrange_sub_grid's size).
+std::int64_t lagrange_sub_cell_count(std::uint8_t vtk_type, const LagrangeDegrees& degrees);
+
 /// The value at parametric point `r` of the shape function of each node of `lattice` (the
 /// cell's lagrange_lattice): products of 1D Lagrange polynomials on the lattice (barycentric
 /// ones for the triangle and tetrahedron, and a wedge's triangle). `out` holds one value per
