@@ -209,6 +209,10 @@ std::string lagrange_degrees(std::uint8_t vtk_type, std::int64_t nodes, const do
       d[static_cast<std::size_t>(a)] = static_cast<int>(v);
     }
     if (simplex) d = {d[0], d[0], vtk_type == kVtkLagrangeTetra ? d[0] : 0};
+    if (vtk_type == kVtkLagrangeWedge && given[1] != given[0])
+      return fmt::format("its HigherOrderDegrees are ({}, {}, {}): a Lagrange wedge's triangles have one order, its "
+                         "first two degrees",
+                         given[0], given[1], given[2]);
     if (vtk_type == kVtkLagrangeWedge) d[1] = d[0];
     if (lagrange_node_count(vtk_type, d) != nodes)
       return fmt::format("it has {} points, but its HigherOrderDegrees ({}, {}, {}) make a {} of {}", nodes, given[0],

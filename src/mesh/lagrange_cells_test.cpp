@@ -115,6 +115,9 @@ TEST(LagrangeCells, DegreesComeFromTheCountOrTheFile) {
   EXPECT_NE(lagrange_degrees(kVtkLagrangeQuadrilateral, 3, zero, d).find("whole degrees of 1 or more"),
             std::string::npos);
   EXPECT_NE(lagrange_degrees(kVtkLagrangeTriangle, 7, nullptr, d).find("no order gives"), std::string::npos);
+  const double uneven[3] = {2, 3, 1};
+  EXPECT_NE(lagrange_degrees(kVtkLagrangeWedge, 12, uneven, d).find("a Lagrange wedge's triangles have one order"),
+            std::string::npos);
 }
 
 }  // namespace lagrange_cells_test
