@@ -48,6 +48,10 @@ std::string_view vtk_type_name(std::int64_t type) {
       return "quadratic pyramid";
     case 42:
       return "polyhedron";
+    case 74:
+      return "Lagrange pyramid, which VTK 9.1 has no class for";
+    case 75: case 76: case 77: case 78: case 79: case 80:
+      return "Bezier cell";
     default:
       return "unknown";
   }
@@ -169,7 +173,7 @@ void read_cell_types(HybridInput& in, CellArrays& cells) {
                                                    : nullptr;
         if (nonlinear) {
           const std::int64_t nodes = cells.offsets[i + 1] - cells.offsets[i];
-          if (nodes != nonlinear->nodes)
+          if (nonlinear->nodes > 0 && nodes != nonlinear->nodes)  // (a Lagrange cell's count: by its order, checked later)
             in.error_at(pos, "cell {} is a {} but has {} point ids (a {} has {})", i, nonlinear->name, nodes,
                         nonlinear->name, nonlinear->nodes);
           cells.shapes.push_back(static_cast<std::uint8_t>(type));
