@@ -51,7 +51,8 @@ std::vector<std::uint8_t> encode_png_distributed(const Communicator& comm, const
                                                  int height, const io::PngOptions& options) {
   if (comm.size() == 1) return io::encode_png(rgba, width, height, options);
   const std::size_t row_bytes = static_cast<std::size_t>(width) * 4;
-  const auto [y0, y1] = rows_of(comm.rank(), comm.size(), height);
+  const std::pair<int, int> share = rows_of(comm.rank(), comm.size(), height);
+  const int y0 = share.first, y1 = share.second;  // (not a structured binding: lambdas capture them below)
   // The root sends each rank its rows (every rank knows their size).
   std::vector<std::byte> mine;
   if (comm.is_root()) {
