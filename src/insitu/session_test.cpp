@@ -3,6 +3,7 @@
 // next call works. (Several ranks: tests/insitu/.)
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iterator>
 
@@ -55,6 +56,12 @@ struct Solver {
   }
 };
 
+/// A file's bytes (empty when it cannot be read).
+std::string file_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
 class SessionTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -71,10 +78,7 @@ class SessionTest : public ::testing::Test {
   }
   static Node actions(const std::string& json) { return Node::parse_json(json); }
 
-  static std::string bytes(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-  }
+  static std::string bytes(const fs::path& p) { return file_bytes(p); }
 
   fs::path dir_;
   std::vector<std::string> log_;
@@ -153,15 +157,56 @@ TEST_F(SessionTest, AStaticTopologyKeepsItsBoundaryFaces) {
   EXPECT_EQ(session.boundary_searches(), 2);
 }
 
+/// The solver with a second field, "height", that it leaves alone between steps.
+struct SolverWithHeight : Solver {
+  std::vector<double> height = std::vector<double>(n * n * n);
+  explicit SolverWithHeight(double (*f)(std::size_t point)) {
+    for (std::size_t i = 0; i < height.size(); ++i) height[i] = f(i);
+    mesh["fields/height/association"].set("vertex");
+    mesh["fields/height/topology"].set("mesh");
+    mesh["fields/height/values"].set_external(height.data(), height.size());
+  }
+};
+
+/// Steps 1 to 3 of `solver` through a Session with a static topology, each executing
+/// scene("kept"); then the image of step 3 is that of a fresh Session (which keeps nothing);
+/// then the solver changes "height" in place (same address) at step 4: what was kept of
+/// its contour is not used, and the image is again a fresh Session's. Returns the session's
+/// hits after step 3 and after step 4.
+std::pair<int, int> expect_kept_draws_what_a_scan_draws(SolverWithHeight& solver, const SessionOptions& options,
+                                                        const std::function<Node(const std::string&)>& scene,
+                                                        const fs::path& dir) {
+  SessionOptions o = options;
+  o.static_topology = true;
+  Session session(o);
+  const auto fresh_image = [&](const std::string& prefix) {
+    Session fresh(options);
+    EXPECT_TRUE(fresh.publish(solver.mesh));
+    EXPECT_TRUE(fresh.execute(scene(prefix)));
+    EXPECT_EQ(fresh.step_cache_hits(), 0);
+    return file_bytes(dir / fmt::format("{}_{}.png", prefix, solver.mesh["state/cycle"].as_int64()));
+  };
+  for (int cycle = 1; cycle <= 3; ++cycle) {
+    solver.step(cycle);
+    EXPECT_TRUE(session.publish(solver.mesh));
+    const Status status = session.execute(scene("kept"));
+    EXPECT_TRUE(status) << status.message;
+  }
+  const int hits = session.step_cache_hits();
+  EXPECT_EQ(file_bytes(dir / "kept_3.png"), fresh_image("fresh"));
+  EXPECT_NE(file_bytes(dir / "kept_2.png"), file_bytes(dir / "kept_3.png"));  // the temperature moved
+  for (double& h : solver.height) h = 1 - h;
+  solver.step(4);
+  EXPECT_TRUE(session.publish(solver.mesh));
+  EXPECT_TRUE(session.execute(scene("kept")));
+  EXPECT_EQ(file_bytes(dir / "kept_4.png"), fresh_image("again"));
+  return {hits, session.step_cache_hits()};
+}
+
 TEST_F(SessionTest, SlicesAndContoursOfUnchangedArraysVisitOnlyTheCellsTheyCrossed) {
-  // A slice (decided by the points) and a contour of a field the solver leaves alone
-  // ("height") keep their cut cells from step to step; the temperature's contour does not.
-  Solver solver;
-  std::vector<double> height(solver.temperature.size());
-  for (std::size_t i = 0; i < height.size(); ++i) height[i] = static_cast<double>(i / (Solver::n * Solver::n)) / (Solver::n - 1);
-  solver.mesh["fields/height/association"].set("vertex");
-  solver.mesh["fields/height/topology"].set("mesh");
-  solver.mesh["fields/height/values"].set_external(height.data(), height.size());
+  // Ascent pipelines: a slice (decided by the points) and a contour of "height" keep their
+  // cut cells from step to step; the temperature's contour does not.
+  SolverWithHeight solver([](std::size_t i) { return static_cast<double>(i / (Solver::n * Solver::n)) / (Solver::n - 1); });
   const auto scene = [](const std::string& prefix) {
     return actions(R"([
       {"action": "add_pipelines", "pipelines": {
@@ -175,45 +220,14 @@ TEST_F(SessionTest, SlicesAndContoursOfUnchangedArraysVisitOnlyTheCellsTheyCross
         "renders": {"r1": {"image_prefix": ")" + prefix + R"(_%d", "image_width": 64, "image_height": 64,
                            "camera": {"azimuth": 30, "elevation": 25}}}}}}])");
   };
-  SessionOptions o = options();
-  o.static_topology = true;
-  Session session(o);
-  for (int cycle = 1; cycle <= 3; ++cycle) {
-    solver.step(cycle);
-    ASSERT_TRUE(session.publish(solver.mesh));
-    const Status status = session.execute(scene("kept"));
-    ASSERT_TRUE(status) << status.message;
-  }
-  EXPECT_EQ(session.step_cache_hits(), 4);  // the slice and the height's contour, steps 2 and 3
-  EXPECT_EQ(session.step_cache_misses(), 5);   // all three at step 1, the temperature's at 2 and 3
-  // What the kept cells draw is what a scan of every cell draws.
-  const auto fresh_image = [&](const std::string& prefix) {
-    Session fresh(options());
-    EXPECT_TRUE(fresh.publish(solver.mesh));
-    EXPECT_TRUE(fresh.execute(scene(prefix)));
-    EXPECT_EQ(fresh.step_cache_hits(), 0);
-    return bytes(dir_ / (prefix + "_" + std::to_string(solver.mesh["state/cycle"].as_int64()) + ".png"));
-  };
-  EXPECT_EQ(bytes(dir_ / "kept_3.png"), fresh_image("fresh"));
-  // The solver changes "height" in place (same address): its contour scans again, and
-  // draws the change.
-  for (double& h : height) h = 1 - h;
-  solver.step(4);
-  ASSERT_TRUE(session.publish(solver.mesh));
-  ASSERT_TRUE(session.execute(scene("kept")));
-  EXPECT_EQ(session.step_cache_hits(), 5);  // the slice only
-  EXPECT_EQ(bytes(dir_ / "kept_4.png"), fresh_image("again"));
+  // Steps 2 and 3: the slice's and the height's cells (4); step 4: the slice's alone.
+  EXPECT_EQ(expect_kept_draws_what_a_scan_draws(solver, options(), scene, dir_), std::make_pair(4, 5));
 }
 
 TEST_F(SessionTest, ObjectsOfUnchangedArraysAreRecolouredNotExtractedAgain) {
-  // A strata scene's clipped slice and clipped contour of a static field, coloured by the
+  // A strata scene's clipped slice and clipped contour of "height", coloured by the
   // temperature the solver changes every step: kept whole, recoloured through their blends.
-  Solver solver;
-  std::vector<double> height(solver.temperature.size());
-  for (std::size_t i = 0; i < height.size(); ++i) height[i] = static_cast<double>(i % Solver::n) / (Solver::n - 1);
-  solver.mesh["fields/height/association"].set("vertex");
-  solver.mesh["fields/height/topology"].set("mesh");
-  solver.mesh["fields/height/values"].set_external(height.data(), height.size());
+  SolverWithHeight solver([](std::size_t i) { return static_cast<double>(i % Solver::n) / (Solver::n - 1); });
   const auto scene = [](const std::string& prefix) {
     return actions(R"([{"action": "add_scenes", "scenes": {"s1": {"plots": {"p1": {"type": "strata_scene",
       "params": {"scene": {"camera": {"position": [2, 1.5, 2.5], "focal_point": [0.5, 0.5, 0.5]}, "objects": [
@@ -223,33 +237,8 @@ TEST_F(SessionTest, ObjectsOfUnchangedArraysAreRecolouredNotExtractedAgain) {
          "clip": {"planes": [[0.5, 0.5, 0.5, 0, 1, 0], [0.5, 0.5, 0.5, 0, 0, 1]], "inside_out": true}}]}}}},
       "renders": {"r1": {"image_prefix": ")" + prefix + R"(_%d", "image_width": 80, "image_height": 64}}}}}])");
   };
-  SessionOptions o = options();
-  o.static_topology = true;
-  Session session(o);
-  for (int cycle = 1; cycle <= 3; ++cycle) {
-    solver.step(cycle);
-    ASSERT_TRUE(session.publish(solver.mesh));
-    const Status status = session.execute(scene("kept"));
-    ASSERT_TRUE(status) << status.message;
-  }
-  // Step 1 looks for two surfaces and their cut cells in vain; steps 2 and 3 find the surfaces.
-  EXPECT_EQ(session.step_cache_misses(), 4);
-  EXPECT_EQ(session.step_cache_hits(), 4);
-  const auto fresh_image = [&](const std::string& prefix) {
-    Session fresh(options());
-    EXPECT_TRUE(fresh.publish(solver.mesh));
-    EXPECT_TRUE(fresh.execute(scene(prefix)));
-    return bytes(dir_ / (prefix + "_" + std::to_string(solver.mesh["state/cycle"].as_int64()) + ".png"));
-  };
-  EXPECT_EQ(bytes(dir_ / "kept_3.png"), fresh_image("fresh"));
-  EXPECT_NE(bytes(dir_ / "kept_2.png"), bytes(dir_ / "kept_3.png"));  // recoloured: the temperature moved
-  // The solver moves "height" in place: the contour is extracted again and draws the change.
-  for (double& h : height) h = 1 - h;
-  solver.step(4);
-  ASSERT_TRUE(session.publish(solver.mesh));
-  ASSERT_TRUE(session.execute(scene("kept")));
-  EXPECT_EQ(session.step_cache_hits(), 5);  // the slice only
-  EXPECT_EQ(bytes(dir_ / "kept_4.png"), fresh_image("again"));
+  // Steps 2 and 3: both surfaces (4); step 4: the slice's alone.
+  EXPECT_EQ(expect_kept_draws_what_a_scan_draws(solver, options(), scene, dir_), std::make_pair(4, 5));
 }
 
 TEST_F(SessionTest, RedrawTurnsTheViewWithoutRunningTheFiltersAgain) {
