@@ -65,6 +65,9 @@ endforeach()
 target_link_libraries(strata_core PUBLIC fmt::fmt PRIVATE TBB::tbb)  # core/error.hpp formats with fmt
 target_compile_definitions(strata_core PUBLIC STRATA_VERSION="${PROJECT_VERSION}")
 target_link_libraries(strata_io PRIVATE ZLIB::ZLIB PNG::PNG pugixml::pugixml)
+# libdeflate: private (only io/vtk_compression.cpp includes it); installed, strata-config.cmake
+# finds the library again as strata::libdeflate.
+target_link_libraries(strata_io PRIVATE $<BUILD_INTERFACE:strata_libdeflate> $<INSTALL_INTERFACE:strata::libdeflate>)
 # Exodus II: private (only io/exodus_*.cpp include exodusII.h); installed, strata-config.cmake
 # finds the library again as strata::exodus.
 if(STRATA_EXODUS)

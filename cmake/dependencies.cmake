@@ -2,6 +2,13 @@
 find_package(TBB REQUIRED)
 find_package(fmt REQUIRED)
 find_package(ZLIB REQUIRED)
+# io/: libdeflate inflates VTK's whole-buffer zlib blocks (each states its inflated size) 2-3x
+# faster than zlib; zlib stays for streaming. No CMake package in Debian 12: found by name.
+find_path(LIBDEFLATE_INCLUDE_DIR libdeflate.h REQUIRED)
+find_library(LIBDEFLATE_LIBRARY deflate REQUIRED)
+add_library(strata_libdeflate INTERFACE)
+target_link_libraries(strata_libdeflate INTERFACE ${LIBDEFLATE_LIBRARY})
+target_include_directories(strata_libdeflate INTERFACE ${LIBDEFLATE_INCLUDE_DIR})
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)  # text in render/font (annotations)
 find_package(pugixml REQUIRED)

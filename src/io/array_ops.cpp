@@ -120,10 +120,14 @@ DataArray as_dtype(const DataArray& data, DType type) {
 DataArray concat_arrays(std::span<const DataArray> parts, DType type, int components) {
   std::size_t total = 0;
   for (const auto& part : parts) total += part.size();
-  return dispatch_dtype(type, [&](auto tag) {
+  // Written in place at its final size: a zero-filled vector cost a serial memset and its
+  // page faults before the parallel copy (a fifth of a 4-block .vtm's read).
+  std::span<std::byte> bytes;
+  DataArray joined = uninitialized_array(type, total, components, bytes);
+  dispatch_dtype(type, [&](auto tag) {
     using To = decltype(tag);
+    auto* out = reinterpret_cast<To*>(bytes.data());
     const auto nc = static_cast<std::size_t>(components);
-    std::vector<To> out(total * nc);
     std::size_t first = 0;
     for (const auto& part : parts) {
       if (part.components() != components)
@@ -140,8 +144,8 @@ DataArray concat_arrays(std::span<const DataArray> parts, DType type, int compon
       });
       first += part.size();
     }
-    return owned_array(std::move(out), components);
   });
+  return joined;
 }
 
 DataArray gather_tuples(const DataArray& data, std::span<const std::size_t> index) {

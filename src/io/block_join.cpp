@@ -52,7 +52,10 @@ std::optional<mesh::UnstructuredMesh> join_single_shape(const std::vector<mesh::
     point_total += u->point_count();
   }
   if (point_total > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) return std::nullopt;
-  std::vector<std::int32_t> ids(total);
+  // Written in place at its final size (no zero-fill first: see concat_arrays).
+  std::span<std::byte> bytes;
+  DataArray joined = uninitialized_array(DType::Int32, total, 1, bytes);
+  auto* ids = reinterpret_cast<std::int32_t*>(bytes.data());
   std::size_t at = 0;
   std::int32_t base = 0;
   for (const auto& block : blocks) {
@@ -62,7 +65,7 @@ std::optional<mesh::UnstructuredMesh> join_single_shape(const std::vector<mesh::
     at += view.size();
     base += static_cast<std::int32_t>(u.point_count());
   }
-  return mesh::UnstructuredMesh(std::move(points), *shape, owned_array(std::move(ids)));
+  return mesh::UnstructuredMesh(std::move(points), *shape, std::move(joined));
 }
 
 }  // namespace

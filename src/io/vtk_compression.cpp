@@ -1,10 +1,12 @@
 #include "io/vtk_compression.hpp"
 
+#include <libdeflate.h>
 #include <zlib.h>
 
 #include <atomic>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <mutex>
 
 #include <fmt/format.h>
@@ -21,6 +23,28 @@ void put_words(std::vector<std::byte>& out, std::span<const std::uint64_t> words
   for (std::size_t i = 0; i < words.size(); ++i) {
     const auto w = static_cast<Word>(words[i]);
     std::memcpy(out.data() + i * sizeof(Word), &w, sizeof(Word));
+  }
+}
+
+// One libdeflate decompressor per thread (it holds about 32 KiB of tables; made once).
+struct DecompressorFree {
+  void operator()(libdeflate_decompressor* d) const { libdeflate_free_decompressor(d); }
+};
+
+libdeflate_decompressor* thread_decompressor() {
+  thread_local std::unique_ptr<libdeflate_decompressor, DecompressorFree> decompressor(libdeflate_alloc_decompressor());
+  if (!decompressor) throw std::bad_alloc();
+  return decompressor.get();
+}
+
+const char* inflate_error(libdeflate_result result) {
+  switch (result) {
+    case LIBDEFLATE_BAD_DATA:
+      return "zlib error: invalid or corrupt data";
+    case LIBDEFLATE_INSUFFICIENT_SPACE:
+      return "inflates to more bytes than stated";
+    default:
+      return "zlib error";
   }
 }
 
@@ -111,14 +135,16 @@ std::optional<BlockFailure> decompress_vtk_blocks(const VtkBlockHeader& header, 
   for_each(
       IndexRange{0, count},
       [&](std::size_t b) {
+        // libdeflate, not zlib: each block's inflated size is known, so the whole-buffer
+        // inflater applies, 2-3x faster than zlib's streaming one (docs/PERFORMANCE.md).
         const std::uint64_t expected = header.uncompressed_size(b);
-        uLongf produced = static_cast<uLongf>(expected);
-        const int status = uncompress(reinterpret_cast<Bytef*>(out.data() + b * header.block_size), &produced,
-                                      reinterpret_cast<const Bytef*>(compressed.data() + starts[b]),
-                                      static_cast<uLong>(header.compressed_sizes[b]));
-        if (status == Z_OK && produced == expected) return;
-        const std::string why = status != Z_OK ? fmt::format("zlib error: {}", zError(status))
-                                               : fmt::format("inflates to {} bytes, expected {}", produced, expected);
+        std::size_t produced = 0;
+        const libdeflate_result result = libdeflate_zlib_decompress(
+            thread_decompressor(), compressed.data() + starts[b], static_cast<std::size_t>(header.compressed_sizes[b]),
+            out.data() + b * header.block_size, static_cast<std::size_t>(expected), &produced);
+        if (result == LIBDEFLATE_SUCCESS && produced == expected) return;
+        const std::string why = result != LIBDEFLATE_SUCCESS ? std::string(inflate_error(result))
+                                                             : fmt::format("inflates to {} bytes, expected {}", produced, expected);
         std::lock_guard lock(mutex);
         if (b < first_bad) {
           first_bad = b;
