@@ -11,7 +11,10 @@ namespace strata {
 
 void* allocate_scratch(std::size_t bytes) {
   constexpr std::size_t kHugePage = std::size_t{2} << 20;
-  const bool huge = bytes >= 4 * kHugePage;
+  // From one huge page on: a 4 MiB array on 4 KiB pages took 1,000 first-touch faults,
+  // a third of reading a 1M-cell .vts's point field (docs/PERFORMANCE.md). The rounding
+  // costs at most the rest of the last huge page.
+  const bool huge = bytes >= kHugePage;
   const std::size_t alignment = huge ? kHugePage : 64;
   const std::size_t rounded = std::max<std::size_t>((bytes + alignment - 1) / alignment * alignment, alignment);
   void* p = std::aligned_alloc(alignment, rounded);

@@ -14,7 +14,7 @@
 
 namespace strata {
 
-/// `bytes` of uninitialized memory, 64-byte aligned and, from 8 MiB on, 2 MiB-aligned and
+/// `bytes` of uninitialized memory, 64-byte aligned and, from 2 MiB on, 2 MiB-aligned and
 /// advised as transparent huge pages; release with std::free. Throws std::bad_alloc. Also
 /// what io's uninitialized DataArrays are made of.
 void* allocate_scratch(std::size_t bytes);
