@@ -85,6 +85,16 @@ void print_text(const std::string& file, const nlohmann::json& j) {
     fmt::print("  times:  {} step{}: {} (the fields are step {}'s)\n", times.size(), times.size() == 1 ? "" : "s", list,
                j.value("step", std::size_t{0}));
   }
+  if (j.contains("sets")) {
+    fmt::print("  sets:   {} (read as cells with --node-sets / --side-sets)\n", j["sets"].size());
+    for (const auto& set : j["sets"]) {
+      const std::string name = set["name"].get<std::string>();
+      const bool nodes = set["kind"].get<std::string>() == "node set";
+      fmt::print("    {} {}{}: {} {}\n", set["kind"].get<std::string>(), set["id"].get<std::int64_t>(),
+                 name.empty() ? "" : fmt::format(" '{}'", name), set["entries"].get<std::int64_t>(),
+                 nodes ? "nodes" : "sides");
+    }
+  }
   fmt::print("  memory: {} owned, {} viewed\n", mib(j["memory"]["owned_bytes"].get<std::size_t>()),
              mib(j["memory"]["viewed_bytes"].get<std::size_t>()));
 }
@@ -104,6 +114,10 @@ void add_info_command(CLI::App& app) {
       j["times"] = times;
       j["step"] = io::select_time_step(options->file, times, options->read);
     }
+    nlohmann::json sets = nlohmann::json::array();
+    for (const io::ExodusSet& set : io::read_sets(options->file))
+      sets.push_back({{"kind", set.kind}, {"id", set.id}, {"name", set.name}, {"entries", set.entries}});
+    if (!sets.empty()) j["sets"] = sets;
     if (options->json) fmt::print("{}\n", j.dump());
     else print_text(options->file, j);
   });

@@ -68,13 +68,18 @@ constexpr std::array kQuadraticForms{
 
 }  // namespace
 
-std::optional<ElementType> element_type(std::string_view type_name, std::int64_t nodes_per_element) {
+std::string type_stem(std::string_view type_name) {
   std::string name;
   for (char c : type_name) {
     if (c == ' ' || c == '\0') break;  // (names are blank- or NUL-padded)
     name.push_back(static_cast<char>(std::toupper(static_cast<unsigned char>(c))));
   }
   while (!name.empty() && std::isdigit(static_cast<unsigned char>(name.back()))) name.pop_back();
+  return name;
+}
+
+std::optional<ElementType> element_type(std::string_view type_name, std::int64_t nodes_per_element) {
+  const std::string name = type_stem(type_name);
   for (const TypeName& entry : kTypeNames) {
     if (entry.stem != name) continue;
     ElementType type{entry.shape, mesh::vertex_count(entry.shape)};
@@ -133,7 +138,7 @@ Blocks read_blocks(const ExodusFile& file, std::int64_t node_count, int subdivis
                                          "curved edges are drawn straight",
                                          file.path(), where, nodes_per, mesh::shape_info(type->shape).name));
 
-    out.blocks.push_back(Block{id, type_name, elements, static_cast<std::int64_t>(out.cells.size())});
+    out.blocks.push_back(Block{id, type_name, elements, nodes_per, static_cast<std::int64_t>(out.cells.size())});
     const std::int32_t object_id = static_cast<std::int32_t>(
         std::clamp<std::int64_t>(id, std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::max()));
     std::array<std::int64_t, 27> corners{};

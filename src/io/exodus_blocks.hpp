@@ -34,6 +34,9 @@ struct ElementType {
   std::array<std::uint8_t, 27> nodes_order{};
 };
 
+/// A type name without its padding and trailing node count, in capitals ("hex20 " -> "HEX").
+std::string type_stem(std::string_view type_name);
+
 /// The type of a block of `type_name` (case-insensitive: TRI3, TRIANGLE, QUAD4, SHELL4, HEX8,
 /// TETRA10, BEAM2, SPHERE, ...) with `nodes_per_element` nodes; nullopt for types strata does
 /// not read or node counts that do not fit the type.
@@ -50,6 +53,7 @@ struct Block {
   std::int64_t id = 0;
   std::string type_name;       ///< as the file spells it
   std::int64_t elements = 0;   ///< in this block
+  std::int64_t nodes_per = 0;  ///< nodes per element
   std::int64_t first_cell = 0;  ///< index of its first cell in the mesh
 };
 

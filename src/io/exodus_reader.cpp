@@ -13,6 +13,7 @@
 #include "io/cell_tessellation.hpp"
 #include "io/exodus_blocks.hpp"
 #include "io/exodus_file.hpp"
+#include "io/exodus_sets.hpp"
 #include "io/exodus_variables.hpp"
 #include "io/owned_array.hpp"
 #endif
@@ -64,9 +65,15 @@ void add_id_map(const ExodusFile& file, ex_entity_type type, std::int64_t count,
   } else {
     values = std::move(map);
   }
+  // (Cells past the file's elements are node and side set cells: -1, and no part of the map.)
   bool identity = true;
-  for (std::size_t i = 0; identity && i < values.size(); ++i) identity = values[i] == static_cast<std::int64_t>(i) + 1;
-  if (identity && (!order || values.size() == static_cast<std::size_t>(count))) return;
+  std::size_t mapped = 0;
+  for (std::size_t i = 0; identity && i < values.size(); ++i) {
+    if (order && (*order)[i] >= count) continue;
+    identity = values[i] == static_cast<std::int64_t>(i) + 1;
+    ++mapped;
+  }
+  if (identity && mapped == static_cast<std::size_t>(count)) return;
   mesh.add_field(mesh::Field{name, association, owned_array(std::move(values))});
 }
 
@@ -122,6 +129,22 @@ mesh::Mesh read_exodus(const std::string& path, const ReadOptions& options) {
       file_index += block.elements;
     }
   }
+  // Node and side sets, when asked for: cells after the blocks', their set's id as ObjectId.
+  exodus::SetCells sets = exodus::read_sets(file, options, blocks, nodes, static_cast<int>(dimension));
+  const bool with_sets = options.node_sets || options.side_sets;
+  std::vector<std::int32_t> object_type;
+  if (with_sets) {
+    object_type.assign(blocks.cells.size(), EX_ELEM_BLOCK);
+    object_type.insert(object_type.end(), sets.object_type.begin(), sets.object_type.end());
+    for (std::size_t c = 0; c < sets.cells.size(); ++c) {
+      const auto first = static_cast<std::size_t>(sets.cells.offsets[c]);
+      const auto last = static_cast<std::size_t>(sets.cells.offsets[c + 1]);
+      blocks.cells.add_vtk(sets.cells.shapes[c],
+                           std::span<const std::int64_t>(sets.cells.connectivity.data() + first, last - first));
+      element_order.push_back(elements);  // (past the elements: no id in the element map)
+    }
+    blocks.object_id.insert(blocks.object_id.end(), sets.object_id.begin(), sets.object_id.end());
+  }
   const DataArray coordinates = owned_array(std::move(points), 3);
   // Quadratic blocks: the variables are read onto the elements' corner cells (one per
   // element, as the file counts them), then every element is tessellated with its fields.
@@ -132,6 +155,8 @@ mesh::Mesh read_exodus(const std::string& path, const ReadOptions& options) {
                                         : make_unstructured(coordinates, std::move(blocks.cells));
   mesh::Mesh mesh(std::move(geometry));
   mesh.add_field(mesh::Field{"ObjectId", mesh::Association::Cell, owned_array(std::move(blocks.object_id))});
+  if (with_sets)
+    mesh.add_field(mesh::Field{"ObjectType", mesh::Association::Cell, owned_array(std::move(object_type))});
   exodus::add_id_map(file, EX_NODE_MAP, nodes, nullptr, "GlobalNodeId", mesh::Association::Point, mesh);
   if (elements > 0)
     exodus::add_id_map(file, EX_ELEM_MAP, elements, &element_order, "GlobalElementId", mesh::Association::Cell, mesh);
@@ -144,6 +169,14 @@ mesh::Mesh read_exodus(const std::string& path, const ReadOptions& options) {
   for (const auto& array : mesh.fields().set_aside()) tessellated.fields().set_aside(array);
   report_warning(options, tessellation_warning(path, linear.split_cells, linear.linear_cells, options.subdivision));
   return tessellated;
+}
+
+std::vector<ExodusSet> exodus_sets(const std::string& path) {
+  const exodus::ExodusFile file(path);
+  std::vector<ExodusSet> out;
+  for (const exodus::SetInfo& set : exodus::list_sets(file))
+    out.push_back(ExodusSet{exodus::set_kind(set.type), set.id, set.name, set.entries});
+  return out;
 }
 
 #else
@@ -159,6 +192,7 @@ namespace {
 }  // namespace
 
 std::vector<double> exodus_times(const std::string& path) { no_exodus(path); }
+std::vector<ExodusSet> exodus_sets(const std::string& path) { no_exodus(path); }
 mesh::Mesh read_exodus(const std::string& path, const ReadOptions&) { no_exodus(path); }
 
 #endif

@@ -87,7 +87,7 @@ struct VariableSpec {
 class Writer {
  public:
   Writer(const std::string& path, int dimension, const std::vector<double>& coordinates,
-         const std::vector<BlockSpec>& blocks)
+         const std::vector<BlockSpec>& blocks, int node_sets = 0, int side_sets = 0)
       : nodes_(coordinates.size() / static_cast<std::size_t>(dimension)), blocks_(blocks) {
     int cpu = 8, io = 8;
     id_ = ex_create(path.c_str(), EX_CLOBBER, &cpu, &io);
@@ -95,7 +95,7 @@ class Writer {
     std::size_t elements = 0;
     for (const auto& b : blocks) elements += b.connectivity.size() / static_cast<std::size_t>(b.nodes_per);
     EXPECT_EQ(ex_put_init(id_, "strata test", dimension, static_cast<std::int64_t>(nodes_), static_cast<std::int64_t>(elements),
-                          static_cast<std::int64_t>(blocks.size()), 0, 0),
+                          static_cast<std::int64_t>(blocks.size()), node_sets, side_sets),
               0);
     std::vector<std::vector<double>> axes(3, std::vector<double>(nodes_));
     for (std::size_t i = 0; i < nodes_; ++i) {
@@ -157,6 +157,15 @@ class Writer {
     return 1000.0 * step + 100.0 * static_cast<double>(variable) + static_cast<double>(entry);
   }
   int id() const { return id_; }
+  // A node set (`extra` empty) or side set (`extra`: the sides), named `name` unless empty.
+  void put_set(ex_entity_type type, std::int64_t set_id, const std::string& name, std::vector<int> entries,
+               std::vector<int> extra = {}) {
+    EXPECT_EQ(ex_put_set_param(id_, type, set_id, static_cast<std::int64_t>(entries.size()), 0), 0);
+    EXPECT_EQ(ex_put_set(id_, type, set_id, entries.data(), extra.empty() ? nullptr : extra.data()), 0);
+    if (!name.empty()) {
+      EXPECT_EQ(ex_put_name(id_, type, set_id, name.c_str()), 0);
+    }
+  }
 
  private:
   void put_names(const char* type, const std::vector<std::string>& names) {
@@ -420,6 +429,103 @@ TEST(ExodusReader, NodeIdsOutOfRangeNameTheBlockAndElement) {
   EXPECT_NE(message.find("element block 30"), std::string::npos) << message;
   EXPECT_NE(message.find("element 1"), std::string::npos) << message;
   EXPECT_NE(message.find("99"), std::string::npos) << message;
+  std::filesystem::remove(path);
+}
+
+// mixed_blocks() with a side set on one side of each solid and a node set, as a file.
+void write_sets(const std::string& path, std::vector<int> elements, std::vector<int> sides, std::vector<int> nodes) {
+  Writer w(path, 3, mixed_coordinates(), mixed_blocks(), 1, 1);
+  w.put_set(EX_SIDE_SET, 7, "walls", std::move(elements), std::move(sides));
+  w.put_set(EX_NODE_SET, 3, "", std::move(nodes));
+  VariableSpec spec;
+  spec.element = {"p"};
+  w.variables(spec);
+  w.step(1, 0.0);
+}
+
+ReadOptions with_sets() {
+  ReadOptions options;
+  options.node_sets.emplace();
+  options.side_sets.emplace();
+  return options;
+}
+
+TEST(ExodusReader, SetsAreListedAndReadAsCellsOnlyWhenAsked) {
+  const std::string path = temp_path("sets.e");
+  // Hex side 6 (top), tet side 4 (bottom), wedge side 4 (bottom triangle), pyramid side 5 (base).
+  write_sets(path, {1, 2, 3, 4}, {6, 4, 4, 5}, {1, 9, 23});
+  const std::vector<ExodusSet> sets = read_sets(path);
+  ASSERT_EQ(sets.size(), 2u);
+  EXPECT_EQ(sets[0].kind, "node set");
+  EXPECT_EQ(sets[0].id, 3);
+  EXPECT_EQ(sets[0].entries, 3);
+  EXPECT_EQ(sets[1].kind, "side set");
+  EXPECT_EQ(sets[1].name, "walls");
+  EXPECT_EQ(sets[1].entries, 4);
+
+  EXPECT_EQ(read_mesh(path).cell_count(), 4u);  // off by default, as in ParaView
+  EXPECT_EQ(read_mesh(path).fields().find("ObjectType", Association::Cell), nullptr);
+  const mesh::Mesh m = read_mesh(path, with_sets());
+  ASSERT_EQ(m.cell_count(), 4u + 4u + 3u);
+  const auto measures = cell_measures(m);
+  const mesh::Field* type = m.fields().find("ObjectType", Association::Cell);
+  const mesh::Field* object = m.fields().find("ObjectId", Association::Cell);
+  const mesh::Field* p = m.fields().find("p", Association::Cell);
+  ASSERT_TRUE(type && object && p);
+  const std::vector<double> areas = {1.0, 0.5, 0.5, 1.0};  // the faces, in side set order
+  for (std::size_t c = 0; c < 4; ++c) {
+    EXPECT_EQ(value_at<int>(*type, c), 1);
+    EXPECT_FALSE(std::isnan(value_at<double>(*p, c)));
+  }
+  for (std::size_t c = 4; c < 8; ++c) {
+    EXPECT_EQ(value_at<int>(*type, c), 3);
+    EXPECT_EQ(value_at<int>(*object, c), 7);
+    EXPECT_NEAR(measures[c], areas[c - 4], 1e-12) << "side cell " << c;
+    EXPECT_TRUE(std::isnan(value_at<double>(*p, c)));  // element variables are the elements'
+  }
+  for (std::size_t c = 8; c < 11; ++c) {
+    EXPECT_EQ(value_at<int>(*type, c), 2);
+    EXPECT_EQ(value_at<int>(*object, c), 3);
+  }
+  EXPECT_EQ(m.fields().find("GlobalElementId", Association::Cell), nullptr);  // the map is still the identity
+
+  // By id or name; a name the file lacks is an error that lists what it has.
+  ReadOptions only;
+  only.side_sets = std::vector<std::string>{"walls"};
+  EXPECT_EQ(read_mesh(path, only).cell_count(), 8u);
+  only.side_sets = std::vector<std::string>{"8"};
+  try {
+    (void)read_mesh(path, only);
+    ADD_FAILURE() << "no error for a missing side set";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no side set '8' (the file has side set 7 ('walls'))"), std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(ExodusReader, MalformedSetsNameTheFileTheSetAndTheEntry) {
+  const std::string path = temp_path("bad_sets.e");
+  const auto message = [&](std::vector<int> elements, std::vector<int> sides, std::vector<int> nodes) {
+    write_sets(path, std::move(elements), std::move(sides), std::move(nodes));
+    (void)read_mesh(path);  // unread sets do not matter
+    try {
+      (void)read_mesh(path, with_sets());
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message({1, 5}, {1, 1}, {1}),
+            path + ": side set 7 ('walls'), entry 2: element 5 is outside 1..4");
+  EXPECT_EQ(message({1, 2}, {1, 5}, {1}),
+            path + ": side set 7 ('walls'), entry 2: element 2 (element 1 of block 20, TETRA) has no side 5 (its sides "
+                   "are 1..4)");
+  EXPECT_EQ(message({1}, {0}, {1}),
+            path + ": side set 7 ('walls'), entry 1: element 1 (element 1 of block 10, HEX8) has no side 0 (its sides "
+                   "are 1..6)");
+  EXPECT_EQ(message({1}, {1}, {2, 24}), path + ": node set 3, entry 2: node id 24 is outside 1..23");
+  EXPECT_EQ(message({1}, {1}, {-1}), path + ": node set 3, entry 1: node id -1 is outside 1..23");
   std::filesystem::remove(path);
 }
 

@@ -31,6 +31,11 @@ bool is_known_extension(const std::string& ext) {
   return false;
 }
 
+// Exodus by extension, or by content for a name no reader claims.
+bool is_exodus_file(const std::string& path, const std::string& ext) {
+  return is_exodus_extension(ext) || (!is_known_extension(ext) && has_netcdf_signature(path));
+}
+
 }  // namespace
 
 void report_warning(const ReadOptions& options, const std::string& message) {
@@ -40,7 +45,7 @@ void report_warning(const ReadOptions& options, const std::string& message) {
 
 mesh::Mesh read_mesh(const std::string& path, const ReadOptions& options) {
   const std::string ext = extension(path);
-  if (is_exodus_extension(ext) || (!is_known_extension(ext) && has_netcdf_signature(path)))
+  if (is_exodus_file(path, ext))
     return read_exodus(path, options);
   if (ext == ".pvd") return read_pvd(path, options);
   if (options.step.value_or(0) != 0 || options.time)
@@ -64,8 +69,14 @@ mesh::Mesh read_mesh(const std::string& path, const ReadOptions& options) {
 
 std::vector<double> read_times(const std::string& path) {
   const std::string ext = extension(path);
-  if (is_exodus_extension(ext) || (!is_known_extension(ext) && has_netcdf_signature(path))) return exodus_times(path);
+  if (is_exodus_file(path, ext)) return exodus_times(path);
   if (ext == ".pvd") return pvd_times(path);
+  return {};
+}
+
+std::vector<ExodusSet> read_sets(const std::string& path) {
+  const std::string ext = extension(path);
+  if (is_exodus_file(path, ext)) return exodus_sets(path);
   return {};
 }
 

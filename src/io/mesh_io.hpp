@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "io/exodus_reader.hpp"
 #include "io/read_options.hpp"
 
 #include "io/vtu_writer.hpp"
@@ -21,6 +22,8 @@ namespace strata::io {
 mesh::Mesh read_mesh(const std::string& path, const ReadOptions& options = {});
 /// The time of each step the file holds (Exodus, .pvd); empty for a file of one state.
 std::vector<double> read_times(const std::string& path);
+/// The node sets and side sets the file holds (Exodus); empty for other formats.
+std::vector<ExodusSet> read_sets(const std::string& path);
 void write_mesh(const mesh::Mesh& mesh, const std::string& path, const VtuWriteOptions& options = {});
 
 }  // namespace strata::io

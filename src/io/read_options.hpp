@@ -23,6 +23,11 @@ struct ReadOptions {
   /// cells between its nodes (mesh/nonlinear_cells.hpp). Prisms and polyhedra are split
   /// exactly at every level; levels above 1 read as 1.
   int subdivision = 1;
+  /// Exodus node sets and side sets read as cells of their own beside the element blocks, as
+  /// ParaView's Exodus reader shows them (io/exodus_sets.hpp). Unset: none (ParaView's
+  /// default); an empty list: every set; else the sets with these ids or names.
+  std::optional<std::vector<std::string>> node_sets;
+  std::optional<std::vector<std::string>> side_sets;
   /// Receives each warning (e.g. "curved edges drawn straight"), without a prefix. Unset:
   /// warnings are printed on stderr as "strata: warning: ...".
   std::function<void(const std::string&)> warn;
