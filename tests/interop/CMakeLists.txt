@@ -38,6 +38,11 @@ if(STRATA_EXODUS)
   add_test(NAME interop_exodus COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/exodus_interop.py
                                        --strata $<TARGET_FILE:strata_cli>)
   set_tests_properties(interop_exodus PROPERTIES LABELS interop TIMEOUT 300)
+  # Node sets and side sets as cells (counts, points, areas equal to vtkExodusIIReader's with
+  # its sets on), malformed sets, and --all-steps series that VTK reads back.
+  add_test(NAME interop_exodus_sets COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/exodus_sets_interop.py
+                                            --strata $<TARGET_FILE:strata_cli>)
+  set_tests_properties(interop_exodus_sets PROPERTIES LABELS interop TIMEOUT 300)
 endif()
 
 # Quadratic cells (VTK types 21-29), 5- and 6-sided prisms and polyhedra made with VTK (and

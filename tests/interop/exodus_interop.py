@@ -26,6 +26,7 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 EX_CLOBBER = 0x0008
+EX_NODE_SET, EX_SIDE_SET = 2, 3  # ex_entity_type
 EX_API_VERS_NODOT = 602  # exodusII.h of libexodusii-dev 6.02
 TOLERANCE = 0.005
 
@@ -33,7 +34,8 @@ TOLERANCE = 0.005
 class ExodusWriter:
     """The few calls of the Exodus C API that a writer needs (ints 32-bit, reals double)."""
 
-    def __init__(self, path, dimension, coordinates, blocks):
+    def __init__(self, path, dimension, coordinates, blocks, node_sets=(), side_sets=()):
+        """node_sets: (id, name, [node]); side_sets: (id, name, [element], [side]); 1-based, names may be empty."""
         self.lib = ctypes.CDLL("libexoIIv2c.so")
         self.lib.ex_opts(0)
         cpu, io = ctypes.c_int(8), ctypes.c_int(8)
@@ -45,7 +47,8 @@ class ExodusWriter:
         elements = sum(len(conn) // n for (_, _, n, conn) in blocks)
         self.check(self.lib.ex_put_init(self.id, b"strata interop", ctypes.c_int64(dimension),
                                         ctypes.c_int64(self.nodes), ctypes.c_int64(elements),
-                                        ctypes.c_int64(len(blocks)), ctypes.c_int64(0), ctypes.c_int64(0)))
+                                        ctypes.c_int64(len(blocks)), ctypes.c_int64(len(node_sets)),
+                                        ctypes.c_int64(len(side_sets))))
         axes = [self.doubles([coordinates[i * dimension + d] for i in range(self.nodes)]) for d in range(dimension)]
         while len(axes) < 3:
             axes.append(None)
@@ -55,6 +58,16 @@ class ExodusWriter:
                                                   ctypes.c_int64(len(conn) // nodes_per), ctypes.c_int64(nodes_per),
                                                   ctypes.c_int64(0)))
             self.check(self.lib.ex_put_elem_conn(self.id, ctypes.c_int64(block_id), (ctypes.c_int * len(conn))(*conn)))
+        for kind, sets in ((EX_NODE_SET, node_sets), (EX_SIDE_SET, side_sets)):
+            for (set_id, _, entries, *extra) in sets:
+                self.check(self.lib.ex_put_set_param(self.id, kind, ctypes.c_int64(set_id), ctypes.c_int64(len(entries)),
+                                                     ctypes.c_int64(0)))
+                extra_list = (ctypes.c_int * len(extra[0]))(*extra[0]) if extra else None
+                self.check(self.lib.ex_put_set(self.id, kind, ctypes.c_int64(set_id),
+                                               (ctypes.c_int * len(entries))(*entries), extra_list))
+            if sets:
+                names = (ctypes.c_char_p * len(sets))(*[name.encode() for (_, name, *_) in sets])
+                self.check(self.lib.ex_put_names(self.id, kind, names))
 
     @staticmethod
     def doubles(values):
