@@ -47,6 +47,8 @@ mesh::Mesh read_mesh(const std::string& path, const ReadOptions& options) {
   const std::string ext = extension(path);
   if (is_exodus_file(path, ext))
     return read_exodus(path, options);
+  if (options.node_sets || options.side_sets)
+    fail("{}: node sets and side sets are Exodus II's; a {} file has none", path, ext);
   if (ext == ".pvd") return read_pvd(path, options);
   if (options.step.value_or(0) != 0 || options.time)
     fail("{}: a {} file holds one state: no time step or time can be chosen", path, ext);

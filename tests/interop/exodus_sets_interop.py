@@ -213,6 +213,12 @@ def check_malformed(strata, directory):
             failures.append(f"{name}: expected {message!r} naming the file, got {result.stderr!r}")
         # Without the option the sets are not read: the file opens.
         run(strata, "info", path)
+    # Sets are Exodus': asking for them of another format is an error, not silence.
+    vtu = os.path.join(directory, "plain.vtu")
+    run(strata, "convert", os.path.join(directory, cases[0][0]), vtu)
+    result = run(strata, "info", "--side-sets", vtu, expect=2)
+    if "node sets and side sets are Exodus II's" not in result.stderr:
+        failures.append(f"--side-sets on a .vtu: {result.stderr!r}")
     print(f"malformed sets: {len(cases)} files" + (" FAIL" if failures else " ok"))
     return failures
 
