@@ -23,5 +23,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)mesh.bounds();
   } catch (const strata::Error&) {
   }
+  // Again with the node and side sets (their lists, ids, elements and sides), as cells.
+  try {
+    strata::io::ReadOptions sets;
+    sets.node_sets.emplace();
+    sets.side_sets.emplace();
+    (void)strata::io::exodus_sets(path);
+    const strata::mesh::Mesh mesh = strata::io::read_exodus(path, sets);
+    (void)mesh.bounds();
+  } catch (const strata::Error&) {
+  }
   return 0;
 }
