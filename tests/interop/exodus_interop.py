@@ -150,8 +150,8 @@ def hybrid_file(path):
     w.close()
 
 
-def quad_file(path):
-    nx, ny = 5, 4
+def quad_lattice(nx, ny):
+    """2D nodes (x, y) of an nx x ny lattice, slightly sheared, and its quads (1-based, Exodus order)."""
     xyz = []
     for j in range(ny):
         for i in range(nx):
@@ -161,6 +161,12 @@ def quad_file(path):
         for i in range(nx - 1):
             n = 1 + i + nx * j
             quads += [n, n + 1, n + 1 + nx, n + nx]
+    return xyz, quads
+
+
+def quad_file(path):
+    nx, ny = 5, 4
+    xyz, quads = quad_lattice(nx, ny)
     w = ExodusWriter(path, 2, xyz, [(3, "QUAD4", 4, quads)])
     nodes = nx * ny
     w.variables(["uX", "uY", "phi"], [], [])
@@ -250,10 +256,11 @@ def vtk_boundary_area(grid):
     return total
 
 
-def run(*command):
+def run(*command, expect=0):
     result = subprocess.run(command, capture_output=True, text=True)
-    if result.returncode != 0:
-        sys.exit(f"FAIL: {' '.join(command)} exited {result.returncode}\n{result.stdout}\n{result.stderr}")
+    if result.returncode != expect:
+        sys.exit(f"FAIL: {' '.join(command)} exited {result.returncode} (expected {expect})\n{result.stdout}\n"
+                 f"{result.stderr}")
     return result
 
 
@@ -298,7 +305,9 @@ def check(strata, path, expect_fields, planar=False, options=()):
     return failures
 
 
-def main():
+def run_checks(name, checks):
+    """Parses --strata PATH [--keep DIR], runs checks(strata, directory) -> failures in DIR or a
+    temporary folder, and exits with the failures or prints that `name` is ok."""
     parser = argparse.ArgumentParser()
     parser.add_argument("--strata", required=True)
     parser.add_argument("--keep")
@@ -306,25 +315,30 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         directory = args.keep or tmp
         os.makedirs(directory, exist_ok=True)
-        hybrid, quads, hex20 = (os.path.join(directory, n) for n in ("hybrid.e", "quads.exo", "hex20.e"))
-        hybrid_file(hybrid)
-        quad_file(quads)
-        hex20_file(hex20)
-        failures = []
-        failures += check(args.strata, hybrid, [("vel_", "point"), ("temperature", "point"), ("pressure", "cell"),
-                                                ("energy", "global")])
-        failures += check(args.strata, quads, [("u", "point"), ("phi", "point")], planar=True)
-        # As its corners (VTK's reader keeps the 20-node cells whole; nonlinear_interop.py
-        # compares the tessellation of level 1, the default, against VTK's).
-        failures += check(args.strata, hex20, [], options=("--subdivision", "0"))
-        # The quadratic block's warning reaches the user.
-        warning = run(args.strata, "info", "--subdivision", "0", hex20).stderr
-        if "straight" not in warning:
-            failures.append(f"no warning for the HEX20 block: {warning!r}")
+        failures = checks(args.strata, directory)
     if failures:
         sys.exit("FAIL:\n  " + "\n  ".join(failures))
-    print("exodus interop: ok")
+    print(f"{name}: ok")
+
+
+def checks(strata, directory):
+    hybrid, quads, hex20 = (os.path.join(directory, n) for n in ("hybrid.e", "quads.exo", "hex20.e"))
+    hybrid_file(hybrid)
+    quad_file(quads)
+    hex20_file(hex20)
+    failures = []
+    failures += check(strata, hybrid, [("vel_", "point"), ("temperature", "point"), ("pressure", "cell"),
+                                       ("energy", "global")])
+    failures += check(strata, quads, [("u", "point"), ("phi", "point")], planar=True)
+    # As its corners (VTK's reader keeps the 20-node cells whole; nonlinear_interop.py
+    # compares the tessellation of level 1, the default, against VTK's).
+    failures += check(strata, hex20, [], options=("--subdivision", "0"))
+    # The quadratic block's warning reaches the user.
+    warning = run(strata, "info", "--subdivision", "0", hex20).stderr
+    if "straight" not in warning:
+        failures.append(f"no warning for the HEX20 block: {warning!r}")
+    return failures
 
 
 if __name__ == "__main__":
-    main()
+    run_checks("exodus interop", checks)

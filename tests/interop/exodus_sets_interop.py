@@ -14,13 +14,9 @@ side out of range) exit 2 naming the file, the set and the entry. Then `strata c
 values, and that strata reads back.
 Usage: exodus_sets_interop.py --strata PATH [--keep DIR]
 """
-import argparse
 import json
-import math
 import os
-import subprocess
 import sys
-import tempfile
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -28,7 +24,7 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from exodus_interop import ExodusWriter, grid_nodes  # noqa: E402
+from exodus_interop import ExodusWriter, grid_nodes, quad_lattice, run, run_checks  # noqa: E402
 
 EX_NODE_SET, EX_SIDE_SET = 2, 3
 
@@ -80,27 +76,11 @@ def volume_file(path, node_sets=None, side_sets=None):
 
 
 def quad_file(path):
-    nx, ny = 4, 3
-    xyz = []
-    for j in range(ny):
-        for i in range(nx):
-            xyz += [i * 0.5, j * 0.25 + 0.05 * i]
-    quads = []
-    for j in range(ny - 1):
-        for i in range(nx - 1):
-            n = 1 + i + nx * j
-            quads += [n, n + 1, n + 1 + nx, n + nx]
+    xyz, quads = quad_lattice(4, 3)
     count = len(quads) // 4
     w = ExodusWriter(path, 2, xyz, [(7, "QUAD4", 4, quads)], [(1, "corner", [1])],
                      [(5, "edges", [1, 1, 1, 1, count], [1, 2, 3, 4, 3])])
     w.close()
-
-
-def run(*command, expect=0):
-    result = subprocess.run(command, capture_output=True, text=True)
-    if result.returncode != expect:
-        sys.exit(f"FAIL: {' '.join(command)} exited {result.returncode} (expected {expect})\n{result.stdout}\n{result.stderr}")
-    return result
 
 
 def measure(grid, cell_ids):
@@ -285,27 +265,18 @@ def check_series(strata, path, directory):
     return failures
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--strata", required=True)
-    parser.add_argument("--keep")
-    args = parser.parse_args()
-    with tempfile.TemporaryDirectory() as tmp:
-        directory = args.keep or tmp
-        os.makedirs(directory, exist_ok=True)
-        volume, quads = os.path.join(directory, "volume.e"), os.path.join(directory, "quads.exo")
-        volume_file(volume)
-        quad_file(quads)
-        failures = []
-        failures += check_sets(args.strata, volume, directory)
-        failures += check_sets(args.strata, quads, directory)
-        failures += check_selection(args.strata, volume)
-        failures += check_malformed(args.strata, directory)
-        failures += check_series(args.strata, volume, directory)
-    if failures:
-        sys.exit("FAIL:\n  " + "\n  ".join(failures))
-    print("exodus sets interop: ok")
+def checks(strata, directory):
+    volume, quads = os.path.join(directory, "volume.e"), os.path.join(directory, "quads.exo")
+    volume_file(volume)
+    quad_file(quads)
+    failures = []
+    failures += check_sets(strata, volume, directory)
+    failures += check_sets(strata, quads, directory)
+    failures += check_selection(strata, volume)
+    failures += check_malformed(strata, directory)
+    failures += check_series(strata, volume, directory)
+    return failures
 
 
 if __name__ == "__main__":
-    main()
+    run_checks("exodus sets interop", checks)
