@@ -1,9 +1,11 @@
 // Decoding <DataArray> values: ascii text, base64 and raw bytes, plain or zlib-compressed.
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <charconv>
 #include <cstring>
 #include <limits>
+#include <utility>
 
 #include "core/parallel.hpp"
 #include "io/array_ops.hpp"
@@ -211,6 +213,38 @@ DataArray view_array(DType dtype, const std::byte* data, std::uint64_t count, in
   });
 }
 
+// Compressed Int64 ids as Int32, each block converted as it is inflated (the 8-byte array is
+// never made: a .vtm of 1.25M tets saved 40 MB of fresh memory and a pass over it per read).
+// Nullopt when the request does not ask for it or some id does not fit: decode them as Int64.
+template <class Fail>
+std::optional<DataArray> inflate_narrowed(const ArrayRequest& request, const VtkBlockHeader& blocks,
+                                          std::span<const std::byte> compressed, std::uint64_t count, bool swap,
+                                          Fail&& fail_block) {
+  constexpr std::uint64_t kMaxScratch = std::uint64_t{1} << 20;  // (VTK writes 32 KiB blocks)
+  if (!request.narrow_ids || request.dtype != DType::Int64 || request.components != 1 || swap ||
+      blocks.block_size % 8 != 0 || blocks.block_size > kMaxScratch ||
+      count > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
+    return std::nullopt;
+  std::span<std::byte> bytes;
+  DataArray out = uninitialized_array(DType::Int32, static_cast<std::size_t>(count), 1, bytes);
+  auto* ids = reinterpret_cast<std::int32_t*>(bytes.data());
+  std::atomic<bool> fits{true};
+  const auto failure = inflate_vtk_blocks(blocks, compressed, [&](std::size_t b, std::span<const std::byte> block) {
+    std::int32_t* first = ids + b * (blocks.block_size / 8);
+    bool ok = true;
+    for (std::size_t i = 0; i < block.size() / 8; ++i) {
+      std::int64_t id;
+      std::memcpy(&id, block.data() + i * 8, 8);
+      ok &= std::in_range<std::int32_t>(id);
+      first[i] = static_cast<std::int32_t>(id);
+    }
+    if (!ok) fits = false;
+  });
+  if (failure) fail_block(*failure);
+  if (!fits) return std::nullopt;
+  return out;
+}
+
 DataArray decode_binary(PayloadReader& in, const ArrayRequest& request, const VtkBinaryFormat& format,
                         const std::shared_ptr<const FileBuffer>& buffer) {
   const FileBuffer& file = *buffer;
@@ -276,12 +310,14 @@ DataArray decode_binary(PayloadReader& in, const ArrayRequest& request, const Vt
     in.read(scratch, request.what);
     compressed = scratch;
   }
+  const auto fail_block = [&](const BlockFailure& failure) {
+    // For base64 the offset within the decoded bytes maps to about 4/3 as many characters.
+    const std::uint64_t at = blocks_at + (span ? failure.offset : failure.offset / 3 * 4);
+    fail_in_bytes(file, at, "{}: {}", request.what, failure.message);
+  };
+  if (auto narrowed = inflate_narrowed(request, blocks, compressed, count, swap, fail_block)) return *narrowed;
   return filled_array(request.dtype, count, request.components, [&](std::span<std::byte> out) {
-    if (auto failure = decompress_vtk_blocks(blocks, compressed, out)) {
-      // For base64 the offset within the decoded bytes maps to about 4/3 as many characters.
-      const std::uint64_t at = blocks_at + (span ? failure->offset : failure->offset / 3 * 4);
-      fail_in_bytes(file, at, "{}: {}", request.what, failure->message);
-    }
+    if (auto failure = decompress_vtk_blocks(blocks, compressed, out)) fail_block(*failure);
     if (swap) byteswap_elements(out, element);
   });
 }

@@ -122,13 +122,17 @@ CompressedBlocks compress_vtk_blocks(std::span<const std::byte> data, bool heade
   return out;
 }
 
-std::optional<BlockFailure> decompress_vtk_blocks(const VtkBlockHeader& header, std::span<const std::byte> compressed,
-                                                  std::span<std::byte> out) {
+namespace {
+
+// Inflates every block in parallel: block b into target(b) (its uncompressed size), then
+// done(b, the inflated bytes). The lowest failing block is the one reported.
+template <class Target, class Done>
+std::optional<BlockFailure> inflate_blocks(const VtkBlockHeader& header, std::span<const std::byte> compressed,
+                                           Target&& target, Done&& done) {
   const auto count = static_cast<std::size_t>(header.block_count);
   std::vector<std::uint64_t> starts(count + 1, 0);
   for (std::size_t b = 0; b < count; ++b) starts[b + 1] = starts[b] + header.compressed_sizes[b];
 
-  // Blocks inflate in parallel; the lowest failing block is the one reported.
   std::atomic<std::size_t> first_bad{count};
   std::mutex mutex;
   std::string reason;
@@ -138,11 +142,16 @@ std::optional<BlockFailure> decompress_vtk_blocks(const VtkBlockHeader& header, 
         // libdeflate, not zlib: each block's inflated size is known, so the whole-buffer
         // inflater applies, 2-3x faster than zlib's streaming one (docs/PERFORMANCE.md).
         const std::uint64_t expected = header.uncompressed_size(b);
+        std::byte* const out = target(b);
         std::size_t produced = 0;
-        const libdeflate_result result = libdeflate_zlib_decompress(
-            thread_decompressor(), compressed.data() + starts[b], static_cast<std::size_t>(header.compressed_sizes[b]),
-            out.data() + b * header.block_size, static_cast<std::size_t>(expected), &produced);
-        if (result == LIBDEFLATE_SUCCESS && produced == expected) return;
+        const libdeflate_result result =
+            libdeflate_zlib_decompress(thread_decompressor(), compressed.data() + starts[b],
+                                       static_cast<std::size_t>(header.compressed_sizes[b]), out,
+                                       static_cast<std::size_t>(expected), &produced);
+        if (result == LIBDEFLATE_SUCCESS && produced == expected) {
+          done(b, std::span<const std::byte>(out, produced));
+          return;
+        }
         const std::string why = result != LIBDEFLATE_SUCCESS ? std::string(inflate_error(result))
                                                              : fmt::format("inflates to {} bytes, expected {}", produced, expected);
         std::lock_guard lock(mutex);
@@ -155,6 +164,27 @@ std::optional<BlockFailure> decompress_vtk_blocks(const VtkBlockHeader& header, 
   if (first_bad == count) return std::nullopt;
   const std::size_t b = first_bad;
   return BlockFailure{b, starts[b], fmt::format("compressed block {} of {}: {}", b, count, reason)};
+}
+
+}  // namespace
+
+std::optional<BlockFailure> decompress_vtk_blocks(const VtkBlockHeader& header, std::span<const std::byte> compressed,
+                                                  std::span<std::byte> out) {
+  return inflate_blocks(
+      header, compressed, [&](std::size_t b) { return out.data() + b * header.block_size; },
+      [](std::size_t, std::span<const std::byte>) {});
+}
+
+std::optional<BlockFailure> inflate_vtk_blocks(const VtkBlockHeader& header, std::span<const std::byte> compressed,
+                                               FunctionRef<void(std::size_t, std::span<const std::byte>)> consume) {
+  return inflate_blocks(
+      header, compressed,
+      [&](std::size_t) {
+        thread_local std::vector<std::byte> scratch;  // (blocks are at most kMaxVtkBlockSize: checked)
+        if (scratch.size() < header.block_size) scratch.resize(static_cast<std::size_t>(header.block_size));
+        return scratch.data();
+      },
+      [&](std::size_t b, std::span<const std::byte> bytes) { consume(b, bytes); });
 }
 
 }  // namespace strata::io

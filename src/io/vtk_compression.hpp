@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "core/function_ref.hpp"
+
 namespace strata::io {
 
 inline constexpr std::size_t kVtkBlockSize = 32768;
@@ -60,5 +62,11 @@ struct BlockFailure {
 /// header.total_uncompressed(). Each block must inflate to exactly its stated size.
 std::optional<BlockFailure> decompress_vtk_blocks(const VtkBlockHeader& header, std::span<const std::byte> compressed,
                                                   std::span<std::byte> out);
+
+/// Like decompress_vtk_blocks, but each block is inflated into a scratch buffer of its thread
+/// and handed to `consume(block, bytes)` (in parallel, in any order), for a reader that
+/// converts the values as they come instead of keeping the inflated array.
+std::optional<BlockFailure> inflate_vtk_blocks(const VtkBlockHeader& header, std::span<const std::byte> compressed,
+                                               FunctionRef<void(std::size_t, std::span<const std::byte>)> consume);
 
 }  // namespace strata::io

@@ -47,6 +47,9 @@ struct ArrayRequest {
   std::string what;                     ///< names the array in messages ("<DataArray Name="T">")
   /// Binary bytes the file may still decode into, shared by its arrays (see read_budget).
   std::uint64_t* budget = nullptr;
+  /// Ids: zlib-compressed Int64 values that all fit Int32 are decoded straight to Int32, block
+  /// by block, without the Int64 array (else they come as they are: narrow_ids decides).
+  bool narrow_ids = false;
 };
 
 /// What a file of `file_size` bytes can genuinely decode into: its own bytes, or deflate's

@@ -99,12 +99,14 @@ class VtuParser {
   /// Nonlinear and polyhedral cells read so far, and the linear cells they became.
   std::uint64_t split_cells() const { return split_cells_; }
   std::uint64_t linear_cells() const { return linear_cells_; }
-  /// The array's values, or nullopt for a String array (which strata has no use for).
-  std::optional<DataArray> array(pugi::xml_node node, std::optional<std::uint64_t> tuples) const;
+  /// The array's values, or nullopt for a String array (which strata has no use for);
+  /// `narrow_ids`: see ArrayRequest.
+  std::optional<DataArray> array(pugi::xml_node node, std::optional<std::uint64_t> tuples,
+                                 bool narrow_ids = false) const;
   DataArray points(pugi::xml_node piece, std::uint64_t count) const;
 
  private:
-  DataArray integer_array(pugi::xml_node node, std::uint64_t tuples) const;
+  DataArray integer_array(pugi::xml_node node, std::uint64_t tuples, bool narrow_ids = false) const;
   VtuCells cells(pugi::xml_node piece, DataArray points, std::uint64_t count) const;
   VtuCells vtk_cells(pugi::xml_node cells, DataArray points, const DataArray& offsets, const DataArray& types,
                      const DataArray& connectivity, std::uint64_t count) const;
@@ -121,7 +123,8 @@ class VtuParser {
   mutable std::uint64_t split_cells_ = 0, linear_cells_ = 0;
 };
 
-std::optional<DataArray> VtuParser::array(pugi::xml_node node, std::optional<std::uint64_t> tuples) const {
+std::optional<DataArray> VtuParser::array(pugi::xml_node node, std::optional<std::uint64_t> tuples,
+                                          bool narrow_ids) const {
   const std::string_view type = node.attribute("type").value();
   if (type == "String") return std::nullopt;
   const auto dtype = dtype_from_name(type);
@@ -129,12 +132,13 @@ std::optional<DataArray> VtuParser::array(pugi::xml_node node, std::optional<std
   const std::uint64_t components = doc_.count_attribute(node, "NumberOfComponents", 1);
   if (components < 1 || components > static_cast<std::uint64_t>(kMaxComponents))
     doc_.error(node, "{} components (strata reads 1 to {})", components, kMaxComponents);
-  const ArrayRequest request{*dtype, static_cast<int>(components), tuples, VtkXmlDocument::describe(node), &budget_};
+  const ArrayRequest request{*dtype,   static_cast<int>(components), tuples, VtkXmlDocument::describe(node),
+                             &budget_, narrow_ids};
   return decode_array(doc_.array_source(node), request, doc_.format(), doc_.buffer());
 }
 
-DataArray VtuParser::integer_array(pugi::xml_node node, std::uint64_t tuples) const {
-  auto values = array(node, tuples);
+DataArray VtuParser::integer_array(pugi::xml_node node, std::uint64_t tuples, bool narrow_ids) const {
+  auto values = array(node, tuples, narrow_ids);
   if (!values || !dtype_is_integer(values->dtype()) || values->components() != 1)
     doc_.error(node, "must be one integer per entry, not {}", node.attribute("type").value());
   return *values;
@@ -282,7 +286,7 @@ VtuCells VtuParser::cells(pugi::xml_node piece, DataArray points, std::uint64_t 
   DataArray types = integer_array(types_node, count);
   const std::int64_t last = count == 0 ? 0 : vtk_offsets.as_int64(static_cast<std::size_t>(count - 1));
   if (last < 0) doc_.error(offsets_node, "the last offset is {}", last);
-  DataArray connectivity = integer_array(connectivity_node, static_cast<std::uint64_t>(last));
+  DataArray connectivity = integer_array(connectivity_node, static_cast<std::uint64_t>(last), true);
   // Ids become Int32 whenever they fit (Int32 files are viewed as they are): that halves the
   // memory traffic of every filter pass. Otherwise, and when offsets would not fit, Int64.
   connectivity = narrow_ids(connectivity);

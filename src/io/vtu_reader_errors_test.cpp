@@ -150,6 +150,29 @@ std::string compressed_points(const std::vector<std::uint32_t>& header, const st
                       "byte_order=\"LittleEndian\" header_type=\"UInt32\" compressor=\"vtkZLibDataCompressor\"");
 }
 
+// The tet with `ids` as its Int64 connectivity, every array zlib-compressed, as VTK writes.
+std::string compressed_tet(const std::vector<std::int64_t>& ids) {
+  std::vector<RawArray> arrays = tet_arrays();
+  arrays[1].payload = payload(ids);
+  for (auto& a : arrays) {
+    const std::vector<std::byte> data(a.payload.begin() + 4, a.payload.end());
+    auto c = compress_vtk_blocks(data, false);
+    a.payload = c.header;
+    a.payload.insert(a.payload.end(), c.blocks.begin(), c.blocks.end());
+  }
+  return appended_vtu(arrays, kTetCounts,
+                      "byte_order=\"LittleEndian\" header_type=\"UInt32\" compressor=\"vtkZLibDataCompressor\"");
+}
+
+TEST(VtuReaderErrors, CompressedInt64IdsBecomeInt32AsTheyInflateOrAreCheckedAsInt64) {
+  const mesh::Mesh m = read_text(compressed_tet({0, 1, 2, 3}));
+  EXPECT_EQ(std::get<mesh::UnstructuredMesh>(m.geometry()).connectivity().dtype(), DType::Int32);
+  EXPECT_EQ(cells_of(m), (std::vector<std::pair<int, std::vector<std::int64_t>>>{{10, {0, 1, 2, 3}}}));
+  // An id beyond Int32 is not wrapped: the block is read as Int64 again and refused as such.
+  expect_read_error(compressed_tet({0, 1, 2, std::int64_t{1} << 33}), "refers to point 8589934592");
+  expect_read_error(compressed_tet({0, 1, 2, -(std::int64_t{1} << 33)}), "refers to point -8589934592");
+}
+
 TEST(VtuReaderErrors, CompressedHugeBlockCount) {
   expect_read_error(compressed_points({0xFFFFFFF0u, 32768, 48, 20}, {}), "claims 4294967280 blocks");
 }
