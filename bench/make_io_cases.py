@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Writes bench/io's other files with VTK itself, from the tet grid make_tet_grid.py wrote:
   OUT/tet.exo   the same 1.25M tetrahedra and point field f as Exodus II (vtkExodusIIWriter)
-  OUT/grid.vts  a 101^3-point curvilinear grid (1M hexahedra, a point field), appended raw
+  OUT/grid.vts  a 101^3-point curvilinear grid (1M hexahedra, a point field), appended, zlib (VTK's default)
   OUT/tet.vtm   the tet grid as a multiblock of 4 .vtu blocks (cells split by id)
 usage: make_io_cases.py TET.vtu OUT_DIR"""
 import os
