@@ -130,10 +130,10 @@ mesh::Mesh read_exodus(const std::string& path, const ReadOptions& options) {
     }
   }
   // Node and side sets, when asked for: cells after the blocks', their set's id as ObjectId.
-  exodus::SetCells sets = exodus::read_sets(file, options, blocks, nodes, static_cast<int>(dimension));
   const bool with_sets = options.node_sets || options.side_sets;
   std::vector<std::int32_t> object_type;
   if (with_sets) {
+    const exodus::SetCells sets = exodus::read_sets(file, options, blocks, nodes, static_cast<int>(dimension));
     object_type.assign(blocks.cells.size(), EX_ELEM_BLOCK);
     object_type.insert(object_type.end(), sets.object_type.begin(), sets.object_type.end());
     for (std::size_t c = 0; c < sets.cells.size(); ++c) {
