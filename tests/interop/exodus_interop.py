@@ -26,6 +26,7 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 EX_CLOBBER = 0x0008
+EX_NODE_SET, EX_SIDE_SET = 2, 3  # ex_entity_type
 EX_API_VERS_NODOT = 602  # exodusII.h of libexodusii-dev 6.02
 TOLERANCE = 0.005
 
@@ -33,7 +34,8 @@ TOLERANCE = 0.005
 class ExodusWriter:
     """The few calls of the Exodus C API that a writer needs (ints 32-bit, reals double)."""
 
-    def __init__(self, path, dimension, coordinates, blocks):
+    def __init__(self, path, dimension, coordinates, blocks, node_sets=(), side_sets=()):
+        """node_sets: (id, name, [node]); side_sets: (id, name, [element], [side]); 1-based, names may be empty."""
         self.lib = ctypes.CDLL("libexoIIv2c.so")
         self.lib.ex_opts(0)
         cpu, io = ctypes.c_int(8), ctypes.c_int(8)
@@ -45,7 +47,8 @@ class ExodusWriter:
         elements = sum(len(conn) // n for (_, _, n, conn) in blocks)
         self.check(self.lib.ex_put_init(self.id, b"strata interop", ctypes.c_int64(dimension),
                                         ctypes.c_int64(self.nodes), ctypes.c_int64(elements),
-                                        ctypes.c_int64(len(blocks)), ctypes.c_int64(0), ctypes.c_int64(0)))
+                                        ctypes.c_int64(len(blocks)), ctypes.c_int64(len(node_sets)),
+                                        ctypes.c_int64(len(side_sets))))
         axes = [self.doubles([coordinates[i * dimension + d] for i in range(self.nodes)]) for d in range(dimension)]
         while len(axes) < 3:
             axes.append(None)
@@ -55,6 +58,16 @@ class ExodusWriter:
                                                   ctypes.c_int64(len(conn) // nodes_per), ctypes.c_int64(nodes_per),
                                                   ctypes.c_int64(0)))
             self.check(self.lib.ex_put_elem_conn(self.id, ctypes.c_int64(block_id), (ctypes.c_int * len(conn))(*conn)))
+        for kind, sets in ((EX_NODE_SET, node_sets), (EX_SIDE_SET, side_sets)):
+            for (set_id, _, entries, *extra) in sets:
+                self.check(self.lib.ex_put_set_param(self.id, kind, ctypes.c_int64(set_id), ctypes.c_int64(len(entries)),
+                                                     ctypes.c_int64(0)))
+                extra_list = (ctypes.c_int * len(extra[0]))(*extra[0]) if extra else None
+                self.check(self.lib.ex_put_set(self.id, kind, ctypes.c_int64(set_id),
+                                               (ctypes.c_int * len(entries))(*entries), extra_list))
+            if sets:
+                names = (ctypes.c_char_p * len(sets))(*[name.encode() for (_, name, *_) in sets])
+                self.check(self.lib.ex_put_names(self.id, kind, names))
 
     @staticmethod
     def doubles(values):
@@ -137,8 +150,8 @@ def hybrid_file(path):
     w.close()
 
 
-def quad_file(path):
-    nx, ny = 5, 4
+def quad_lattice(nx, ny):
+    """2D nodes (x, y) of an nx x ny lattice, slightly sheared, and its quads (1-based, Exodus order)."""
     xyz = []
     for j in range(ny):
         for i in range(nx):
@@ -148,6 +161,12 @@ def quad_file(path):
         for i in range(nx - 1):
             n = 1 + i + nx * j
             quads += [n, n + 1, n + 1 + nx, n + nx]
+    return xyz, quads
+
+
+def quad_file(path):
+    nx, ny = 5, 4
+    xyz, quads = quad_lattice(nx, ny)
     w = ExodusWriter(path, 2, xyz, [(3, "QUAD4", 4, quads)])
     nodes = nx * ny
     w.variables(["uX", "uY", "phi"], [], [])
@@ -237,10 +256,11 @@ def vtk_boundary_area(grid):
     return total
 
 
-def run(*command):
+def run(*command, expect=0):
     result = subprocess.run(command, capture_output=True, text=True)
-    if result.returncode != 0:
-        sys.exit(f"FAIL: {' '.join(command)} exited {result.returncode}\n{result.stdout}\n{result.stderr}")
+    if result.returncode != expect:
+        sys.exit(f"FAIL: {' '.join(command)} exited {result.returncode} (expected {expect})\n{result.stdout}\n"
+                 f"{result.stderr}")
     return result
 
 
@@ -285,7 +305,9 @@ def check(strata, path, expect_fields, planar=False, options=()):
     return failures
 
 
-def main():
+def run_checks(name, checks):
+    """Parses --strata PATH [--keep DIR], runs checks(strata, directory) -> failures in DIR or a
+    temporary folder, and exits with the failures or prints that `name` is ok."""
     parser = argparse.ArgumentParser()
     parser.add_argument("--strata", required=True)
     parser.add_argument("--keep")
@@ -293,25 +315,30 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         directory = args.keep or tmp
         os.makedirs(directory, exist_ok=True)
-        hybrid, quads, hex20 = (os.path.join(directory, n) for n in ("hybrid.e", "quads.exo", "hex20.e"))
-        hybrid_file(hybrid)
-        quad_file(quads)
-        hex20_file(hex20)
-        failures = []
-        failures += check(args.strata, hybrid, [("vel_", "point"), ("temperature", "point"), ("pressure", "cell"),
-                                                ("energy", "global")])
-        failures += check(args.strata, quads, [("u", "point"), ("phi", "point")], planar=True)
-        # As its corners (VTK's reader keeps the 20-node cells whole; nonlinear_interop.py
-        # compares the tessellation of level 1, the default, against VTK's).
-        failures += check(args.strata, hex20, [], options=("--subdivision", "0"))
-        # The quadratic block's warning reaches the user.
-        warning = run(args.strata, "info", "--subdivision", "0", hex20).stderr
-        if "straight" not in warning:
-            failures.append(f"no warning for the HEX20 block: {warning!r}")
+        failures = checks(args.strata, directory)
     if failures:
         sys.exit("FAIL:\n  " + "\n  ".join(failures))
-    print("exodus interop: ok")
+    print(f"{name}: ok")
+
+
+def checks(strata, directory):
+    hybrid, quads, hex20 = (os.path.join(directory, n) for n in ("hybrid.e", "quads.exo", "hex20.e"))
+    hybrid_file(hybrid)
+    quad_file(quads)
+    hex20_file(hex20)
+    failures = []
+    failures += check(strata, hybrid, [("vel_", "point"), ("temperature", "point"), ("pressure", "cell"),
+                                       ("energy", "global")])
+    failures += check(strata, quads, [("u", "point"), ("phi", "point")], planar=True)
+    # As its corners (VTK's reader keeps the 20-node cells whole; nonlinear_interop.py
+    # compares the tessellation of level 1, the default, against VTK's).
+    failures += check(strata, hex20, [], options=("--subdivision", "0"))
+    # The quadratic block's warning reaches the user.
+    warning = run(strata, "info", "--subdivision", "0", hex20).stderr
+    if "straight" not in warning:
+        failures.append(f"no warning for the HEX20 block: {warning!r}")
+    return failures
 
 
 if __name__ == "__main__":
-    main()
+    run_checks("exodus interop", checks)
