@@ -101,6 +101,15 @@ target_link_libraries(strata_render PRIVATE TBB::tbb nlohmann_json::nlohmann_jso
 # finds them again as strata::partitioners (cmake/strata-config.cmake.in). Without MPI,
 # STRATA_WITHOUT_MPI tells parallel/'s headers so, for this layer and those after it only:
 # the layers before it compile exactly as in a build with MPI (and share its ccache objects).
+# The layers whose compile lines differ without MPI may be compiled at another level
+# (STRATA_UPPER_OPTIMIZE, e.g. -O0): the serial-build test (tests/package/serial_test.sh)
+# checks what they do, not how fast, and so compiles only them afresh, quickly; the layers
+# before them still come from the calling build's ccache objects.
+set(STRATA_UPPER_OPTIMIZE "" CACHE STRING "Optimization flag for parallel/, insitu/ and the CLI (empty: the build's own)")
+if(STRATA_UPPER_OPTIMIZE)
+  target_compile_options(strata_parallel PRIVATE ${STRATA_UPPER_OPTIMIZE})
+  target_compile_options(strata_insitu PRIVATE ${STRATA_UPPER_OPTIMIZE})
+endif()
 if(STRATA_MPI)
   target_link_libraries(strata_parallel PUBLIC MPI::MPI_C)
   target_compile_definitions(strata_parallel PUBLIC OMPI_SKIP_MPICXX=1)  # the C API only; no MPI C++ bindings
@@ -143,6 +152,9 @@ strata_speed_up(strata_cli)
 # One unity batch for the whole CLI: each batch compiles its own copy of the CLI11 code the
 # commands use, and that code, not the commands, is most of the CLI's compile time.
 set_target_properties(strata_cli PROPERTIES UNITY_BUILD_BATCH_SIZE 0)
+if(STRATA_UPPER_OPTIMIZE)
+  target_compile_options(strata_cli PRIVATE ${STRATA_UPPER_OPTIMIZE})
+endif()
 
 if(STRATA_TESTS)
   enable_testing()

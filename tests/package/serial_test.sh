@@ -3,7 +3,8 @@
 # partitioners off (docs/insitu.md, "Building"), then used as a user would use it:
 #  1. configure and build the libraries and the `strata` CLI (the compiler, flags and ccache
 #     of the build that runs this test, so the layers before parallel/, whose compile lines
-#     are the same, come from ccache);
+#     are the same, come from ccache; the layers that differ, parallel/, insitu/ and the
+#     CLI, at -O0: this test checks what they do, and CI time is short);
 #  2. no object references MPI (nm: no undefined MPI_ or ompi_ symbol), and nothing links it;
 #  3. the CLI: generate, render to a PNG; `partition --method metis` refuses, naming the
 #     method and the option, and `--method blocks` works; started as one of 2 ranks, it
@@ -27,7 +28,8 @@ step "configure $serial (STRATA_MPI=OFF STRATA_PARTITIONERS=OFF)"
 "$cmake" -S "$source" -B "$serial" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" \
          "-DCMAKE_CXX_FLAGS_${build_type^^}=$cxx_flags" "-DCMAKE_C_COMPILER=$cc" "-DCMAKE_CXX_COMPILER=$cxx" \
          -DSTRATA_WERROR="$werror" -DSTRATA_EXODUS="$exodus" -DSTRATA_MPI=OFF -DSTRATA_PARTITIONERS=OFF \
-         -DSTRATA_TESTS=OFF -DSTRATA_BENCH=OFF -DSTRATA_FORTRAN=OFF >"$serial.configure.log" 2>&1 ||
+         -DSTRATA_TESTS=OFF -DSTRATA_BENCH=OFF -DSTRATA_FORTRAN=OFF -DSTRATA_UPPER_OPTIMIZE=-O0 \
+         >"$serial.configure.log" 2>&1 ||
   { cat "$serial.configure.log"; fail "configure failed"; }
 grep -q "^STRATA_MPI:BOOL=OFF" "$serial/CMakeCache.txt" || fail "STRATA_MPI is not OFF in $serial"
 
