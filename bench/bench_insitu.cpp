@@ -11,6 +11,8 @@
 //                    transparent isosurface, a core surface; 1280x1024, seed 001) through
 //                    one Session: publish + execute (aim: 100 ms)
 //   pipeline_rebuilt the same with a new Session every step: everything found again
+//   pipeline_cached_keep_memory  pipeline_cached with the option keep_memory (the process
+//                    keeps freed memory for the next step; run last, as it stays so)
 //   step_cache       what the cached Session's contours and slices kept (cut cells, whole
 //                    surfaces) and used (hits), or looked for in vain (misses), over its steps
 // Usage: mpiexec -n 2 bench_insitu [STEPS] [OUT_DIR] [THREADS] [REBUILT]  (THREADS per rank; 0:
@@ -203,6 +205,23 @@ int main(int argc, char** argv) {
     report(rank, ranks, "execute_idle", execute_idle, 1e-3);
     report(rank, ranks, "pipeline_cached", cached, 0.1);
     if (!rebuilt.empty()) report(rank, ranks, "pipeline_rebuilt", rebuilt, 0.1);
+    // Last, as it changes malloc for the rest of the process: the cached pipeline with the
+    // Session option keep_memory (core/keep_memory.hpp).
+    std::vector<double> kept_memory;
+    {
+      strata::SessionOptions keep = options;
+      keep.keep_memory = true;
+      strata::Session session(keep);
+      for (int cycle = 0; cycle <= steps; ++cycle) {
+        solver.step(cycle);
+        MPI_Barrier(MPI_COMM_WORLD);
+        strata::Stopwatch clock;
+        check(session.publish(solver.mesh), "publish");
+        check(session.execute(figure), "execute (figure)");
+        if (cycle > 0) kept_memory.push_back(clock.seconds());
+      }
+    }
+    report(rank, ranks, "pipeline_cached_keep_memory", kept_memory, 0.1);
     report(rank, ranks, "pipeline_cached_filters", filters, 0);  // of pipeline_cached: the filters
     report(rank, ranks, "pipeline_cached_frame", frames, 0);     // and rendering, compositing, PNG
     if (rank == 0)

@@ -186,6 +186,8 @@ void render_built_frames(const parallel::Communicator& comm, ParallelFrame& out,
       clock.restart();
       if (ro.ssaa)
         work.downsample_2x2_into(out.image);
+      else if (f + 1 == options.frames)
+        out.image = std::move(work);  // the last frame: 10 MB (colour and depth) not copied
       else
         out.image = work;
       t.resolve_s = clock.seconds();

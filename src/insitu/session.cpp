@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/keep_memory.hpp"
 #include "core/parallel.hpp"
 #include "core/timer.hpp"
 #include "insitu/action_scenes.hpp"
@@ -107,8 +108,10 @@ SessionOptions SessionOptions::from_node(const Node& options) {
       o.threads = static_cast<int>(n.as_int64());
     } else if (key == "static_topology") {
       o.static_topology = option_flag(n);
+    } else if (key == "keep_memory") {
+      o.keep_memory = option_flag(n);
     } else {
-      fail("{}: unknown option (known: mpi_comm, actions_file, default_dir, exceptions, threads, static_topology)",
+      fail("{}: unknown option (known: mpi_comm, actions_file, default_dir, exceptions, threads, static_topology, keep_memory)",
            n.path());
     }
   }
@@ -155,6 +158,7 @@ Session::Session(SessionOptions options) : state_(std::make_unique<State>()) {
     s.threads = std::make_unique<ThreadLimit>(s.options.threads > 0 ? s.options.threads
                                                                     : parallel::default_thread_count(s.comm));
     s.sources = std::make_unique<Sources>(s.comm);
+    if (s.options.keep_memory) keep_freed_memory();
     parallel::collectively(s.comm, [&] {
       if (s.comm.is_root()) std::filesystem::create_directories(s.options.default_dir);
     });

@@ -67,12 +67,15 @@ struct SessionOptions {
   Exceptions exceptions = Exceptions::Catch;
   int threads = 0;               ///< worker threads per rank; 0: the cores this rank may use
   bool static_topology = false;  ///< the cells stay those of the first publish (sizes permitting)
+  /// The process keeps the memory strata frees for the next step (core/keep_memory.hpp):
+  /// steps stop faulting in fresh pages, but malloc changes for the solver's memory too.
+  bool keep_memory = false;
   /// Where the one log line per failure goes (rank 0 only); default: stderr.
   std::function<void(const std::string& line)> log{};
 
   /// Ascent's option names: mpi_comm (the Fortran handle, MPI_Comm_c2f), actions_file,
-  /// default_dir, exceptions ("catch" or "forward"), threads, static_topology ("true",
-  /// "false", 1 or 0). Unknown keys and bad values are strata::Error naming the key.
+  /// default_dir, exceptions ("catch" or "forward"), threads, static_topology and
+  /// keep_memory ("true", "false", 1 or 0). Unknown keys and bad values are strata::Error naming the key.
   static SessionOptions from_node(const Node& options);
 };
 

@@ -382,11 +382,13 @@ TEST_F(SessionTest, ABadMeshNamesItsPathAndKeepsTheSessionUsable) {
 TEST_F(SessionTest, OptionsUseAscentsNamesAndRefuseOthers) {
   const SessionOptions o = SessionOptions::from_node(Node::parse_json(
       R"({"default_dir": "out", "exceptions": "forward", "threads": 2, "static_topology": true,
-          "actions_file": "a.json"})"));
+          "keep_memory": "true", "actions_file": "a.json"})"));
   EXPECT_EQ(o.default_dir, "out");
   EXPECT_EQ(o.exceptions, SessionOptions::Exceptions::Forward);
   EXPECT_EQ(o.threads, 2);
   EXPECT_TRUE(o.static_topology);
+  EXPECT_TRUE(o.keep_memory);
+  EXPECT_FALSE(SessionOptions{}.keep_memory);  // the solver's malloc is left alone unless asked
   EXPECT_EQ(o.actions_file, "a.json");
   EXPECT_FALSE(o.comm.has_value());
   try {
