@@ -75,37 +75,43 @@ std::optional<SurfaceKey> cut_cell_key(const FilterRun& run, std::string surface
   return SurfaceKey{run.path, std::move(surface), std::move(decided_by)};
 }
 
-/// A contour that visits only the cells it crossed last time, when its field kept its values.
-mesh::Mesh contour_of(const mesh::Mesh& m, filters::ContourOptions c, FilterRun& run,
-                      std::optional<filters::PointBlend>* blend = nullptr) {
-  const auto key = cut_cell_key(run, contour_text(c), c.field);
+/// The options visiting only the cells kept for the surface (one list for a contour, one
+/// per plane for a slice).
+void visit_only(filters::ContourOptions& c, const CutCells& kept) { c.cells = std::span<const std::uint32_t>(kept.at(0)); }
+void visit_only(filters::SliceOptions& s, const CutCells& kept) { s.cells.assign(kept.begin(), kept.end()); }
+
+/// Runs `filter(options, report)`, a contour or slice of the source that the step cache
+/// knows as `key`: on the cells it crossed last time when they were kept (its deciding array
+/// unchanged), else on every cell, keeping those it crosses. With `blend`, also how its
+/// points were made.
+template <class Options, class Filter>
+mesh::Mesh with_cut_cells(const std::optional<SurfaceKey>& key, Options o, FilterRun& run,
+                          std::optional<filters::PointBlend>* blend, Filter&& filter) {
   const CutCells* known = key ? run.context.known_cut_cells(*key) : nullptr;
-  if (known) c.cells = std::span<const std::uint32_t>(known->at(0));
-  c.report_cut_cells = key && !known;
-  c.report_blend = blend != nullptr;
+  if (known) visit_only(o, *known);
+  o.report_cut_cells = key && !known;
+  o.report_blend = blend != nullptr;
   return run([&](auto* r) {
-    mesh::Mesh out = filters::contour(m, c, r);
-    if (c.report_cut_cells) run.context.remember_cut_cells(*key, std::move(r->cut_cells));
+    mesh::Mesh out = filter(o, r);
+    if (o.report_cut_cells) run.context.remember_cut_cells(*key, std::move(r->cut_cells));
     if (blend) *blend = std::move(r->blend);
     return out;
   });
 }
 
+/// A contour that visits only the cells it crossed last time, when its field kept its values.
+mesh::Mesh contour_of(const mesh::Mesh& m, const filters::ContourOptions& c, FilterRun& run,
+                      std::optional<filters::PointBlend>* blend = nullptr) {
+  return with_cut_cells(cut_cell_key(run, contour_text(c), c.field), c, run, blend,
+                        [&](const auto& o, auto* r) { return filters::contour(m, o, r); });
+}
+
 /// A slice that visits only the cells each plane crossed last time, when the points kept
 /// their positions.
-mesh::Mesh slice_of(const mesh::Mesh& m, filters::SliceOptions s, FilterRun& run,
+mesh::Mesh slice_of(const mesh::Mesh& m, const filters::SliceOptions& s, FilterRun& run,
                     std::optional<filters::PointBlend>* blend = nullptr) {
-  const auto key = cut_cell_key(run, slice_text(s.planes), "points");
-  const CutCells* known = key ? run.context.known_cut_cells(*key) : nullptr;
-  if (known) s.cells.assign(known->begin(), known->end());
-  s.report_cut_cells = key && !known;
-  s.report_blend = blend != nullptr;
-  return run([&](auto* r) {
-    mesh::Mesh out = filters::slice(m, s, r);
-    if (s.report_cut_cells) run.context.remember_cut_cells(*key, std::move(r->cut_cells));
-    if (blend) *blend = std::move(r->blend);
-    return out;
-  });
+  return with_cut_cells(cut_cell_key(run, slice_text(s.planes), "points"), s, run, blend,
+                        [&](const auto& o, auto* r) { return filters::slice(m, o, r); });
 }
 
 /// Whether `local` holds on every rank (one rank: itself). Collective.
